@@ -1,0 +1,53 @@
+# lsa kit. `make` (or `make help`) lists every target.
+.DEFAULT_GOAL := help
+SHELL := /bin/bash
+
+PYTHON_311 ?= $(shell command -v python3.11 || command -v python3)
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
+# The published CR5 logs: data/external/cr5-study if fetched, else ../shared when present (CI, tests).
+LSA_CR5_DATA ?= $(firstword $(wildcard data/external/cr5-study ../shared/paper-data/cr5-study))
+export LSA_CR5_DATA
+
+.PHONY: help setup test lint lab lock reproduce fetch-paper-data bench clean
+
+help: ## list every target
+	@grep -E '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-18s %s\n", $$1, $$2}'
+
+setup: $(STAMP) ## create .venv from environment.lock and install lsa editable
+
+$(STAMP): environment.lock pyproject.toml
+	@$(PYTHON_311) -c 'import sys; sys.exit(0 if sys.version_info[:2] == (3, 11) else "lsa needs Python 3.11 (pybullet has no wheels for " + sys.version.split()[0] + "); install python3.11 or set PYTHON_311=/path/to/python3.11")'
+	$(PYTHON_311) -m venv --clear $(VENV)
+	$(PY) -m pip install --quiet --require-hashes --no-deps -r environment.lock
+	$(PY) -m pip install --quiet --no-deps --no-build-isolation -e .
+	touch $@
+
+lock: ## regenerate environment.lock (hashed pins) from pyproject.toml
+	uv pip compile pyproject.toml --all-extras --generate-hashes --python-version 3.11.7 \
+	  --python-platform x86_64-manylinux_2_28 --index-url https://pypi.org/simple -o environment.lock
+
+lint: $(STAMP) ## ruff over lsa, tests, benchmarks and notebooks
+	$(VENV)/bin/ruff check lsa tests benchmarks notebooks
+
+test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval
+	$(PY) -m pytest -q -p no:cacheprovider tests
+	LSA_FAST=1 $(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env notebooks
+
+lab: $(STAMP) ## start JupyterLab on the notebooks
+	$(VENV)/bin/jupyter lab notebooks
+
+reproduce: $(STAMP) ## rerun every notebook, write figures/ and tables, print where they are
+	$(PY) -m lsa.reproduce
+
+fetch-paper-data: $(STAMP) ## download the authors' CR5 logs (pinned commit, sha256-checked) into data/external/
+	$(PY) -m lsa.fetch --dest data/external/cr5-study
+
+bench: $(STAMP) ## speed benchmarks: the kit against plain references, same run
+	$(PY) benchmarks/bench_step.py
+
+clean: ## remove derived files (never data/raw: logged trials are kept)
+	rm -rf build *.egg-info .pytest_cache .ruff_cache data/interim data/processed
+	find . -name __pycache__ -type d -prune -exec rm -rf {} +

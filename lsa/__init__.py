@@ -1,0 +1,36 @@
+"""lsa: Legible Shared Autonomy, a reproducible analysis and teaching kit.
+
+Where each equation of the paper lives:
+
+=========  ==========================================  ==================
+Eq.        what                                        where
+=========  ==========================================  ==================
+1          one shared-autonomy step                    ``SharedAutonomy.step``
+2          Bayesian belief update                      ``update_belief``
+4          Boltzmann user model                        ``UserModel.log_prob``
+5          progress-minus-effort reward                ``UserModel.reward``
+7          action-level legibility                     ``legibility``
+8          legible robot action                        ``LegiblePolicy.act``
+9          task value                                  ``task_value``
+10         authority blend                             ``Authority.blend``
+11-13      adaptive authority β(b, d)                  ``Authority.beta``
+14         control effort                              ``lsa.analysis.control_effort``
+=========  ==========================================  ==================
+
+The core (``model``, ``legibility``, ``authority``, ``assist``, ``presets``) is
+pure numpy; worlds, widgets, logs, statistics and figures live around it.
+"""
+
+from lsa.assist import SharedAutonomy, StepRecord
+from lsa.authority import Authority
+from lsa.legibility import Evaluation, LegiblePolicy, cone_directions, legibility, task_value
+from lsa.model import UserModel, action_grid, unit_directions, update_belief
+from lsa.presets import PAPER_2D, PAPER_CR5, StudyPreset
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "PAPER_2D", "PAPER_CR5", "Authority", "Evaluation", "LegiblePolicy", "SharedAutonomy",
+    "StepRecord", "StudyPreset", "UserModel", "action_grid", "cone_directions", "legibility",
+    "task_value", "unit_directions", "update_belief",
+]

@@ -1,0 +1,98 @@
+"""SharedAutonomy (Eq. 1's loop) and the presets."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+import lsa
+
+
+def test_step_follows_the_papers_order(paper_system):
+    s, push = lsa.PAPER_2D.start_array(), np.array([50.0, 0.0])
+    rec = paper_system.step(s, push)
+    np.testing.assert_array_equal(rec.belief, [0.5, 0.5])  # acted on b^t
+    expected = lsa.update_belief([0.5, 0.5], paper_system.model, push, s, paper_system.goals)
+    np.testing.assert_allclose(paper_system.belief, expected, atol=1e-12)  # then b^{t+1}
+    assert rec.updated and rec.theta_star == 0
+    assert rec.beta == pytest.approx(0.6)  # b = 0.5 < b_thresh: baseline authority
+    np.testing.assert_allclose(rec.action, 0.6 * push + 0.4 * rec.a_r)
+    assert rec.legibility == pytest.approx(
+        float(lsa.legibility(paper_system.model, rec.a_r, s, paper_system.goals, 0)))
+
+
+def test_idle_stick_hands_over_and_leaves_the_belief(paper_system):
+    s = lsa.PAPER_2D.start_array()
+    paper_system.reset([0.3, 0.7])
+    rec = paper_system.step(s, np.array([0.5, 0.0]))  # below eps = 1 px/s
+    assert not rec.updated
+    np.testing.assert_array_equal(paper_system.belief, [0.3, 0.7])
+    np.testing.assert_array_equal(rec.action, rec.a_r)
+
+
+def test_pushing_at_a_goal_reaches_it_and_convinces_the_robot():
+    preset = lsa.PAPER_2D
+    sa = lsa.SharedAutonomy.from_preset(preset, lam=5.0)
+    s, goal = preset.start_array(), preset.goals_array()[1]
+    for _ in range(int(30 / preset.dt)):
+        a_h = preset.vmax * (goal - s) / np.linalg.norm(goal - s)
+        s = s + preset.dt * sa.step(s, a_h).action
+        if np.linalg.norm(goal - s) < preset.goal_radius:
+            break
+    assert np.linalg.norm(goal - s) < preset.goal_radius
+    assert sa.belief[1] > 0.9
+
+
+def test_three_dimensional_system_runs_from_the_cr5_preset():
+    sa = lsa.SharedAutonomy.from_preset(lsa.PAPER_CR5, lam=1.0)
+    rec = sa.step(lsa.PAPER_CR5.start_array(), np.array([0.05, 0.0, 0.0]))
+    assert rec.action.shape == (3,) and np.linalg.norm(rec.a_r) == pytest.approx(0.05)
+
+
+def test_from_preset_rejects_a_negative_lambda():
+    with pytest.raises(ValueError, match="lam must be >= 0, got -1.0"):
+        lsa.SharedAutonomy.from_preset(lsa.PAPER_2D, lam=-1.0)
+
+
+def test_step_rejects_mismatched_dimensions(paper_system):
+    with pytest.raises(ValueError, match=r"a_h has shape \(3,\)"):
+        paper_system.step(np.zeros(2), np.zeros(3))
+
+
+@pytest.mark.parametrize("preset", [lsa.PAPER_2D, lsa.PAPER_CR5], ids=["2d", "cr5"])
+def test_every_preset_value_has_a_unit_and_a_source(preset):
+    rows = preset.table()
+    assert {r["parameter"] for r in rows} == {f.name for f in dataclasses.fields(preset)} - {"sources"}
+    for row in rows:
+        assert row["source"].startswith(("paper §", "chosen:", "authors' code", "label")), row
+    chosen = {r["parameter"] for r in rows if r["source"].startswith("chosen")}
+    assert {"beta_r", "lambda_e", "eps", "cone_half_angle", "n_candidates", "n_directions"} <= chosen
+
+
+def test_paper_2d_values():
+    p = lsa.PAPER_2D
+    assert p.d_workspace == pytest.approx(1000.0)
+    assert (p.d_min, p.d_max) == pytest.approx((100.0, 800.0))
+    assert p.goals == ((650.0, 290.0), (680.0, 310.0)) and p.start == (100.0, 300.0)
+    assert (p.vmax, p.dt, p.lambdas) == (50.0, 1 / 30, (0.0, 5.0, 10.0))
+
+
+def test_paper_cr5_values_keep_the_2d_behaviour_in_metres():
+    p, q = lsa.PAPER_CR5, lsa.PAPER_2D
+    g = p.goals_array()
+    assert np.linalg.norm(g[0] - g[1]) == pytest.approx(0.08, abs=1e-5)  # 8 cm apart, §V-A
+    assert p.beta_r * p.vmax == pytest.approx(q.beta_r * q.vmax)  # same evidence per second
+    assert p.lambdas == (0.0, 1.0) and p.vmax == 0.05
+    lo, hi = np.array(p.workspace_lo), np.array(p.workspace_hi)
+    np.testing.assert_allclose(hi - lo, [0.6, 0.4, 0.3])  # ~60 × 40 × 30 cm, §V-A
+    assert np.all((g > lo) & (g < hi)) and np.all((p.start_array() > lo) & (p.start_array() < hi))
+    to_goals = g - p.start_array()
+    cos = to_goals[0] @ to_goals[1] / np.prod(np.linalg.norm(to_goals, axis=1))
+    assert np.degrees(np.arccos(cos)) < 12  # nearly identical approach directions
+
+
+def test_replace_records_what_changed():
+    p = lsa.PAPER_2D.replace(beta_r=5.0)
+    assert p.beta_r == 5.0 and p.sources["beta_r"] == "changed from 3.0 of paper-2d"
+    with pytest.raises(ValueError, match=r"goals must be \(n_goals, 2\)"):
+        lsa.PAPER_2D.replace(goals=((1.0, 2.0, 3.0),))
