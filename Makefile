@@ -27,7 +27,7 @@ $(STAMP): environment.lock pyproject.toml
 
 lock: ## regenerate environment.lock (hashed pins) from pyproject.toml
 	uv pip compile pyproject.toml --all-extras --generate-hashes --python-version 3.11.7 \
-	  --python-platform x86_64-manylinux_2_28 --index-url https://pypi.org/simple -o environment.lock
+	  --python-platform x86_64-manylinux_2_28 -o environment.lock
 
 lint: $(STAMP) ## ruff over lsa, tests, benchmarks and notebooks
 	$(VENV)/bin/ruff check lsa tests benchmarks notebooks
