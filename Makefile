@@ -8,10 +8,10 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 # The published CR5 logs: data/external/cr5-study if fetched, else ../shared when present (CI, tests).
-LSA_CR5_DATA ?= $(firstword $(wildcard data/external/cr5-study ../shared/paper-data/cr5-study))
+LSA_CR5_DATA ?= $(abspath $(firstword $(wildcard data/external/cr5-study ../shared/paper-data/cr5-study)))
 export LSA_CR5_DATA
 
-.PHONY: help setup test lint lab lock reproduce fetch-paper-data bench clean
+.PHONY: help setup test lint notebooks lab lock reproduce fetch-paper-data bench clean
 
 help: ## list every target
 	@grep -E '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-18s %s\n", $$1, $$2}'
@@ -34,7 +34,10 @@ lint: $(STAMP) ## ruff over lsa, tests, benchmarks and notebooks
 
 test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval
 	$(PY) -m pytest -q -p no:cacheprovider tests
-	LSA_FAST=1 $(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env notebooks
+	LSA_FAST=1 LSA_OUT=$$(mktemp -d) $(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env notebooks
+
+notebooks: $(STAMP) ## re-execute notebooks (fast mode) and store the key-number outputs nbval checks
+	$(PY) -m lsa.notebooks refresh
 
 lab: $(STAMP) ## start JupyterLab on the notebooks
 	$(VENV)/bin/jupyter lab notebooks
@@ -49,5 +52,5 @@ bench: $(STAMP) ## speed benchmarks: the kit against plain references, same run
 	$(PY) benchmarks/bench_step.py
 
 clean: ## remove derived files (never data/raw: logged trials are kept)
-	rm -rf build *.egg-info .pytest_cache .ruff_cache data/interim data/processed
+	rm -rf build *.egg-info .pytest_cache .ruff_cache data/processed
 	find . -name __pycache__ -type d -prune -exec rm -rf {} +

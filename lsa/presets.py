@@ -61,6 +61,7 @@ class StudyPreset:
     belief_floor: float = _p(1e-6, "-", "smallest belief any goal keeps (Eq. 2)")
     q_unit: float = _p(1.0, "length", "length unit of Q in Eq. 8")
     goal_radius: float = _p(20.0, "length", "a trial ends inside this radius of a goal")
+    agent_radius: float = _p(10.0, "length", "radius of the controlled agent (walls stop its rim)")
     timeout: float = _p(60.0, "s", "a trial ends after this long")
     sources: dict = field(default_factory=dict, compare=False, repr=False)
 
@@ -156,6 +157,7 @@ _2D_SOURCES = {
     ),
     "q_unit": "chosen: Q in px, the paper's 2D unit",
     "goal_radius": "chosen: 20 px, the authors' code (the paper gives no size)",
+    "agent_radius": "chosen: 10 px, the authors' code (the paper gives no size)",
     "timeout": "chosen: 60 s, 3× the slowest straight trial at 50 px/s",
 }
 
@@ -184,6 +186,7 @@ PAPER_2D = StudyPreset(
         belief_floor=1e-6,
         q_unit=1.0,  # px
         goal_radius=20.0,  # px
+        agent_radius=10.0,  # px
         timeout=60.0,  # s
     ),
     sources=_2D_SOURCES,
@@ -219,6 +222,7 @@ _CR5_SOURCES = {
     "eps": "chosen: 2 % of vmax, as in 2D",
     "q_unit": "chosen: Q in mm (0.001 m), the authors' CR5 unit, so λ = 1 keeps its meaning",
     "goal_radius": "chosen: 20 mm, the authors' code",
+    "agent_radius": "chosen: 0, the tool point is a point; the workspace box is its limit",
     "timeout": "chosen: 60 s, 4× the slowest straight trial at 5 cm/s",
     "n_directions": (
         "chosen: 146 directions on a Fibonacci sphere (~17° apart) for Z in 3D"
@@ -251,6 +255,7 @@ PAPER_CR5 = StudyPreset(
         belief_floor=1e-6,
         q_unit=0.001,  # m
         goal_radius=0.020,  # m
+        agent_radius=0.0,  # m
         timeout=60.0,  # s
     ),
     sources=_CR5_SOURCES,

@@ -1,0 +1,94 @@
+"""Keep the committed notebooks clean and their key-number checks real.
+
+A committed notebook stores no outputs, execution counts or widget state,
+except the outputs of cells marked ``# NBVAL_CHECK_OUTPUT``: those are what
+nbval (``make test``, ``--nbval-lax``) compares a fresh run against, so they
+must be present. ``python -m lsa.notebooks refresh`` re-executes the notebooks
+in fast mode (as ``make test`` does) and stores exactly those outputs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+import nbformat
+
+CHECK = "# NBVAL_CHECK_OUTPUT"
+NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
+
+
+def is_check_cell(cell) -> bool:
+    return cell.cell_type == "code" and cell.source.lstrip().startswith(CHECK)
+
+
+def strip(nb, keep_checks: bool = True):
+    """Remove outputs (but those of check cells), counts and widget state, in place."""
+    nb.metadata.pop("widgets", None)
+    code_cells = [c for c in nb.cells if c.cell_type == "code"]
+    for cell in nb.cells:
+        cell.metadata.pop("execution", None)
+    for number, cell in enumerate(code_cells, start=1):
+        kept = keep_checks and is_check_cell(cell)
+        # nbval refuses stored outputs without a count: check cells keep their position as one.
+        cell.execution_count = number if kept else None
+        if not kept:
+            cell.outputs = []
+        for out in cell.outputs:
+            out.pop("execution_count", None)
+            out.get("metadata", {}).clear() if isinstance(out.get("metadata"), dict) else None
+    return nb
+
+
+def problems(path) -> list[str]:
+    """Why a committed notebook is not clean (empty list when it is)."""
+    nb = nbformat.read(path, as_version=4)
+    found = []
+    if "widgets" in nb.metadata:
+        found.append("stores widget state")
+    for i, cell in enumerate(nb.cells):
+        if cell.cell_type != "code":
+            continue
+        if cell.execution_count is not None and not is_check_cell(cell):
+            found.append(f"cell {i} has an execution count")
+        if is_check_cell(cell) and not cell.outputs:
+            found.append(f"cell {i} is a key-number check with no stored output (run `make notebooks`)")
+        if cell.outputs and not is_check_cell(cell):
+            found.append(f"cell {i} stores outputs")
+    return found
+
+
+def refresh(paths) -> None:
+    from nbclient import NotebookClient
+
+    for path in paths:
+        nb = nbformat.read(path, as_version=4)
+        with tempfile.TemporaryDirectory() as out:
+            os.environ.update(LSA_FAST="1", LSA_OUT=out)
+            NotebookClient(nb, timeout=600, kernel_name="python3",
+                           resources={"metadata": {"path": str(Path(path).parent)}}).execute()
+        nbformat.write(strip(nb), path)
+        print(f"refreshed {path}")
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m lsa.notebooks")
+    parser.add_argument("command", choices=["refresh", "check"])
+    parser.add_argument("paths", nargs="*", type=Path)
+    args = parser.parse_args(argv)
+    paths = args.paths or sorted(NOTEBOOKS.glob("*.ipynb"))
+    if args.command == "refresh":
+        refresh(paths)
+        return 0
+    bad = {p: problems(p) for p in paths}
+    for p, found in bad.items():
+        for msg in found:
+            print(f"{p}: {msg}")
+    return 1 if any(bad.values()) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,31 @@
+"""The numbers the paper reports (§IV-B, §V-B), for side-by-side comparison.
+
+These are the paper's text, typed in once; the kit's own results always come
+from logged trials through ``lsa.analysis``.
+"""
+
+import pandas as pd
+
+#: §V-B, CR5 study: mean ± SD per condition (λ = 0, λ = 1), Wilcoxon W and p as printed.
+CR5 = pd.DataFrame([
+    ("intuitiveness", 5.08, 1.48, 8.25, 2.06, 5.50, "0.003", 62),
+    ("collaboration", 5.28, 1.49, 8.17, 1.92, 5.00, "0.003", 55),
+    ("control_effort", 19.96, 10.39, 14.50, 13.41, 12.00, "0.004", -27),
+    ("duration", 9.91, 1.12, 11.13, 1.46, 0.00, "< 0.001", 12),
+], columns=["measure", "mean_0", "sd_0", "mean_1", "sd_1", "statistic", "p", "change_pct"])
+
+#: §V-B rating correlation over the 150 trials.
+CR5_CORRELATION = {"pearson": 0.926, "spearman": 0.910}
+
+#: §IV-B, 2D study: Friedman χ²(2) per measure and the per-condition figures as printed
+#: (rates in %, ratings mean ± SD; effort has no means in the text).
+PLANE = pd.DataFrame([
+    ("understanding_rate", 28.10, "38.0 %", "96.0 %", "99.0 %", "< 0.001", "< 0.001", "0.250"),
+    ("prediction_accuracy", 29.61, "54.0 %", "96.0 %", "99.0 %", "0.001", "< 0.001", "0.307"),
+    ("intuitiveness", 28.97, "3.90 ± 2.10", "6.70 ± 2.03", "8.35 ± 1.73", "", "", ""),
+    ("collaboration", 17.94, "4.25 ± 1.80", "7.00 ± 2.15", "6.95 ± 2.24", "", "", ""),
+    ("control_effort", 21.70, "", "", "", "< 0.001", "< 0.001", "0.342"),
+], columns=["measure", "chi2", "lam_0", "lam_5", "lam_10", "p_corr 0 vs 5", "p_corr 0 vs 10", "p_corr 5 vs 10"])
+
+#: §IV-B Phase 2 rating correlation over 60 observations.
+PLANE_CORRELATION = {"pearson": 0.66, "spearman": 0.66}

@@ -1,0 +1,96 @@
+"""One trial of shared control: a world, the shared-autonomy system and the frame log.
+
+``Trial.step(a_h)`` runs exactly one control period, so the same object serves
+a headless loop (``run``), a simulated participant and the live 30 Hz loop of
+the notebooks, which calls it from an asyncio task.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+import pandas as pd
+
+from lsa.analysis import control_effort
+from lsa.assist import SharedAutonomy, StepRecord
+from lsa.logs import frame_columns
+from lsa.model import norm
+from lsa.worlds.base import World
+
+
+class Trial:
+    """A trial toward ``true_goal``; frames record the state each decision was made in."""
+
+    def __init__(self, world: World, system: SharedAutonomy, *, true_goal: int, seed: int | None = None):
+        n_goals = len(system.goals)
+        if not (0 <= int(true_goal) < n_goals):
+            raise ValueError(f"true_goal must be in 0..{n_goals - 1}, got {true_goal!r}")
+        self.world, self.system, self.true_goal, self.seed = world, system, int(true_goal), seed
+        self.state = world.reset(seed=seed)
+        system.reset()
+        self.start_distance = float(norm(system.goals[self.true_goal] - self.state))
+        self.last: StepRecord | None = None
+        self._rows: list[np.ndarray] = []
+
+    @property
+    def reached(self) -> bool:
+        """The true goal's region holds the state (other goals' regions do not end a trial)."""
+        return self.true_goal in self.world.inside_goals
+
+    @property
+    def done(self) -> bool:
+        return self.reached or self.world.timed_out
+
+    @property
+    def time(self) -> float:
+        return self.world.time
+
+    @property
+    def progress(self) -> float:
+        """1 − d/d₀ toward the true goal (§IV-A's pause comes at 0.5)."""
+        d = float(norm(self.system.goals[self.true_goal] - self.state))
+        return 1.0 - d / self.start_distance if self.start_distance > 0 else 1.0
+
+    def step(self, a_h, lateness: float = 0.0) -> StepRecord:
+        """One control period: decide in the current state, fuse, move the world.
+
+        ``lateness`` (s) is how late the frame started; it is logged but never
+        changes the simulated Δt.
+        """
+        if self.done:
+            raise RuntimeError("the trial is over; start a new Trial")
+        rec = self.system.step(self.state, a_h)
+        self._rows.append(np.concatenate([
+            [self.world.time, lateness], self.state, rec.a_h, rec.a_r, rec.action, rec.belief,
+            [rec.theta_star, rec.beta, rec.legibility]]))
+        self.state = self.world.step(rec.action)
+        self.last = rec
+        return rec
+
+    def frames(self) -> pd.DataFrame:
+        cols = frame_columns(self.world.preset.dim, len(self.system.goals))
+        frame = pd.DataFrame(np.array(self._rows).reshape(-1, len(cols)), columns=cols)
+        return frame.astype({"theta_star": int})
+
+    def summary(self) -> dict:
+        """Duration, Eq. 14 effort and the goal reached, for the trial record."""
+        a_h = np.array([row[2 + 2 * self.world.preset.dim: 2 + 3 * self.world.preset.dim] for row in self._rows])
+        return {"duration": self.world.time, "reached_goal": self.true_goal if self.reached else None,
+                "control_effort": control_effort(a_h) if len(a_h) else float("nan")}
+
+
+def run(trial: Trial, user: Callable[[Trial], np.ndarray]) -> Trial:
+    """Step the trial with ``user(trial) -> a_h`` until it ends."""
+    while not trial.done:
+        trial.step(user(trial))
+    return trial
+
+
+def straight_user(speed: float | None = None) -> Callable[[Trial], np.ndarray]:
+    """A scripted user pushing straight at the true goal at ``speed`` (default vmax)."""
+    def push(trial: Trial) -> np.ndarray:
+        offset = trial.system.goals[trial.true_goal] - trial.state
+        v = trial.world.preset.vmax if speed is None else speed
+        return v * offset / max(float(norm(offset)), 1e-12)
+    return push

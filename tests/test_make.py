@@ -1,0 +1,28 @@
+"""The Makefile: `make help` lists every target; `make clean` never deletes logged trials."""
+
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_help_is_the_default_and_lists_every_target():
+    text = (ROOT / "Makefile").read_text()
+    targets = set(re.findall(r"^([a-z][a-z-]*):", text, flags=re.M))
+    out = subprocess.run(["make", "-s", "-C", str(ROOT)], capture_output=True, text=True, check=True).stdout
+    listed = set(re.findall(r"make (\S+)", out))
+    assert targets == listed, f"targets without a help line: {targets - listed}"
+
+
+def test_clean_keeps_logged_trials_and_removes_derived_tables(tmp_path):
+    shutil.copy(ROOT / "Makefile", tmp_path / "Makefile")
+    trial = tmp_path / "data" / "raw" / "plane" / "P01" / "trial-001.json"
+    fetched = tmp_path / "data" / "external" / "cr5-study" / "P1.json"
+    derived = tmp_path / "data" / "processed" / "summary.md"
+    for path in (trial, fetched, derived):
+        path.parent.mkdir(parents=True)
+        path.write_text("{}")
+    subprocess.run(["make", "-s", "-C", str(tmp_path), "clean"], check=True, capture_output=True)
+    assert trial.exists() and fetched.exists() and not derived.exists()
