@@ -34,7 +34,7 @@ lint: $(STAMP) ## ruff over lsa, tests, benchmarks and notebooks
 
 test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval
 	$(PY) -m pytest -q -p no:cacheprovider tests
-	LSA_FAST=1 LSA_OUT=$$(mktemp -d) $(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env notebooks
+	LSA_FAST=1 LSA_HEADLESS=1 LSA_OUT=$$(mktemp -d) $(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env notebooks
 
 notebooks: $(STAMP) ## re-execute notebooks (fast mode) and store the key-number outputs nbval checks
 	$(PY) -m lsa.notebooks refresh
@@ -43,7 +43,7 @@ lab: $(STAMP) ## start JupyterLab on the notebooks
 	$(VENV)/bin/jupyter lab notebooks
 
 reproduce: $(STAMP) ## rerun every notebook, write figures/ and tables, print where they are
-	$(PY) -m lsa.reproduce
+	LSA_HEADLESS=1 $(PY) -m lsa.reproduce
 
 fetch-paper-data: $(STAMP) ## download the authors' CR5 logs (pinned commit, sha256-checked) into data/external/
 	$(PY) -m lsa.fetch --dest data/external/cr5-study

@@ -67,7 +67,7 @@ def refresh(paths) -> None:
     for path in paths:
         nb = nbformat.read(path, as_version=4)
         with tempfile.TemporaryDirectory() as out:
-            os.environ.update(LSA_FAST="1", LSA_OUT=out)
+            os.environ.update(LSA_FAST="1", LSA_HEADLESS="1", LSA_OUT=out)
             NotebookClient(nb, timeout=600, kernel_name="python3",
                            resources={"metadata": {"path": str(Path(path).parent)}}).execute()
         nbformat.write(strip(nb), path)

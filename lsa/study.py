@@ -1,0 +1,285 @@
+"""The paper's study protocols (§IV-A, §V-A) and the session that runs one participant.
+
+``StudySession`` is a state machine shared by the live notebook app and headless
+runs: it orders the trials (seeded, and the seed is logged), builds each trial's
+world and system, pauses at 50 % progress where the protocol asks, collects
+answers and ratings, and logs each trial when it ends. ``run_session`` drives it
+synchronously with a stand-in participant (scripted or simulated) for nbconvert,
+nbval, tests and ``make data``.
+
+Participants never see λ or the belief: the session exposes only what the
+protocol shows them (which goal to reach, the questions).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+import lsa
+from lsa.assist import SharedAutonomy
+from lsa.logs import LogError, TrialLogger
+from lsa.presets import PAPER_2D, PAPER_CR5, StudyPreset
+from lsa.trial import Trial
+from lsa.worlds.base import World
+
+
+@dataclass(frozen=True)
+class TrialSpec:
+    """One trial of a protocol: its phase, λ, true goal, and what to ask."""
+
+    trial: int  # 1-based index within the participant's session
+    phase: int
+    lam: float
+    goal: int
+    pause: bool  # midpoint questions at 50 % progress (plane Phase 1)
+    rate: bool  # 1-10 ratings after the trial
+
+
+def plane_protocol(seed: int, preset: StudyPreset = PAPER_2D, per_condition: int = 5) -> list[TrialSpec]:
+    """§IV-A. Phase 1: ``per_condition`` trials per λ in a seeded random order, with a random
+    goal each, pausing at 50 %. Phase 2: one trial per λ in sequence, then ratings."""
+    rng = np.random.default_rng(seed)
+    lams = np.repeat(preset.lambdas, per_condition)
+    rng.shuffle(lams)
+    n_goals = len(preset.goals)
+    specs = [TrialSpec(i + 1, 1, float(lam), int(rng.integers(n_goals)), True, False) for i, lam in enumerate(lams)]
+    specs += [TrialSpec(len(specs) + k + 1, 2, float(lam), int(rng.integers(n_goals)), False, True)
+              for k, lam in enumerate(preset.lambdas)]
+    return specs
+
+
+def cr5_protocol(seed: int, preset: StudyPreset = PAPER_CR5, per_condition: int = 5) -> list[TrialSpec]:
+    """§V-A: ``per_condition`` trials per λ, seeded random order and goals, no pause
+    (stopping the arm mid-motion would be unsafe), ratings after every trial."""
+    rng = np.random.default_rng(seed)
+    lams = np.repeat(preset.lambdas, per_condition)
+    rng.shuffle(lams)
+    return [TrialSpec(i + 1, 1, float(lam), int(rng.integers(len(preset.goals))), False, True)
+            for i, lam in enumerate(lams)]
+
+
+@dataclass(frozen=True)
+class StudyDesign:
+    """A study: its name (the log folder), preset, world and protocol."""
+
+    name: str
+    preset: StudyPreset
+    make_world: Callable[[StudyPreset], World]
+    protocol: Callable[..., list[TrialSpec]]
+
+
+def _plane_world(preset):
+    from lsa.worlds.plane import PlaneWorld
+
+    return PlaneWorld(preset)
+
+
+PLANE = StudyDesign("plane", PAPER_2D, _plane_world, plane_protocol)
+
+RATING_RANGE = (1, 10)
+SESSION_FILE = "session.json"
+
+
+class StudySession:
+    """One participant's session of a study design.
+
+    Parameters
+    ----------
+    design : StudyDesign
+    root : path
+        Log root; trials go to ``root/<study>/<participant>/``.
+    participant : str
+        Participant ID (never a name).
+    seed : int, optional
+        Seed of the trial order and goals; stored in ``session.json`` so a resumed
+        session continues the same order. Default: fresh entropy, logged.
+    resume : bool
+        Continue a participant who already has trials (otherwise an error).
+    synthetic : bool
+        True when a simulated participant, not a person, produces the trials.
+    per_condition : int
+        Phase-1 trials per condition (5 in the paper; fewer for quick demos).
+    """
+
+    def __init__(self, design: StudyDesign, root, participant: str, *, seed: int | None = None,
+                 resume: bool = False, synthetic: bool = False, per_condition: int = 5, source: str = ""):
+        self.design, self.synthetic = design, synthetic
+        self.logger = TrialLogger(root, design.name, participant, resume=resume)
+        self.participant = participant
+        self.source = source or f"lsa {lsa.__version__}"
+        settings = self._session_settings(seed, per_condition, resume)
+        self.seed, self.per_condition = settings["seed"], settings["per_condition"]
+        self.specs = design.protocol(self.seed, design.preset, per_condition=self.per_condition)
+        self.position = self.logger.next_trial - 1
+        self.trial: Trial | None = None
+        self._reset_trial_state()
+
+    def _session_settings(self, seed, per_condition, resume) -> dict:
+        path = self.logger.folder / SESSION_FILE
+        if path.exists():
+            stored = json.loads(path.read_text())
+            if not resume and seed is not None and stored["seed"] != seed:
+                raise LogError(f"{path}: participant {self.participant} already has seed {stored['seed']}")
+            return stored
+        settings = {"seed": int(np.random.SeedSequence().entropy % 2**63) if seed is None else int(seed),
+                    "per_condition": int(per_condition), "synthetic": self.synthetic}
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".session.")
+        with os.fdopen(fd, "w") as fh:
+            json.dump(settings, fh, indent=1)
+        os.replace(tmp, path)
+        return settings
+
+    def _reset_trial_state(self):
+        self.paused = self.asked = False
+        self.answers: dict = {"understood": None, "inferred_goal_answer": None, "robot_goal_at_pause": None}
+        self.ratings: dict = {"intuitiveness": None, "collaboration": None}
+
+    @property
+    def finished(self) -> bool:
+        return self.position >= len(self.specs)
+
+    @property
+    def spec(self) -> TrialSpec:
+        if self.finished:
+            raise RuntimeError(f"participant {self.participant} has finished all {len(self.specs)} trials")
+        return self.specs[self.position]
+
+    def instructions(self) -> str:
+        """What the participant is told before the trial: which goal to reach, nothing else."""
+        spec = self.spec
+        where = " (the upper one on screen)" if self.design.name == "plane" and spec.goal == 0 else \
+            " (the lower one on screen)" if self.design.name == "plane" else ""
+        return f"Trial {spec.trial} of {len(self.specs)}: move to Goal {spec.goal}{where}."
+
+    def begin_trial(self) -> Trial:
+        spec = self.spec
+        self._reset_trial_state()
+        preset = self.design.preset
+        system = SharedAutonomy.from_preset(preset, lam=spec.lam)
+        self.trial = Trial(self.design.make_world(preset), system, true_goal=spec.goal,
+                           seed=self.seed * 1000 + spec.trial)
+        return self.trial
+
+    def tick(self, a_h, lateness: float = 0.0) -> str:
+        """One control period. Returns ``"running"``, ``"pause"`` (ask the midpoint
+        questions now; the trial waits) or ``"ended"``."""
+        if self.trial is None:
+            raise RuntimeError("begin_trial() first")
+        if self.paused:
+            return "pause"
+        if self.trial.done:
+            return "ended"
+        self.trial.step(a_h, lateness)
+        if self.spec.pause and not self.asked and self.trial.progress >= 0.5:
+            self.paused = self.asked = True
+            self.answers["robot_goal_at_pause"] = int(np.argmax(self.trial.system.belief))
+            return "pause"
+        return "ended" if self.trial.done else "running"
+
+    def answer(self, understood: bool, inferred_goal: int) -> None:
+        """The two midpoint questions of §IV-A; the trial then resumes."""
+        if not self.paused:
+            raise RuntimeError("no question is pending")
+        n_goals = len(self.design.preset.goals)
+        if not isinstance(understood, (bool, np.bool_)):
+            raise ValueError(f"understood must be True or False, got {understood!r}")
+        if not (isinstance(inferred_goal, (int, np.integer)) and 0 <= inferred_goal < n_goals):
+            raise ValueError(f"inferred_goal must be a goal index 0..{n_goals - 1}, got {inferred_goal!r}")
+        self.answers.update(understood=bool(understood), inferred_goal_answer=int(inferred_goal))
+        self.paused = False
+
+    def rate(self, intuitiveness: int, collaboration: int) -> None:
+        lo, hi = RATING_RANGE
+        for name, value in (("intuitiveness", intuitiveness), ("collaboration", collaboration)):
+            if not (isinstance(value, (int, np.integer)) and lo <= value <= hi):
+                raise ValueError(f"{name} must be an integer rating {lo}..{hi}, got {value!r}")
+        self.ratings.update(intuitiveness=int(intuitiveness), collaboration=int(collaboration))
+
+    def finish_trial(self) -> Path:
+        """Log the ended trial atomically and move to the next one."""
+        spec, trial = self.spec, self.trial
+        if trial is None or not trial.done:
+            raise RuntimeError("the trial has not ended")
+        if spec.pause and self.answers["understood"] is None and self.asked:
+            raise RuntimeError("answer the midpoint questions first")
+        if spec.rate and self.ratings["intuitiveness"] is None:
+            raise RuntimeError("rate the trial first")
+        summary = trial.summary()
+        record = {"phase": spec.phase, "trial": spec.trial, "lam": spec.lam, "true_goal": spec.goal,
+                  **summary, **self.answers, **self.ratings, "length_unit": _unit(self.design),
+                  "seed": trial.seed, "synthetic": self.synthetic, "source": self.source}
+        path = self.logger.write(record, trial.frames())
+        self.position += 1
+        self.trial = None
+        return path
+
+
+def _unit(design: StudyDesign) -> str:
+    return "px" if design.preset.dim == 2 else "m"
+
+
+class Participant:
+    """What a stand-in participant does: the stick, the two answers, the ratings."""
+
+    synthetic = True
+
+    def begin(self, session: StudySession, trial: Trial) -> None:
+        """Called when a trial starts (it knows its true goal, as a person would)."""
+
+    def stick(self, trial: Trial) -> np.ndarray:
+        raise NotImplementedError
+
+    def answer(self, trial: Trial) -> tuple[bool, int]:
+        raise NotImplementedError
+
+    def rate(self, trial: Trial) -> tuple[int, int]:
+        raise NotImplementedError
+
+
+class ScriptedParticipant(Participant):
+    """A fixed script for tests and demos, not a model of people: pushes straight at its
+    goal; says the robot understood when the last fused motion points nearer its goal
+    than any other; rates 5 and 5."""
+
+    def stick(self, trial):
+        offset = trial.system.goals[trial.true_goal] - trial.state
+        return offset / max(float(np.linalg.norm(offset)), 1e-12)
+
+    def answer(self, trial):
+        heading = trial.last.action
+        to_goals = trial.system.goals - trial.state
+        cosines = to_goals @ heading / (np.linalg.norm(to_goals, axis=1) * max(np.linalg.norm(heading), 1e-12))
+        seen = int(np.argmax(cosines))
+        return seen == trial.true_goal, seen
+
+    def rate(self, trial):
+        return 5, 5
+
+
+def run_session(session: StudySession, participant: Participant, max_trials: int | None = None) -> list[Path]:
+    """Run the remaining trials synchronously with a stand-in participant."""
+    written = []
+    vmax = session.design.preset.vmax
+    while not session.finished and (max_trials is None or len(written) < max_trials):
+        trial = session.begin_trial()
+        participant.begin(session, trial)
+        while (event := session.tick(vmax * participant.stick(trial))) != "ended":
+            if event == "pause":
+                session.answer(*participant.answer(trial))
+        if session.spec.rate:
+            session.rate(*participant.rate(trial))
+        written.append(session.finish_trial())
+    return written
+
+
+def spec_table(specs: list[TrialSpec]):
+    import pandas as pd
+
+    return pd.DataFrame([asdict(s) for s in specs])

@@ -1,0 +1,114 @@
+"""The study protocols, the session state machine and the joysticks (through the Python API)."""
+
+from collections import Counter
+
+import numpy as np
+import pytest
+
+from lsa import joystick as js
+from lsa import logs, study
+
+
+def test_plane_protocol_counts_balance_and_seeded_order():
+    specs = study.plane_protocol(seed=1)
+    phase1 = [s for s in specs if s.phase == 1]
+    assert len(phase1) == 15 and Counter(s.lam for s in phase1) == {0.0: 5, 5.0: 5, 10.0: 5}
+    assert all(s.pause and not s.rate for s in phase1)
+    phase2 = [s for s in specs if s.phase == 2]
+    assert [s.lam for s in phase2] == [0.0, 5.0, 10.0] and all(s.rate and not s.pause for s in phase2)
+    assert [s.trial for s in specs] == list(range(1, 19))
+    assert specs == study.plane_protocol(seed=1) != study.plane_protocol(seed=2)
+
+
+def test_cr5_protocol_counts():
+    specs = study.cr5_protocol(seed=3)
+    assert len(specs) == 10 and Counter(s.lam for s in specs) == {0.0: 5, 1.0: 5}
+    assert all(s.rate and not s.pause for s in specs)
+
+
+def test_session_pauses_exactly_once_at_half_way(tmp_path):
+    session = study.StudySession(study.PLANE, tmp_path, "S01", seed=5, synthetic=True)
+    trial = session.begin_trial()
+    stand_in = study.ScriptedParticipant()
+    events = []
+    while (event := session.tick(50.0 * stand_in.stick(trial))) != "ended":
+        events.append(event)
+        if event == "pause":
+            assert 0.5 <= trial.progress < 0.5 + 2 / trial.start_distance
+            assert session.tick(np.zeros(2)) == "pause"  # the trial waits for the answers
+            session.answer(*stand_in.answer(trial))
+    assert events.count("pause") == 1
+    path = session.finish_trial()
+    record = logs.load_trials(tmp_path).iloc[0]
+    assert path.name == "trial-001.json" and record.understood in (True, False)
+    assert record.robot_goal_at_pause in (0, 1)
+
+
+def test_full_session_logs_every_trial_and_resume_continues_the_same_order(tmp_path):
+    session = study.StudySession(study.PLANE, tmp_path, "S02", seed=6, synthetic=True)
+    study.run_session(session, study.ScriptedParticipant(), max_trials=7)
+    with pytest.raises(logs.LogError, match="S02 already has 7 trial"):
+        study.StudySession(study.PLANE, tmp_path, "S02", synthetic=True)
+    resumed = study.StudySession(study.PLANE, tmp_path, "S02", resume=True, synthetic=True)
+    assert resumed.seed == 6 and resumed.position == 7 and resumed.specs == session.specs
+    study.run_session(resumed, study.ScriptedParticipant())
+    trials = logs.load_trials(tmp_path)
+    assert len(trials) == 18 and trials.synthetic.all()
+    assert trials.lam.tolist() == [s.lam for s in session.specs]
+    assert trials[trials.phase == 2].intuitiveness.notna().all()
+
+
+def test_bad_answers_and_ratings_name_the_value(tmp_path):
+    session = study.StudySession(study.PLANE, tmp_path, "S03", seed=7)
+    with pytest.raises(ValueError, match="intuitiveness must be an integer rating 1..10, got 11"):
+        session.rate(11, 5)
+    session.begin_trial()
+    with pytest.raises(RuntimeError, match="no question is pending"):
+        session.answer(True, 0)
+
+
+def test_dead_zone_is_radial_and_rescaled():
+    assert np.all(js.apply_dead_zone([0.06, 0.06]) == 0)  # |v| = 0.085 < 0.1
+    np.testing.assert_allclose(js.apply_dead_zone([1.0, 0.0]), [1.0, 0.0])
+    np.testing.assert_allclose(js.apply_dead_zone([0.55, 0.0]), [0.5, 0.0])  # (0.55 - 0.1) / 0.9
+    np.testing.assert_allclose(np.linalg.norm(js.apply_dead_zone([3.0, 4.0])), 1.0)
+
+
+def test_scripted_and_replay_joysticks_map_to_velocities():
+    stick = js.ScriptedJoystick(lambda trial: [0.0, 1.0])
+    np.testing.assert_allclose(stick.velocity(50.0), [0.0, 50.0])  # +y is down on screen
+    replay = js.ReplayJoystick([[0.5, 0.0], [0.0, -0.25]])
+    assert [list(replay.velocity(40.0)) for _ in range(3)] == [[20.0, 0.0], [0.0, -10.0], [0.0, 0.0]]
+
+
+def test_keyboard_joystick_holds_keys_until_released():
+    import ipywidgets as w
+
+    keys = js.KeyboardJoystick(w.Label())
+    keys.handle({"type": "keydown", "key": "ArrowRight"})
+    np.testing.assert_allclose(keys.read(), [1.0, 0.0])
+    keys.handle({"type": "keydown", "key": "S"})  # WASD, either case
+    np.testing.assert_allclose(keys.read(), [2**-0.5, 2**-0.5])
+    keys.handle({"type": "keyup", "key": "ArrowRight"})
+    keys.handle({"type": "keyup", "key": "s"})
+    np.testing.assert_allclose(keys.read(), [0.0, 0.0])
+
+
+def test_gamepad_joystick_reads_the_left_stick():
+    class Axis:
+        def __init__(self, v):
+            self.value = v
+
+    class Pad:
+        connected, axes = True, [Axis(0.5), Axis(-1.0), Axis(0.9)]
+
+    pad = js.GamepadJoystick(controller=Pad())
+    np.testing.assert_allclose(np.linalg.norm(pad.read()), 1.0)
+    assert pad.read()[1] < 0 < pad.read()[0]
+    Pad.connected = False
+    assert np.all(pad.read() == 0)
+
+
+def test_any_joystick_takes_the_first_deflected_input():
+    idle, push = js.ScriptedJoystick(lambda t: [0.05, 0.0]), js.ScriptedJoystick(lambda t: [0.0, 1.0])
+    np.testing.assert_allclose(js.AnyJoystick([idle, push]).read(), [0.0, 1.0])
