@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 import lsa
+from lsa import joystick as js
 from lsa.assist import SharedAutonomy
 from lsa.logs import LogError, TrialLogger
 from lsa.presets import PAPER_2D, PAPER_CR5, StudyPreset
@@ -202,8 +203,9 @@ class StudySession:
                 raise ValueError(f"{name} must be an integer rating {lo}..{hi}, got {value!r}")
         self.ratings.update(intuitiveness=int(intuitiveness), collaboration=int(collaboration))
 
-    def finish_trial(self) -> Path:
-        """Log the ended trial atomically and move to the next one."""
+    def finish_trial(self, extra_columns: dict | None = None) -> Path:
+        """Log the ended trial atomically and move to the next one. ``extra_columns``
+        (one value per frame) join the frame table, e.g. a simulated participant's state."""
         spec, trial = self.spec, self.trial
         if trial is None or not trial.done:
             raise RuntimeError("the trial has not ended")
@@ -215,7 +217,12 @@ class StudySession:
         record = {"phase": spec.phase, "trial": spec.trial, "lam": spec.lam, "true_goal": spec.goal,
                   **summary, **self.answers, **self.ratings, "length_unit": _unit(self.design),
                   "seed": trial.seed, "synthetic": self.synthetic, "source": self.source}
-        path = self.logger.write(record, trial.frames())
+        frames = trial.frames()
+        for name, values in (extra_columns or {}).items():
+            if len(values) != len(frames):
+                raise ValueError(f"extra column {name!r} has {len(values)} values for {len(frames)} frames")
+            frames[name] = values
+        path = self.logger.write(record, frames)
         self.position += 1
         self.trial = None
         return path
@@ -241,6 +248,10 @@ class Participant:
 
     def rate(self, trial: Trial) -> tuple[int, int]:
         raise NotImplementedError
+
+    def frame_columns(self) -> dict[str, list]:
+        """Extra per-frame columns for the log (a simulated participant's mode, say)."""
+        return {}
 
 
 class ScriptedParticipant(Participant):
@@ -270,12 +281,13 @@ def run_session(session: StudySession, participant: Participant, max_trials: int
     while not session.finished and (max_trials is None or len(written) < max_trials):
         trial = session.begin_trial()
         participant.begin(session, trial)
-        while (event := session.tick(vmax * participant.stick(trial))) != "ended":
+        # the stand-in pushes the stick; the joystick's dead zone applies as for a person
+        while (event := session.tick(vmax * js.apply_dead_zone(participant.stick(trial)))) != "ended":
             if event == "pause":
                 session.answer(*participant.answer(trial))
         if session.spec.rate:
             session.rate(*participant.rate(trial))
-        written.append(session.finish_trial())
+        written.append(session.finish_trial(participant.frame_columns()))
     return written
 
 

@@ -75,7 +75,8 @@ class Trial:
 
     def summary(self) -> dict:
         """Duration, Eq. 14 effort and the goal reached, for the trial record."""
-        a_h = np.array([row[2 + 2 * self.world.preset.dim: 2 + 3 * self.world.preset.dim] for row in self._rows])
+        frames = self.frames()
+        a_h = frames[[c for c in frames.columns if c.startswith("a_h_")]].to_numpy()
         return {"duration": self.world.time, "reached_goal": self.true_goal if self.reached else None,
                 "control_effort": control_effort(a_h) if len(a_h) else float("nan")}
 

@@ -51,13 +51,13 @@ def test_trial_frames_summary_and_progress():
     preset = lsa.PAPER_2D
     trial = Trial(KinematicWorld(preset), lsa.SharedAutonomy.from_preset(preset, lam=5.0), true_goal=0)
     assert trial.progress == 0.0
-    push = straight_user()
-    for _ in range(60):
-        trial.step(push(trial), lateness=0.002)
+    push = straight_user(speed=25.0)  # half speed: a_H differs from the robot's vmax a_R
+    for k in range(60):
+        trial.step(push(trial) if k % 2 else np.zeros(2), lateness=0.002)
     f = trial.frames()
     assert len(f) == 60 and list(f.columns) == lsa.logs.frame_columns(2, 2)
     assert (f.lateness == 0.002).all() and f.t.iloc[-1] == pytest.approx(59 / 30)
-    assert trial.summary()["control_effort"] == pytest.approx(50.0)
+    assert trial.summary()["control_effort"] == pytest.approx(12.5)  # Eq. 14: half the frames at 25
     assert 0 < trial.progress < 0.5 and trial.summary()["reached_goal"] is None
 
 

@@ -1,0 +1,174 @@
+"""Simulated participants: SYNTHETIC stand-ins for people, never the paper's data.
+
+The model, in the order it acts each control period:
+
+1. **Perception, delayed.** It sees the fused motion a and knows its own command a_H;
+   the robot's visible contribution is c = a − a_H (exactly a_R while it lets go).
+   It reacts to what it saw ``reaction_delay`` ago.
+2. **Observer filter.** A belief o(θ) over goals about where the *robot* is heading,
+   updated with the kit's own Boltzmann model (Eq. 4) applied to c, at the
+   participant's rationality ``observer_beta_r``. Ambiguous assistance (c small, or
+   pointing at both goals) moves it little; legible assistance moves it fast.
+3. **Decision.** Its goal is the true goal θ_u.
+   * ``release``: once o(θ_u) ≥ ``release_confidence`` it lets the stick go and the
+     robot takes over (Eq. 10). This is the effort that legibility saves (failure mode 1).
+   * ``correct``: once o(θ) ≥ ``correct_confidence`` for another goal, it pushes back
+     at full deflection, toward its goal and away from the one it thinks the robot
+     chose (failure mode 2).
+   * ``push``: otherwise it pushes toward its goal with noise.
+   Each frame's mode is logged in the frame table (``sim_mode``), with o(θ).
+4. **Answers** at the 50 % pause come from the observer: "understood" when its most
+   likely robot goal is its own with o ≥ ``answer_confidence``; the inferred goal
+   is argmax o.
+5. **Ratings** (1-10) from a stated experience model (``rate``): how much of the trial
+   it was sure the robot understood (clarity), how much it had to correct, and how
+   much it pushed, plus rating noise.
+
+Every parameter has a default, a unit and a one-line reason (``ParticipantParams``).
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass, field, fields
+
+import numpy as np
+
+from lsa.legibility import cone_frame
+from lsa.model import UserModel, action_grid, norm, posterior
+from lsa.study import Participant
+from lsa.trial import Trial
+
+
+def _p(default, unit, reason):
+    return field(default=default, metadata={"unit": unit, "reason": reason})
+
+
+@dataclass(frozen=True)
+class ParticipantParams:
+    """Defaults of the simulated participant (each: unit and why)."""
+
+    stick_magnitude: float = _p(0.9, "of full deflection", "people rarely hold a stick at its very rim")
+    magnitude_sd: float = _p(0.08, "of full deflection", "hand tremor and grip vary the push a little")
+    direction_sd: float = _p(np.deg2rad(8.0), "rad", "aiming error of a thumb on a small stick")
+    noise_time: float = _p(0.4, "s", "aiming error drifts smoothly, not frame by frame")
+    reaction_delay: float = _p(0.25, "s", "visual-motor reaction time of an attentive adult")
+    observer_beta_r: float = _p(1.5, "1/length, × 2D preset scale", "people read motion less sharply than the robot's model (β_r = 3)")
+    release_confidence: float = _p(0.85, "-", "let go only when fairly sure the robot has it right")
+    correct_confidence: float = _p(0.7, "-", "push back once another goal looks likely")
+    answer_confidence: float = _p(0.6, "-", "say 'understood' only above a modest certainty")
+    rating_noise: float = _p(1.0, "rating points", "people's ratings of the same experience scatter")
+    threshold_spread: float = _p(0.05, "-", "people differ in how sure they need to be")
+
+    def table(self) -> list[dict]:
+        return [{"parameter": f.name, "value": getattr(self, f.name), **f.metadata} for f in fields(self)]
+
+
+MODES = ("push", "release", "correct")
+
+
+class SimulatedParticipant(Participant):
+    """A seeded simulated participant (see the module doc). SYNTHETIC outputs only.
+
+    ``length_scale`` converts the 2D-calibrated observer rationality to another
+    preset's unit (the CR5 preset divides by its px-to-m scale, as the presets do).
+    """
+
+    synthetic = True
+
+    def __init__(self, seed: int, params: ParticipantParams | None = None):
+        self.params = params = params or ParticipantParams()
+        self.rng = np.random.default_rng(seed)
+        spread = params.threshold_spread
+        # This person's thresholds, drawn once: individual differences within the cohort.
+        self.release_confidence = float(np.clip(params.release_confidence + self.rng.normal(0, spread), 0.55, 0.99))
+        self.correct_confidence = float(np.clip(params.correct_confidence + self.rng.normal(0, spread), 0.55, 0.99))
+
+    # -- per trial -------------------------------------------------------------------
+    def begin(self, session, trial: Trial) -> None:
+        preset = session.design.preset
+        scale = preset.vmax / 50.0  # length units per px of the 2D study (speeds are matched)
+        self.observer = UserModel(beta_r=self.params.observer_beta_r / scale, lambda_e=preset.lambda_e,
+                                  dt=preset.dt, actions=action_grid(preset.vmax, preset.dim, preset.n_directions,
+                                                                    preset.n_speeds))
+        n = len(trial.system.goals)
+        self.o = np.full(n, 1.0 / n)
+        self.delay = deque(maxlen=max(1, int(round(self.params.reaction_delay / preset.dt))) + 1)
+        self.aim_error = np.zeros(preset.dim - 1)
+        self.log: dict[str, list] = {"sim_mode": [], **{f"sim_observer_{i}": [] for i in range(n)}}
+        self.mode = "push"
+
+    def _perceive(self, trial: Trial) -> None:
+        if trial.last is not None:
+            rec = trial.last
+            self.delay.append((rec.action - rec.a_h, trial.state - trial.world.preset.dt * rec.action))
+        if len(self.delay) == self.delay.maxlen:
+            seen, where = self.delay.popleft()
+            if norm(seen) > 1e-9:
+                log_lik = self.observer.log_prob(seen, where, trial.system.goals)
+                self.o = posterior(self.o, log_lik, 1e-4)
+
+    def _decide(self, own: int) -> str:
+        others = np.delete(self.o, own)
+        if others.size and others.max() >= self.correct_confidence:
+            return "correct"
+        return "release" if self.o[own] >= self.release_confidence else "push"
+
+    def stick(self, trial: Trial) -> np.ndarray:
+        self._perceive(trial)
+        own, goals, p = trial.true_goal, trial.system.goals, self.params
+        self.mode = self._decide(own)
+        self.log["sim_mode"].append(self.mode)
+        for i, oi in enumerate(self.o):
+            self.log[f"sim_observer_{i}"].append(float(oi))
+        if self.mode == "release":
+            return np.zeros(len(trial.state))
+        to_own = _unit(goals[own] - trial.state)
+        if self.mode == "correct":
+            wrong = int(np.argmax(np.where(np.arange(len(self.o)) == own, -1.0, self.o)))
+            direction, magnitude = _unit(to_own + (to_own - _unit(goals[wrong] - trial.state))), 1.0
+        else:
+            direction = self._aim(to_own, trial.world.preset.dt)
+            magnitude = float(np.clip(self.rng.normal(p.stick_magnitude, p.magnitude_sd), 0.0, 1.0))
+        return magnitude * direction
+
+    def _aim(self, direction: np.ndarray, dt: float) -> np.ndarray:
+        """Aim off by a smoothly drifting error: an Ornstein-Uhlenbeck process on the
+        D − 1 angles perpendicular to the intended direction."""
+        p = self.params
+        keep = np.exp(-dt / p.noise_time)
+        shock = self.rng.normal(0, p.direction_sd, self.aim_error.shape)
+        self.aim_error = keep * self.aim_error + np.sqrt(1 - keep**2) * shock
+        return _unit(direction + np.tan(self.aim_error) @ cone_frame(direction)[1:])
+
+    def answer(self, trial: Trial) -> tuple[bool, int]:
+        seen = int(np.argmax(self.o))
+        return bool(seen == trial.true_goal and self.o[seen] >= self.params.answer_confidence), seen
+
+    def experience(self, own: int) -> dict:
+        """The trial's experience as fractions of its frames: sure the robot understood
+        (clarity), correcting it, and pushing at all."""
+        modes = np.array(self.log["sim_mode"])
+        sure = np.array(self.log[f"sim_observer_{own}"]) >= self.release_confidence
+        return {"clarity": float(sure.mean()), "correcting": float(np.mean(modes == "correct")),
+                "pushing": float(np.mean(modes != "release"))}
+
+    def rate(self, trial: Trial) -> tuple[int, int]:
+        """Ratings model: intuitiveness = 1 + 9·clip(clarity − correcting + 0.3, 0, 1);
+        collaboration = 1 + 9·clip(0.5·clarity + 0.5·(1 − pushing) − correcting + 0.3, 0, 1);
+        each plus N(0, rating_noise), rounded and clipped to 1..10."""
+        e = self.experience(trial.true_goal)
+        base_i = np.clip(e["clarity"] - e["correcting"] + 0.3, 0.0, 1.0)
+        base_c = np.clip(0.5 * e["clarity"] + 0.5 * (1 - e["pushing"]) - e["correcting"] + 0.3, 0.0, 1.0)
+        noisy = 1 + 9 * np.array([base_i, base_c]) + self.rng.normal(0, self.params.rating_noise, 2)
+        i, c = np.clip(np.rint(noisy), 1, 10).astype(int)
+        return int(i), int(c)
+
+    def frame_columns(self) -> dict[str, list]:
+        """Per-frame model state for the log: ``sim_mode`` and the observer belief."""
+        return self.log
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / max(float(norm(v)), 1e-12)
+
