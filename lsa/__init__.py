@@ -26,11 +26,12 @@ from lsa.authority import Authority
 from lsa.legibility import Evaluation, LegiblePolicy, cone_directions, legibility, task_value
 from lsa.model import UserModel, action_grid, unit_directions, update_belief
 from lsa.presets import PAPER_2D, PAPER_CR5, StudyPreset
+from lsa.worlds.cr5 import CR5_URDF
 
 __version__ = "0.1.0"
 
 __all__ = [
-    "PAPER_2D", "PAPER_CR5", "Authority", "Evaluation", "LegiblePolicy", "SharedAutonomy",
+    "CR5_URDF", "PAPER_2D", "PAPER_CR5", "Authority", "Evaluation", "LegiblePolicy", "SharedAutonomy",
     "StepRecord", "StudyPreset", "UserModel", "action_grid", "cone_directions", "legibility",
     "task_value", "unit_directions", "update_belief",
 ]

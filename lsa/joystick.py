@@ -92,8 +92,12 @@ class GamepadJoystick(Joystick):
 
     ``axes`` picks the controller axes for each world axis and ``signs`` their
     direction. The 2D default is the left stick (axes 0, 1). The browser reports
-    y growing downward, like the screen.
+    y growing downward, like the screen. ``ARM_AXES``/``ARM_SIGNS`` are the authors'
+    CR5 mapping: left stick vertical → x, left horizontal → y, right vertical → z,
+    each reversed (pushing up moves away, left moves +y, right stick up raises).
     """
+
+    ARM_AXES, ARM_SIGNS = (1, 0, 3), (-1.0, -1.0, -1.0)
 
     def __init__(self, controller=None, axes=(0, 1), signs=None, dead_zone: float = DEAD_ZONE):
         import ipywidgets
@@ -118,6 +122,9 @@ class KeyboardJoystick(Joystick):
     """
 
     KEYS_2D = ((("ArrowLeft", "a"), ("ArrowRight", "d")), (("ArrowUp", "w"), ("ArrowDown", "s")))
+    # The arm (robot base frame): up/down arrows move away/toward along x, left/right along ±y,
+    # W/S raise and lower the tool.
+    KEYS_ARM = ((("ArrowDown",), ("ArrowUp",)), (("ArrowRight",), ("ArrowLeft",)), (("s",), ("w",)))
 
     def __init__(self, source, keys=KEYS_2D, dead_zone: float = 0.0):
         from ipyevents import Event
@@ -194,6 +201,19 @@ class PadJoystick(Joystick):
 
     def raw(self, trial=None):
         return self.stick.copy()
+
+
+class MappedJoystick(Joystick):
+    """Another joystick's deflection through a matrix: ``read() = M @ inner.read()``
+    (e.g. a 2D on-screen pad driving two of the arm's three axes)."""
+
+    def __init__(self, inner: Joystick, matrix):
+        self.matrix = np.asarray(matrix, dtype=float)
+        super().__init__(self.matrix.shape[0], 0.0)
+        self.inner = inner
+
+    def raw(self, trial=None):
+        return self.matrix @ self.inner.read(trial)
 
 
 class AnyJoystick(Joystick):

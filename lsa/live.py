@@ -80,17 +80,21 @@ class FrameClock:
 class PlaneView:
     """Draws the 2D workspace at the world's pixel resolution; CSS scales it on screen."""
 
+    every = 1  # draw every control frame
+
     def __init__(self, preset, width_px: int = 640, trail: int = 600):
         w_, h_ = (np.subtract(preset.workspace_hi, preset.workspace_lo)).astype(int)
         self.preset, self.trail_len = preset, trail
         self.canvas = Canvas(width=int(w_), height=int(h_),
                              layout={"width": f"{width_px}px", "height": f"{int(width_px * h_ / w_)}px"})
         self.trail: list[np.ndarray] = []
+        self.widget = self.focus = self.canvas
+        self.overlay_text = w.HTML()
 
     def clear_trail(self):
         self.trail = []
 
-    def draw(self, state, goals, overlay: dict | None = None) -> None:
+    def draw(self, state, goals, overlay: dict | None = None, world=None) -> None:
         c, p = self.canvas, self.preset
         self.trail.append(np.asarray(state, dtype=float))
         self.trail = self.trail[-self.trail_len:]
@@ -136,15 +140,70 @@ class PlaneView:
             c.stroke_line(float(state[0]), float(state[1]), float(tip[0]), float(tip[1]))
 
 
+class ArmView:
+    """The CR5 scene through pybullet's TinyRenderer camera, as a JPEG image widget.
+
+    Rendering costs ~7 ms at 320×240 here, so it runs every ``every``-th control
+    frame (15 frames/s at 30 Hz control); the loop itself stays at 30 Hz.
+    """
+
+    every = 2
+
+    def __init__(self, preset, size=(400, 300)):
+        self.size, self.count = size, 0
+        self.widget = self.focus = w.Image(format="jpeg", layout={"width": f"{size[0]}px"})
+        self.overlay_text = w.HTML()
+        self.frames_drawn = 0
+
+    def clear_trail(self):
+        self.count = 0
+
+    def draw(self, state, goals, overlay: dict | None = None, world=None) -> None:
+        import io
+
+        from PIL import Image
+
+        self.count += 1
+        if world is None or (self.count - 1) % self.every:
+            return
+        buf = io.BytesIO()
+        Image.fromarray(world.render(*self.size)).save(buf, format="JPEG", quality=80)
+        self.widget.value = buf.getvalue()
+        self.frames_drawn += 1
+        s = np.asarray(state) * 1000
+        text = f"tool point x {s[0]:.0f}, y {s[1]:.0f}, z {s[2]:.0f} mm"
+        if overlay:
+            beliefs = ", ".join(f"b(goal {i}) = {b:.2f}" for i, b in enumerate(overlay["belief"]))
+            text += f" · {beliefs} · β = {overlay['beta']:.2f} · L(a_R) = {overlay['legibility']:+.3f}"
+        self.overlay_text.value = f"<small>{text}</small>"
+
+
+def make_view(preset):
+    return PlaneView(preset) if preset.dim == 2 else ArmView(preset)
+
+
 def input_joystick(dim: int = 2, keyboard_source=None):
-    """Gamepad left stick, keyboard (arrows/WASD over ``keyboard_source``) and an on-screen pad,
-    all live at once. Returns (joystick, widgets to display)."""
-    pad = js.PadJoystick()
-    gamepad = js.GamepadJoystick()
-    keys = js.KeyboardJoystick(keyboard_source if keyboard_source is not None else pad.canvas)
-    help_text = w.HTML("<small>Controller: left stick (press a button once so the browser sees it). "
-                       "Keyboard: arrows or WASD with the pointer over the view. Or drag the pad.</small>")
-    return js.AnyJoystick([gamepad, keys, pad]), [gamepad.controller, pad.canvas, help_text]
+    """Gamepad, keyboard (over ``keyboard_source``) and on-screen pads, all live at once.
+    Returns (joystick, widgets to display)."""
+    if dim == 2:
+        pad = js.PadJoystick()
+        gamepad = js.GamepadJoystick()
+        keys = js.KeyboardJoystick(keyboard_source if keyboard_source is not None else pad.canvas)
+        help_text = w.HTML("<small>Controller: left stick (press a button once so the browser sees it). "
+                           "Keyboard: arrows or WASD with the pointer over the view. Or drag the pad.</small>")
+        return js.AnyJoystick([gamepad, keys, pad]), [gamepad.controller, pad.canvas, help_text]
+    plane_pad, height_pad = js.PadJoystick(), js.PadJoystick(size=100)
+    gamepad = js.GamepadJoystick(axes=js.GamepadJoystick.ARM_AXES, signs=js.GamepadJoystick.ARM_SIGNS)
+    keys = js.KeyboardJoystick(keyboard_source if keyboard_source is not None else plane_pad.canvas,
+                               keys=js.KeyboardJoystick.KEYS_ARM)
+    # pad up = away from the robot (+x), pad right = -y; the second pad's vertical = height
+    on_plane = js.MappedJoystick(plane_pad, [[0, -1], [-1, 0], [0, 0]])
+    on_height = js.MappedJoystick(height_pad, [[0, 0], [0, 0], [0, -1]])
+    help_text = w.HTML("<small>Controller: left stick moves over the table, right stick up/down the height. "
+                       "Keyboard (pointer over the view): arrows over the table, W/S height. "
+                       "Or drag the pads (left: table plane, right: height).</small>")
+    return (js.AnyJoystick([gamepad, keys, on_plane, on_height]),
+            [gamepad.controller, w.HBox([plane_pad.canvas, height_pad.canvas]), help_text])
 
 
 class PlayApp:
@@ -157,8 +216,8 @@ class PlayApp:
     def __init__(self, design: StudyDesign, lam: float = 5.0, goal: int = 1, overlay: bool = False,
                  stand_in: js.Joystick | None = None, seconds: float = 8.0):
         self.design, self.preset = design, design.preset
-        self.view = PlaneView(self.preset)
-        self.joystick, input_widgets = input_joystick(keyboard_source=self.view.canvas)
+        self.view = make_view(self.preset)
+        self.joystick, input_widgets = input_joystick(self.preset.dim, keyboard_source=self.view.focus)
         self.stand_in = stand_in or js.toward_goal()
         self.headless_seconds = seconds
         self.lam = w.Dropdown(options=[(f"λ = {v:g}", v) for v in self.preset.lambdas], value=lam,
@@ -171,15 +230,15 @@ class PlayApp:
         self.clock = FrameClock(self.preset.dt)
         self.task: asyncio.Task | None = None
         self.trial: Trial | None = None
-        self.widget = w.HBox([self.view.canvas, w.VBox([self.lam, self.goal, self.overlay, self.button,
-                                                          self.status, *input_widgets])])
+        self.widget = w.HBox([w.VBox([self.view.widget, self.view.overlay_text]),
+                              w.VBox([self.lam, self.goal, self.overlay, self.button, self.status, *input_widgets])])
         self._new_trial()
 
     def _new_trial(self):
         system = SharedAutonomy.from_preset(self.preset, lam=self.lam.value)
         self.trial = Trial(self.design.make_world(self.preset), system, true_goal=self.goal.value)
         self.view.clear_trail()
-        self.view.draw(self.trial.state, system.goals)
+        self.view.draw(self.trial.state, system.goals, world=self.trial.world)
 
     def _toggle(self, change):
         if change["new"]:
@@ -218,7 +277,7 @@ class PlayApp:
             ev = trial.system.policy.evaluate(trial.state, trial.system.goals, trial.system.belief)
             overlay = {"belief": trial.system.belief, "beta": rec.beta, "legibility": rec.legibility,
                        "lam": self.lam.value, "candidates": ev.candidates, "a_r": ev.action}
-        self.view.draw(trial.state, trial.system.goals, overlay)
+        self.view.draw(trial.state, trial.system.goals, overlay, world=trial.world)
         rate = self.clock.measured_rate()
         self.status.value = (f"t = {trial.time:5.1f} s · {rate:4.1f} frames/s · "
                              f"{'reached the goal' if trial.reached else 'running'}")
@@ -245,8 +304,8 @@ class StudyApp:
         self.design, self.preset = design, design.preset
         self.root = Path(root) if root is not None else log_root()
         self.stand_in, self.per_condition = stand_in, per_condition
-        self.view = PlaneView(self.preset)
-        self.joystick, input_widgets = input_joystick(keyboard_source=self.view.canvas)
+        self.view = make_view(self.preset)
+        self.joystick, input_widgets = input_joystick(self.preset.dim, keyboard_source=self.view.focus)
         self.participant = w.Text(description="participant ID", placeholder="e.g. P07 (no names)")
         self.resume = w.Checkbox(description="resume this participant")
         self.begin = w.Button(description="Begin session", button_style="primary")
@@ -268,7 +327,7 @@ class StudyApp:
         self.ratings = w.VBox([self.r_intuitive, self.r_collab, self.r_submit], layout={"display": "none"})
         self.begin.on_click(lambda _: self.start(self.participant.value.strip(), resume=self.resume.value))
         self.widget = w.VBox([w.HBox([self.participant, self.resume, self.begin]), self.message,
-                              w.HBox([self.view.canvas, w.VBox([self.go, self.questions, self.ratings,
+                              w.HBox([self.view.widget, w.VBox([self.go, self.questions, self.ratings,
                                                                  *input_widgets])])])
         self.session: StudySession | None = None
         self.task: asyncio.Task | None = None
@@ -333,7 +392,7 @@ class StudyApp:
     async def _play(self, session: StudySession, trial: Trial):
         async for lateness in self.clock.frames():
             event = session.tick(self.joystick.velocity(self.preset.vmax, trial), lateness)
-            self.view.draw(trial.state, trial.system.goals)
+            self.view.draw(trial.state, trial.system.goals, world=trial.world)
             if event == "pause":
                 self.frame_rates.append(self.clock.measured_rate())
                 await self._ask(session)

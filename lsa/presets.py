@@ -201,7 +201,8 @@ _CR5_SOURCES = {
     **_2D_SOURCES,
     "workspace_lo": (
         "chosen: paper §V-A gives ~60×40×30 cm; the box x 0.20..0.80, y -0.225..0.175, "
-        "z 0.30..0.60 m (robot base frame) holds home and both goals"
+        "z 0.33..0.63 m (robot base frame) holds home and both goals and stays above the "
+        "simulated table top (z = 0.325 m)"
     ),
     "workspace_hi": "chosen: see workspace_lo",
     "goals": (
@@ -233,8 +234,8 @@ _CR5_SOURCES = {
 PAPER_CR5 = StudyPreset(
     **dict(
         name="paper-cr5",
-        workspace_lo=(0.20, -0.225, 0.30),  # m
-        workspace_hi=(0.80, 0.175, 0.60),  # m
+        workspace_lo=(0.20, -0.225, 0.33),  # m
+        workspace_hi=(0.80, 0.175, 0.63),  # m
         goals=(tuple(_CR5_GOAL0.round(6)), tuple(_CR5_GOAL1.round(6))),  # m
         start=(0.300, -0.025, 0.500),  # m
         vmax=0.05,  # m/s

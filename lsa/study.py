@@ -82,7 +82,14 @@ def _plane_world(preset):
     return PlaneWorld(preset)
 
 
+def _arm_world(preset):
+    from lsa.worlds.arm import ArmWorld
+
+    return ArmWorld(preset)
+
+
 PLANE = StudyDesign("plane", PAPER_2D, _plane_world, plane_protocol)
+CR5 = StudyDesign("cr5", PAPER_CR5, _arm_world, cr5_protocol)
 
 RATING_RANGE = (1, 10)
 SESSION_FILE = "session.json"

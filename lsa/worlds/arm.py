@@ -1,0 +1,137 @@
+"""The CR5 study world on pybullet (§V-A): the arm, a table and two small boxes.
+
+State s is the tool point (m, robot base frame). Each control period the fused
+Cartesian velocity (clipped to vmax by the base class) advances a reference
+point, kept inside the workspace box and never more than ``MAX_LEAD`` ahead of
+the tool. Resolved-rate IK on the
+published kinematics (``lsa.worlds.cr5``) turns it into joint targets, holding
+the tool pointing at the table. pybullet then tracks them under position control
+(``maxVelocity`` passed, since POSITION_CONTROL ignores URDF limits) for
+``substeps`` physics steps. ``tracking_error`` is the distance between the
+reference and where the tool got to.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import sys
+
+import numpy as np
+import pybullet
+from pybullet_utils.bullet_client import BulletClient
+
+from lsa.presets import PAPER_CR5, StudyPreset
+from lsa.worlds import cr5
+from lsa.worlds.base import World
+
+TABLE_TOP = 0.325  # m, base frame; the goal boxes (5 cm cubes) stand on it
+BOX_SIZE = 0.05  # m
+PHYSICS_HZ = 240
+MAX_LEAD = 0.005  # m: the reference waits for a tool that cannot follow (no wind-up)
+
+
+@contextlib.contextmanager
+def _quiet_c_stdout():
+    """Send file descriptor 1 to /dev/null for the duration (C-level prints only)."""
+    sys.stdout.flush()
+    saved, devnull = os.dup(1), os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 1)
+        yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+        os.close(devnull)
+
+
+class ArmWorld(World):
+    """The CR5 world with ``reset(seed=...)`` / ``step(action)`` like every world."""
+
+    def __init__(self, preset: StudyPreset = PAPER_CR5, gui: bool = False):
+        if preset.dim != 3:
+            raise ValueError(f"ArmWorld needs a 3D preset, got {preset.dim}-D {preset.name!r}")
+        super().__init__(preset)
+        if gui and not os.environ.get("DISPLAY"):
+            raise RuntimeError("gui=True needs a display (DISPLAY is unset); use the notebook's camera view")
+        with _quiet_c_stdout():  # pybullet's C code prints "argv[0]=" on every connection
+            self.client = BulletClient(connection_mode=pybullet.GUI if gui else pybullet.DIRECT)
+        self.substeps = max(1, int(round(PHYSICS_HZ * preset.dt)))
+        self.client.setTimeStep(preset.dt / self.substeps)
+        self.client.setGravity(0, 0, -9.81)
+        self._build_scene()
+        self.q_home = cr5.solve_ik(cr5.HOME_GUESS, preset.start_array(), cr5.TOOL_DOWN, iterations=30)
+        self.lo = np.asarray(preset.workspace_lo, dtype=float)
+        self.hi = np.asarray(preset.workspace_hi, dtype=float)
+        self.q_target = self.q_home.copy()
+        self.reference = preset.start_array()
+        self.tracking_error = 0.0
+
+    def _build_scene(self):
+        c = self.client
+        self.robot = c.loadURDF(str(cr5.CR5_URDF), useFixedBase=True)
+        self.tool_link = c.getNumJoints(self.robot) - 1
+        half = [0.25, 0.40, TABLE_TOP / 2 - 0.0]
+        table_col = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half)
+        table_vis = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=half, rgbaColor=[0.76, 0.65, 0.52, 1])
+        c.createMultiBody(0, table_col, table_vis, basePosition=[0.70, 0.0, TABLE_TOP / 2])
+        colours = ([0.42, 0.30, 0.58, 1], [0.10, 0.51, 0.77, 1])
+        for goal, colour in zip(self.goals, colours, strict=False):
+            # visual only: the tool point may enter a goal region without pushing the box away
+            vis = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=[BOX_SIZE / 2] * 3, rgbaColor=colour)
+            c.createMultiBody(0, -1, vis, basePosition=[goal[0], goal[1], TABLE_TOP + BOX_SIZE / 2])
+
+    def _reset(self, rng):
+        for j, qj in enumerate(self.q_home):
+            self.client.resetJointState(self.robot, j, qj, 0.0)
+        self.q_target = self.q_home.copy()
+        self.reference = self.preset.start_array()
+        self.tracking_error = 0.0
+        return self.tool_point()
+
+    def joint_positions(self) -> np.ndarray:
+        return np.array([s[0] for s in self.client.getJointStates(self.robot, range(6))])
+
+    def tool_point(self) -> np.ndarray:
+        state = self.client.getLinkState(self.robot, self.tool_link, computeForwardKinematics=True)
+        return np.array(state[4])
+
+    def _advance(self, velocity):
+        reference = np.clip(self.reference + self.preset.dt * velocity, self.lo, self.hi)
+        lead = reference - self.state
+        if np.linalg.norm(lead) > MAX_LEAD:
+            reference = self.state + lead * (MAX_LEAD / np.linalg.norm(lead))
+        self.reference = reference
+        q_next = cr5.solve_ik(self.q_target, reference, cr5.TOOL_DOWN, iterations=1)
+        q_rate = (q_next - self.q_target) / self.preset.dt
+        self.q_target = q_next
+        self.client.setJointMotorControlArray(
+            self.robot, list(range(6)), pybullet.POSITION_CONTROL, targetPositions=list(q_next),
+            targetVelocities=list(q_rate), forces=list(cr5.JOINT_FORCE), positionGains=[0.3] * 6)
+        for j in range(6):  # POSITION_CONTROL ignores URDF velocity limits unless told
+            self.client.changeDynamics(self.robot, j, maxJointVelocity=float(cr5.JOINT_VELOCITY[j]))
+        for _ in range(self.substeps):
+            self.client.stepSimulation()
+        tool = self.tool_point()
+        self.tracking_error = float(np.linalg.norm(tool - reference))
+        return tool
+
+    def render(self, width: int = 320, height: int = 240) -> np.ndarray:
+        """RGB image (height, width, 3) from a fixed camera beside the table (TinyRenderer)."""
+        c = self.client
+        view = c.computeViewMatrix(cameraEyePosition=[1.10, -0.72, 0.88], cameraTargetPosition=[0.52, -0.03, 0.42],
+                                   cameraUpVector=[0, 0, 1])
+        proj = c.computeProjectionMatrixFOV(fov=45, aspect=width / height, nearVal=0.05, farVal=4.0)
+        _, _, rgba, _, _ = c.getCameraImage(width, height, view, proj, renderer=pybullet.ER_TINY_RENDERER)
+        return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
+
+    def close(self):
+        if self.client is not None:
+            self.client.disconnect()
+            self.client = None
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:  # noqa: BLE001 - interpreter shutdown may have torn pybullet down
+            pass

@@ -1,0 +1,99 @@
+"""The Dobot CR5: the published kinematics (modified DH) and the kit's URDF.
+
+Facts from Dobot's own robot descriptions and spec sheet (see
+``../shared/reference/cr5.md``); the URDF ``cr5.urdf`` beside this file is the kit's
+own, with primitive shapes sized from the official meshes' bounding boxes.
+
+* Tool point: a 5 cm stub beyond the flange along the flange's z axis (the
+  official files have no tool). The study's state s is this point.
+* Joint velocity limit: π rad/s on every joint (the official files give 0;
+  third-party models use π). The study's 5 cm/s tool speed needs well under
+  0.5 rad/s, so the limit never binds in the study; it keeps a bad IK solution
+  from whipping the arm.
+* Motor forces: 300 N·m (J1, J2), 150 N·m (J3), 100 N·m (J4-J6): ample for a
+  23 kg arm with no payload, so tracking is limited by the controller, not torque.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+CR5_URDF = Path(__file__).with_name("cr5.urdf")
+TOOL_OFFSET = 0.05  # m beyond the flange, along its z axis
+
+# Modified DH (Craig): alpha_{i-1} (deg), a_{i-1} (m), d_i (m), theta offset (deg)
+MDH = np.array([
+    [0.0, 0.000, 0.147, 0.0],
+    [90.0, 0.000, 0.000, 90.0],
+    [0.0, 0.427, 0.000, 0.0],
+    [0.0, 0.357, 0.141, -90.0],
+    [-90.0, 0.000, 0.116, 0.0],
+    [90.0, 0.000, 0.105, 0.0],
+])
+JOINT_LIMITS = np.array([3.14, 3.14, 2.86, 3.14, 3.14, 6.28])  # rad, symmetric
+JOINT_VELOCITY = np.full(6, np.pi)  # rad/s
+JOINT_FORCE = np.array([300.0, 300.0, 150.0, 100.0, 100.0, 100.0])  # N·m
+
+
+def mdh_transform(alpha, a, d, theta) -> np.ndarray:
+    """Craig's link transform RotX(alpha) TransX(a) RotZ(theta) TransZ(d)."""
+    ca, sa, ct, st = np.cos(alpha), np.sin(alpha), np.cos(theta), np.sin(theta)
+    return np.array([[ct, -st, 0.0, a],
+                     [st * ca, ct * ca, -sa, -sa * d],
+                     [st * sa, ct * sa, ca, ca * d],
+                     [0.0, 0.0, 0.0, 1.0]])
+
+
+def forward_kinematics(q, tool: float = 0.0) -> np.ndarray:
+    """4×4 pose of the flange (``tool`` = 0) or of a point ``tool`` m along its z axis."""
+    q = np.asarray(q, dtype=float)
+    if q.shape != (6,):
+        raise ValueError(f"q must hold 6 joint angles, got shape {q.shape}")
+    pose = np.eye(4)
+    for (alpha, a, d, offset), qi in zip(MDH, q, strict=True):
+        pose = pose @ mdh_transform(np.radians(alpha), a, d, qi + np.radians(offset))
+    return pose @ np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, tool], [0, 0, 0, 1.0]])
+
+
+def frames(q) -> list[np.ndarray]:
+    """World poses of the six joint frames (their z axes are the joint axes)."""
+    pose, out = np.eye(4), []
+    for (alpha, a, d, offset), qi in zip(MDH, np.asarray(q, dtype=float), strict=True):
+        pose = pose @ mdh_transform(np.radians(alpha), a, d, qi + np.radians(offset))
+        out.append(pose)
+    return out
+
+
+def jacobian(q, tool: float = TOOL_OFFSET) -> tuple[np.ndarray, np.ndarray]:
+    """Geometric Jacobian (6×6: linear over angular) of the tool point, and its pose."""
+    fs = frames(q)
+    tip = fs[-1] @ np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, tool], [0, 0, 0, 1.0]])
+    p = tip[:3, 3]
+    jac = np.empty((6, 6))
+    for i, f in enumerate(fs):
+        z, o = f[:3, 2], f[:3, 3]
+        jac[:3, i], jac[3:, i] = np.cross(z, p - o), z
+    return jac, tip
+
+
+def orientation_error(rotation: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """Small-angle rotation vector taking ``rotation`` to ``target`` (both 3×3)."""
+    return 0.5 * sum(np.cross(rotation[:, k], target[:, k]) for k in range(3))
+
+
+def solve_ik(q, position, rotation, iterations: int = 3, damping: float = 1e-4) -> np.ndarray:
+    """Damped least-squares steps from ``q`` toward the tool ``position`` and ``rotation``."""
+    q = np.array(q, dtype=float)
+    for _ in range(iterations):
+        jac, tip = jacobian(q)
+        err = np.concatenate([position - tip[:3, 3], orientation_error(tip[:3, :3], rotation)])
+        q += jac.T @ np.linalg.solve(jac @ jac.T + damping * np.eye(6), err)
+    return np.clip(q, -JOINT_LIMITS, JOINT_LIMITS)
+
+
+# An elbow-up, tool-down configuration near the authors' home (0.300, -0.025, 0.500) m;
+# ArmWorld refines it onto the preset's start exactly.
+HOME_GUESS = np.array([0.409, 0.450, -1.668, -0.353, 1.571, -1.162])
+TOOL_DOWN = np.diag([1.0, -1.0, -1.0])  # tool z axis pointing at the table

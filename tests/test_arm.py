@@ -1,0 +1,94 @@
+"""The CR5 model and ArmWorld: FK against the published table, IK tracking, limits, goals."""
+
+import numpy as np
+import pybullet
+import pytest
+
+import lsa
+from lsa.trial import Trial, run, straight_user
+from lsa.worlds import cr5
+from lsa.worlds.arm import ArmWorld
+
+P = lsa.PAPER_CR5
+
+
+@pytest.fixture(scope="module")
+def world():
+    w = ArmWorld(P)
+    yield w
+    w.close()
+
+
+def test_urdf_matches_the_published_mdh_table_over_random_configurations():
+    client = pybullet.connect(pybullet.DIRECT)
+    try:
+        robot = pybullet.loadURDF(str(lsa.CR5_URDF), useFixedBase=True, physicsClientId=client)
+        rng = np.random.default_rng(0)
+        worst = 0.0
+        for _ in range(200):
+            q = rng.uniform(-cr5.JOINT_LIMITS, cr5.JOINT_LIMITS)
+            for j, qj in enumerate(q):
+                pybullet.resetJointState(robot, j, qj, physicsClientId=client)
+            tool = pybullet.getLinkState(robot, 6, computeForwardKinematics=True, physicsClientId=client)[4]
+            worst = max(worst, np.linalg.norm(np.array(tool) - cr5.forward_kinematics(q, cr5.TOOL_OFFSET)[:3, 3]))
+        assert worst < 1e-5  # 10 µm: the URDF's 1.5708 for π/2 is the only difference
+    finally:
+        pybullet.disconnect(client)
+
+
+def test_upright_pose_matches_the_reference():
+    flange = cr5.forward_kinematics(np.zeros(6))
+    np.testing.assert_allclose(flange[:3, 3], [0.0, -0.246, 1.047], atol=1e-9)
+    np.testing.assert_allclose(flange[:3, 2], [0.0, -1.0, 0.0], atol=1e-9)
+
+
+def test_home_is_the_preset_start_with_the_tool_down(world):
+    s = world.reset(seed=0)
+    np.testing.assert_allclose(s, P.start_array(), atol=2e-6)
+    np.testing.assert_allclose(cr5.forward_kinematics(world.q_home, cr5.TOOL_OFFSET)[:3, 2], [0, 0, -1], atol=1e-9)
+
+
+def test_tool_tracks_the_commanded_velocity_within_a_millimetre(world):
+    s0 = world.reset()
+    errors = []
+    for k in range(150):
+        v = P.vmax * np.array([np.cos(k / 20), np.sin(k / 20), 0.5 * np.sin(k / 13)])
+        world.step(v)
+        errors.append(world.tracking_error)
+    assert max(errors) < 1e-3
+    world.reset()
+    for _ in range(30):
+        s = world.step(np.array([P.vmax, 0.0, 0.0]))
+    np.testing.assert_allclose(s - s0, [0.05, 0.0, 0.0], atol=1e-3)  # 1 s at 5 cm/s
+
+
+def test_speed_and_workspace_limits(world):
+    s0 = world.reset()
+    s = world.step(np.array([1.0, 0.0, 0.0]))  # 20× too fast: clipped to 5 cm/s
+    assert np.linalg.norm(s - s0) < P.vmax * P.dt + 1e-3
+    for _ in range(30 * 8):
+        s = world.step(np.array([0.0, 0.0, -P.vmax]))
+    assert s[2] == pytest.approx(P.workspace_lo[2], abs=1e-3)  # the box floor holds, above the table
+
+
+def test_goals_are_reached_and_runs_are_deterministic():
+    def once():
+        trial = Trial(ArmWorld(P), lsa.SharedAutonomy.from_preset(P, lam=1.0), true_goal=1, seed=5)
+        run(trial, straight_user())
+        trial.world.close()
+        return trial
+
+    a, b = once(), once()
+    assert a.reached and a.world.inside_goals == [1]
+    assert a.frames().equals(b.frames())
+
+
+def test_camera_view_shows_the_scene(world):
+    world.reset()
+    image = world.render(160, 120)
+    assert image.shape == (120, 160, 3) and image.std() > 10  # not a blank frame
+
+
+def test_arm_world_needs_3d():
+    with pytest.raises(ValueError, match="ArmWorld needs a 3D preset"):
+        ArmWorld(lsa.PAPER_2D)
