@@ -12,6 +12,7 @@ rewrites them, and only ever deletes folders under a ``synthetic`` root.
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 import sys
 from pathlib import Path
@@ -63,6 +64,25 @@ def generate(name: str, root=SYNTHETIC_ROOT, participants: int | None = None, se
         bar.update()
     bar.close()
     return done
+
+
+FAST_SIZES = {"plane": 4, "cr5": 3}  # LSA_FAST=1: small cohorts, for nbval in `make test`
+
+
+def study_data(name: str) -> Path:
+    """The kit-format logs a notebook analyses for study ``name``: the folder in
+    ``LSA_<NAME>_LOGS`` when set (a class's own sessions, say), else the synthetic cohort,
+    simulated first if missing. In fast mode the cohort is small and goes under ``LSA_OUT``."""
+    env = os.environ.get(f"LSA_{name.upper()}_LOGS")
+    if env:
+        return Path(env)
+    if paths.fast():
+        root = paths.out_root() / "data" / "raw" / "synthetic"
+        generate(name, root, participants=FAST_SIZES[name], progress=False)
+    else:
+        root = SYNTHETIC_ROOT
+        generate(name, root)
+    return root / name
 
 
 def main(argv=None) -> int:

@@ -171,10 +171,11 @@ def plane_results(trials: pd.DataFrame, tests: pd.DataFrame, synthetic: bool = F
 
 def trajectories(frames: pd.DataFrame, trials: pd.DataFrame, goals, participant: str, study: str,
                  axes=("x", "y"), goal_radius: float | None = None, ax=None, synthetic: bool = False,
-                 scale: float = 1.0, unit: str = ""):
-    """Example trajectories of one participant across conditions, on the study's goals."""
+                 scale: float = 1.0, unit: str = "", screen: bool = False, start=None):
+    """Example trajectories of one participant across conditions, on the study's goals.
+    ``screen=True`` draws y downward, as the 2D study's participants saw it."""
     ax = ax or plt.subplots(figsize=(6, 4.2))[1]
-    mine = trials[trials.participant == participant]
+    mine = trials[(trials.participant == participant) & (trials.phase == 1)]
     seen = set()
     for _, tr in mine.sort_values("trial").iterrows():
         f = frames[(frames.participant == participant) & (frames.trial == tr.trial)]
@@ -191,9 +192,15 @@ def trajectories(frames: pd.DataFrame, trials: pd.DataFrame, goals, participant:
         if goal_radius:
             ax.add_patch(plt.Circle((g[idx[0]] * scale, g[idx[1]] * scale), goal_radius * scale,
                                     fill=False, ls=":", color="k"))
+    if start is not None:
+        ax.plot(start[idx[0]] * scale, start[idx[1]] * scale, "ko", ms=5)
+        ax.annotate("start", (start[idx[0]] * scale, start[idx[1]] * scale), textcoords="offset points",
+                    xytext=(-8, 8), fontsize=8)
     ax.set_xlabel(f"{axes[0]} {unit}".strip())
-    ax.set_ylabel(f"{axes[1]} {unit}".strip())
+    ax.set_ylabel(f"{axes[1]} {unit}{' (down)' if screen else ''}".strip())
     ax.set_aspect("equal", adjustable="datalim")
+    if screen:
+        ax.invert_yaxis()
     ax.legend(fontsize=7, loc="best")
     ax.set_title(title(f"{participant}: example trajectories", synthetic), fontsize=9)
     return ax.figure

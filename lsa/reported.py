@@ -29,3 +29,6 @@ PLANE = pd.DataFrame([
 
 #: §IV-B Phase 2 rating correlation over 60 observations.
 PLANE_CORRELATION = {"pearson": 0.66, "spearman": 0.66}
+
+#: §V-B compares: "more modest than the simulation study's 47 %" effort reduction.
+PLANE_EFFORT_REDUCTION_PCT = 47

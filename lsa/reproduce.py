@@ -18,7 +18,7 @@ import nbformat
 import pandas as pd
 from nbconvert.preprocessors import ExecutePreprocessor
 
-from lsa import paperdata, paths, reported
+from lsa import cohorts, paperdata, paths, reported
 
 BUILD = paths.ROOT / "build" / "notebooks"
 # What each notebook reads that may be absent, and how to get it.
@@ -55,9 +55,26 @@ def cr5_summary(tests: pd.DataFrame) -> list[str]:
     return lines
 
 
+def synthetic_summary(name: str, title: str) -> list[str]:
+    path = paths.tables_dir() / f"{name}_tests_synthetic.csv"
+    if not path.exists():
+        return []
+    table = pd.read_csv(path)
+    lines = [f"## {title}: SYNTHETIC cohort (simulated participants, not the paper's data)", "",
+             "| measure | test | contrast | statistic | p | p_corr | n |", "|---|---|---|---|---|---|---|"]
+    for _, r in table.iterrows():
+        contrast = r.get("contrast") if isinstance(r.get("contrast"), str) else ""
+        p_corr = f"{r.p_corr:.4f}" if "p_corr" in r and pd.notna(r.get("p_corr")) else ""
+        lines.append(f"| {r.measure} | {r.test} | {contrast} | {r.statistic:.3f} | {r.p:.4g} | {p_corr} | {r.n:.0f} |")
+    return lines + [""]
+
+
 def main() -> int:
     notebooks = sorted((paths.ROOT / "notebooks").glob("*.ipynb"))
     missing, timings = [], []
+    for name in cohorts.designs():  # the synthetic cohorts, simulated only if missing
+        done = cohorts.generate(name)
+        print(f"synthetic {name} cohort: {'simulated ' + str(len(done)) if done else 'already there'}", flush=True)
     for nb in notebooks:
         need = NEEDS.get(nb.name)
         if need and need[1]() is None:
@@ -73,6 +90,8 @@ def main() -> int:
     cr5 = paths.tables_dir() / "cr5_tests.csv"
     if cr5.exists() and not any(m.startswith("06-") for m in missing):
         summary += cr5_summary(pd.read_csv(cr5))
+    summary += synthetic_summary("plane", "2D study (§IV-B)")
+    summary += synthetic_summary("cr5", "CR5 study (§V-B)")
     if missing:
         summary += ["## Not reproduced", ""] + [f"- {m}" for m in missing] + [""]
     out = paths.tables_dir() / "summary.md"
