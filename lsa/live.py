@@ -36,10 +36,21 @@ def headless() -> bool:
 
 
 def log_root() -> Path:
-    """Where live sessions log: ``data/raw``, or a fresh temporary folder when headless."""
+    """Where live sessions log: ``$LSA_LOG_ROOT`` if set, a fresh temporary folder when
+    headless, else ``data/raw``."""
+    if os.environ.get("LSA_LOG_ROOT"):
+        return Path(os.environ["LSA_LOG_ROOT"])
     if headless():
         return Path(tempfile.mkdtemp(prefix="lsa-headless-logs-"))
     return paths.ROOT / "data" / "raw"
+
+
+def describe_state(state) -> str:
+    """The agent's position for a status line: px in 2D, mm for the arm's tool point."""
+    s = np.asarray(state, dtype=float)
+    if s.shape[0] == 2:
+        return f"x {s[0]:.1f} px, y {s[1]:.1f} px"
+    return "tool " + ", ".join(f"{a} {v * 1000:.0f}" for a, v in zip("xyz", s, strict=True)) + " mm"
 
 
 class FrameClock:
@@ -230,8 +241,14 @@ class PlayApp:
         self.clock = FrameClock(self.preset.dt)
         self.task: asyncio.Task | None = None
         self.trial: Trial | None = None
-        self.widget = w.HBox([w.VBox([self.view.widget, self.view.overlay_text]),
-                              w.VBox([self.lam, self.goal, self.overlay, self.button, self.status, *input_widgets])])
+        # the view's column keeps its full width; the controls take what is left
+        view_column = w.VBox([self.view.widget, self.view.overlay_text], layout={"flex": "0 0 auto"})
+        self.widget = w.HBox([view_column, w.VBox([self.lam, self.goal, self.overlay, self.button, self.status,
+                                                   *input_widgets])])
+        # stable names for browser tests and custom styling
+        for widget, name in ((self.view.widget, "lsa-play-view"), (self.button, "lsa-play-start"),
+                             (self.status, "lsa-play-status")):
+            widget.add_class(name)
         self._new_trial()
 
     def _new_trial(self):
@@ -279,7 +296,7 @@ class PlayApp:
                        "lam": self.lam.value, "candidates": ev.candidates, "a_r": ev.action}
         self.view.draw(trial.state, trial.system.goals, overlay, world=trial.world)
         rate = self.clock.measured_rate()
-        self.status.value = (f"t = {trial.time:5.1f} s · {rate:4.1f} frames/s · "
+        self.status.value = (f"t = {trial.time:5.2f} s · {describe_state(trial.state)} · {rate:4.1f} frames/s · "
                              f"{'reached the goal' if trial.reached else 'running'}")
         if trial.done:
             self.button.value = False
@@ -329,6 +346,11 @@ class StudyApp:
         self.widget = w.VBox([w.HBox([self.participant, self.resume, self.begin]), self.message,
                               w.HBox([self.view.widget, w.VBox([self.go, self.questions, self.ratings,
                                                                  *input_widgets])])])
+        for widget, name in ((self.view.widget, "lsa-study-view"), (self.participant, "lsa-study-id"),
+                             (self.begin, "lsa-study-begin"), (self.go, "lsa-study-go"),
+                             (self.message, "lsa-study-message"), (self.q_understood, "lsa-q-understood"),
+                             (self.q_goal, "lsa-q-goal"), (self.q_submit, "lsa-q-submit")):
+            widget.add_class(name)
         self.session: StudySession | None = None
         self.task: asyncio.Task | None = None
         self.clock = FrameClock(self.preset.dt)
