@@ -30,38 +30,36 @@ Every parameter has a default, a unit and a one-line reason (``ParticipantParams
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass
 
 import numpy as np
 
 from lsa.legibility import cone_frame
 from lsa.model import UserModel, action_grid, norm, posterior
+from lsa.presets import documented, parameter_table
 from lsa.study import Participant
 from lsa.trial import Trial
-
-
-def _p(default, unit, reason):
-    return field(default=default, metadata={"unit": unit, "reason": reason})
 
 
 @dataclass(frozen=True)
 class ParticipantParams:
     """Defaults of the simulated participant (each: unit and why)."""
 
-    stick_magnitude: float = _p(0.9, "of full deflection", "people rarely hold a stick at its very rim")
-    magnitude_sd: float = _p(0.08, "of full deflection", "hand tremor and grip vary the push a little")
-    direction_sd: float = _p(np.deg2rad(8.0), "rad", "aiming error of a thumb on a small stick")
-    noise_time: float = _p(0.4, "s", "aiming error drifts smoothly, not frame by frame")
-    reaction_delay: float = _p(0.25, "s", "visual-motor reaction time of an attentive adult")
-    observer_beta_r: float = _p(1.5, "1/length, × 2D preset scale", "people read motion less sharply than the robot's model (β_r = 3)")
-    release_confidence: float = _p(0.85, "-", "let go only when fairly sure the robot has it right")
-    correct_confidence: float = _p(0.7, "-", "push back once another goal looks likely")
-    answer_confidence: float = _p(0.6, "-", "say 'understood' only above a modest certainty")
-    rating_noise: float = _p(1.0, "rating points", "people's ratings of the same experience scatter")
-    threshold_spread: float = _p(0.05, "-", "people differ in how sure they need to be")
+    stick_magnitude: float = documented(0.9, "of full deflection", "people rarely hold a stick at its very rim")
+    magnitude_sd: float = documented(0.08, "of full deflection", "hand tremor and grip vary the push a little")
+    direction_sd: float = documented(np.deg2rad(8.0), "rad", "aiming error of a thumb on a small stick")
+    noise_time: float = documented(0.4, "s", "aiming error drifts smoothly, not frame by frame")
+    reaction_delay: float = documented(0.25, "s", "visual-motor reaction time of an attentive adult")
+    observer_beta_r: float = documented(1.5, "1/length, × 2D preset scale", "people read motion less sharply than the robot's model (β_r = 3)")
+    release_confidence: float = documented(0.85, "-", "let go only when fairly sure the robot has it right")
+    correct_confidence: float = documented(0.7, "-", "push back once another goal looks likely")
+    answer_confidence: float = documented(0.6, "-", "say 'understood' only above a modest certainty")
+    rating_noise: float = documented(1.0, "rating points", "people's ratings of the same experience scatter")
+    threshold_spread: float = documented(0.05, "-", "people differ in how sure they need to be")
 
     def table(self) -> list[dict]:
-        return [{"parameter": f.name, "value": getattr(self, f.name), **f.metadata} for f in fields(self)]
+        """Rows of (parameter, value, unit, meaning): each default with its unit and reason."""
+        return parameter_table(self)
 
 
 MODES = ("push", "release", "correct")

@@ -26,8 +26,22 @@ from dataclasses import dataclass, field, fields
 import numpy as np
 
 
-def _p(default, unit: str, meaning: str):
+def documented(default, unit: str, meaning: str):
+    """A dataclass field that carries its unit and meaning (listed by ``parameter_table``)."""
     return field(default=default, metadata={"unit": unit, "meaning": meaning})
+
+
+def parameter_table(obj, sources: dict | None = None) -> list[dict]:
+    """Rows of (parameter, value, unit, meaning[, source]) for a dataclass of documented fields."""
+    rows = []
+    for f in fields(obj):
+        if "unit" not in f.metadata:
+            continue
+        row = {"parameter": f.name, "value": getattr(obj, f.name), **f.metadata}
+        if sources is not None:
+            row["source"] = sources.get(f.name, "")
+        rows.append(row)
+    return rows
 
 
 @dataclass(frozen=True)
@@ -38,31 +52,31 @@ class StudyPreset:
     must name one for each field, so no value goes unexplained.
     """
 
-    name: str = _p("custom", "", "label")
-    workspace_lo: tuple = _p((0.0, 0.0), "length", "lower corner of the workspace box")
-    workspace_hi: tuple = _p((800.0, 600.0), "length", "upper corner of the workspace box")
-    goals: tuple = _p(((650.0, 290.0), (680.0, 310.0)), "length", "goal positions")
-    start: tuple = _p((100.0, 300.0), "length", "start position of every trial")
-    vmax: float = _p(50.0, "length/s", "user and robot speed limit")
-    dt: float = _p(1 / 30, "s", "control period")
-    lambdas: tuple = _p((0.0, 5.0, 10.0), "-", "legibility weights of the study's conditions")
-    beta_base: float = _p(0.6, "-", "baseline user authority (Eq. 11)")
-    beta_min: float = _p(0.2, "-", "minimum user authority (Eq. 11)")
-    b_thresh: float = _p(0.6, "-", "confidence threshold (Eq. 12)")
-    d_min_frac: float = _p(0.1, "x d_workspace", "Eq. 13 lower distance")
-    d_max_frac: float = _p(0.8, "x d_workspace", "Eq. 13 upper distance")
-    beta_r: float = _p(3.0, "1/length", "user-model rationality (Eq. 4)")
-    lambda_e: float = _p(0.01, "s", "effort weight (Eq. 5)")
-    eps: float = _p(1.0, "length/s", "input threshold of Eq. 10")
-    cone_half_angle: float = _p(float(np.deg2rad(60.0)), "rad", "candidate cone half-angle")
-    n_candidates: int = _p(31, "-", "candidate robot actions per step (Eq. 8)")
-    n_directions: int = _p(72, "-", "directions in the user-model action set")
-    n_speeds: int = _p(4, "-", "non-zero speeds in the user-model action set")
-    belief_floor: float = _p(1e-6, "-", "smallest belief any goal keeps (Eq. 2)")
-    q_unit: float = _p(1.0, "length", "length unit of Q in Eq. 8")
-    goal_radius: float = _p(20.0, "length", "a trial ends inside this radius of a goal")
-    agent_radius: float = _p(10.0, "length", "radius of the controlled agent (walls stop its rim)")
-    timeout: float = _p(60.0, "s", "a trial ends after this long")
+    name: str = documented("custom", "", "label")
+    workspace_lo: tuple = documented((0.0, 0.0), "length", "lower corner of the workspace box")
+    workspace_hi: tuple = documented((800.0, 600.0), "length", "upper corner of the workspace box")
+    goals: tuple = documented(((650.0, 290.0), (680.0, 310.0)), "length", "goal positions")
+    start: tuple = documented((100.0, 300.0), "length", "start position of every trial")
+    vmax: float = documented(50.0, "length/s", "user and robot speed limit")
+    dt: float = documented(1 / 30, "s", "control period")
+    lambdas: tuple = documented((0.0, 5.0, 10.0), "-", "legibility weights of the study's conditions")
+    beta_base: float = documented(0.6, "-", "baseline user authority (Eq. 11)")
+    beta_min: float = documented(0.2, "-", "minimum user authority (Eq. 11)")
+    b_thresh: float = documented(0.6, "-", "confidence threshold (Eq. 12)")
+    d_min_frac: float = documented(0.1, "x d_workspace", "Eq. 13 lower distance")
+    d_max_frac: float = documented(0.8, "x d_workspace", "Eq. 13 upper distance")
+    beta_r: float = documented(3.0, "1/length", "user-model rationality (Eq. 4)")
+    lambda_e: float = documented(0.01, "s", "effort weight (Eq. 5)")
+    eps: float = documented(1.0, "length/s", "input threshold of Eq. 10")
+    cone_half_angle: float = documented(float(np.deg2rad(60.0)), "rad", "candidate cone half-angle")
+    n_candidates: int = documented(31, "-", "candidate robot actions per step (Eq. 8)")
+    n_directions: int = documented(72, "-", "directions in the user-model action set")
+    n_speeds: int = documented(4, "-", "non-zero speeds in the user-model action set")
+    belief_floor: float = documented(1e-6, "-", "smallest belief any goal keeps (Eq. 2)")
+    q_unit: float = documented(1.0, "length", "length unit of Q in Eq. 8")
+    goal_radius: float = documented(20.0, "length", "a trial ends inside this radius of a goal")
+    agent_radius: float = documented(10.0, "length", "radius of the controlled agent (walls stop its rim)")
+    timeout: float = documented(60.0, "s", "a trial ends after this long")
     sources: dict = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self):
@@ -110,11 +124,7 @@ class StudyPreset:
 
     def table(self) -> list[dict]:
         """Rows of (parameter, value, unit, meaning, source), one per field."""
-        return [
-            {"parameter": f.name, "value": getattr(self, f.name), **f.metadata,
-             "source": self.sources.get(f.name, "")}
-            for f in fields(self) if f.name != "sources"
-        ]
+        return parameter_table(self, self.sources)
 
 
 # Provenance is part of the preset: `PAPER_2D.table()` reports these sources.

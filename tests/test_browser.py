@@ -149,11 +149,21 @@ def _state(page, css=".lsa-play-status") -> tuple[float, list[float]]:
     return t, [float(v) for v in re.findall(r"[xyz] (-?[\d.]+)", text)]
 
 
-def _velocity(page, seconds: float) -> tuple[list[float], float]:
+def _velocity(page, seconds: float) -> list[float]:
+    """Velocity of the agent (status units per simulated second) over ``seconds`` of wall time."""
     t0, s0 = _state(page)
     time.sleep(seconds)
     t1, s1 = _state(page)
-    return [(b - a) / (t1 - t0) for a, b in zip(s0, s1, strict=True)], t1 - t0
+    return [(b - a) / (t1 - t0) for a, b in zip(s0, s1, strict=True)]
+
+
+def _hold(page, key: str, seconds: float) -> list[float]:
+    """Hold ``key`` down and measure the velocity it produces."""
+    page.keyboard.down(key)
+    try:
+        return _velocity(page, seconds)
+    finally:
+        page.keyboard.up(key)
 
 
 def test_plane_study_in_the_browser(browser, lab):
@@ -166,21 +176,17 @@ def test_plane_study_in_the_browser(browser, lab):
 
     page.locator(".lsa-play-start").click()
     view.hover()
-    page.keyboard.down("ArrowRight")
-    (vx, vy), sim_seconds = _velocity(page, 2.0)
-    page.keyboard.up("ArrowRight")
+    vx, vy = _hold(page, "ArrowRight", 2.0)
     page.screenshot(path=shots / "02-keyboard-right.png")
     # the user pushes right at 50 px/s with β = 0.6; the robot's share also heads right
     assert 35.0 < vx < 55.0, (vx, vy)
 
-    page.keyboard.down("ArrowDown")
-    (vx, vy), _ = _velocity(page, 1.5)
-    page.keyboard.up("ArrowDown")
+    vx, vy = _hold(page, "ArrowDown", 1.5)
     assert vy > 10.0, f"the down key did not move the agent down: vy = {vy:.1f} px/s"
 
     page.evaluate("window.__pad.axes = [0, 1, 0, 0]; window.__pad.timestamp += 1")
     time.sleep(0.5)
-    (vx, vy), _ = _velocity(page, 1.5)
+    vx, vy = _velocity(page, 1.5)
     page.evaluate("window.__pad.axes = [0, 0, 0, 0]")
     page.screenshot(path=shots / "03-gamepad-down.png")
     assert vy > 10.0, f"the game controller's stick did not move the agent down: vy = {vy:.1f} px/s"
@@ -227,9 +233,7 @@ def test_cr5_study_in_the_browser(browser, lab):
     before = view.get_attribute("src")
     page.locator(".lsa-play-start").first.click()
     view.hover()
-    page.keyboard.down("ArrowUp")  # away from the robot: +x
-    (vx, vy, vz), _ = _velocity(page, 2.0)
-    page.keyboard.up("ArrowUp")
+    vx, vy, vz = _hold(page, "ArrowUp", 2.0)  # away from the robot: +x
     page.screenshot(path=shots / "06-cr5-camera.png")
     assert view.get_attribute("src") != before, "the camera view did not update"
     assert vx > 20.0, f"the arrow key did not move the tool point along +x: {vx:.1f} mm/s"
