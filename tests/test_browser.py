@@ -237,4 +237,13 @@ def test_cr5_study_in_the_browser(browser, lab):
     page.screenshot(path=shots / "06-cr5-camera.png")
     assert view.get_attribute("src") != before, "the camera view did not update"
     assert vx > 20.0, f"the arrow key did not move the tool point along +x: {vx:.1f} mm/s"
+    # the robot alone (stick released) lowers the tool toward the boxes; the right stick pushed up
+    # must raise it against the robot's share
+    *_, vz_released = _velocity(page, 1.0)
+    page.evaluate("window.__pad.axes = [0, 0, 0, -1]")
+    time.sleep(0.3)
+    *_, vz_stick = _velocity(page, 1.0)
+    page.evaluate("window.__pad.axes = [0, 0, 0, 0]")
+    page.screenshot(path=shots / "07-cr5-gamepad-up.png")
+    assert vz_stick - vz_released > 15.0, (vz_released, vz_stick)
     page.context.close()

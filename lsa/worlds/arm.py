@@ -71,6 +71,8 @@ class ArmWorld(World):
         c = self.client
         self.robot = c.loadURDF(str(cr5.CR5_URDF), useFixedBase=True)
         self.tool_link = c.getNumJoints(self.robot) - 1
+        for j in range(6):  # POSITION_CONTROL ignores the URDF's velocity limits unless told
+            c.changeDynamics(self.robot, j, maxJointVelocity=float(cr5.JOINT_VELOCITY[j]))
         half = [0.25, 0.40, TABLE_TOP / 2 - 0.0]
         table_col = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half)
         table_vis = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=half, rgbaColor=[0.76, 0.65, 0.52, 1])
@@ -108,8 +110,6 @@ class ArmWorld(World):
         self.client.setJointMotorControlArray(
             self.robot, list(range(6)), pybullet.POSITION_CONTROL, targetPositions=list(q_next),
             targetVelocities=list(q_rate), forces=list(cr5.JOINT_FORCE), positionGains=[0.3] * 6)
-        for j in range(6):  # POSITION_CONTROL ignores URDF velocity limits unless told
-            self.client.changeDynamics(self.robot, j, maxJointVelocity=float(cr5.JOINT_VELOCITY[j]))
         for _ in range(self.substeps):
             self.client.stepSimulation()
         tool = self.tool_point()
