@@ -182,5 +182,4 @@ def _read_scores(path: Path) -> dict[int, dict]:
 # The layout the published logs were recorded in (authors' code, robot base frame, m):
 # 70.7 mm apart, where the paper says 8 cm; the kit's own preset PAPER_CR5 uses 8 cm.
 AUTHORS_GOALS = ((0.650, 0.000, 0.350), (0.700, -0.050, 0.350))
-AUTHORS_HOME = (0.300, -0.025, 0.500)
 AUTHORS_GOAL_RADIUS = 0.020

@@ -17,7 +17,7 @@ import json
 import os
 import tempfile
 from collections.abc import Callable
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -297,8 +297,3 @@ def run_session(session: StudySession, participant: Participant, max_trials: int
         written.append(session.finish_trial(participant.frame_columns()))
     return written
 
-
-def spec_table(specs: list[TrialSpec]):
-    import pandas as pd
-
-    return pd.DataFrame([asdict(s) for s in specs])

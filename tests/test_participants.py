@@ -8,7 +8,7 @@ import pytest
 
 import lsa
 from lsa import cohorts, joystick, logs, study
-from lsa.participants import ParticipantParams, SimulatedParticipant
+from lsa.participants import MODES, ParticipantParams, SimulatedParticipant
 from lsa.trial import Trial
 from lsa.worlds import KinematicWorld
 
@@ -81,7 +81,7 @@ def test_cohorts_are_balanced_labelled_and_byte_identical(tmp_path):
     assert len(trials) == 36 and trials.synthetic.all() and trials.source.str.contains("synthetic").all()
     assert Counter(trials[trials.phase == 1].lam) == {0.0: 10, 5.0: 10, 10.0: 10}
     frames = logs.load_frames(tmp_path / "a" / "synthetic")
-    assert set(frames.sim_mode) <= {"push", "release", "correct"}
+    assert set(frames.sim_mode) <= set(MODES)
     # already complete: skipped, nothing rewritten
     assert cohorts.generate("plane", tmp_path / "a" / "synthetic", participants=2, progress=False) == []
 
@@ -89,3 +89,14 @@ def test_cohorts_are_balanced_labelled_and_byte_identical(tmp_path):
 def test_cohorts_refuse_a_root_that_is_not_synthetic(tmp_path):
     with pytest.raises(ValueError, match="path containing 'synthetic'"):
         cohorts.generate("plane", tmp_path / "raw", participants=1, progress=False)
+
+
+def test_replaying_a_logged_trial_reproduces_it():
+    """The logged a_H, replayed through the joystick interface, gives the same trial again."""
+    _, trial = _play([0.5, 0.5], seed=2)
+    logged = trial.frames()
+    replay = joystick.ReplayJoystick.from_frames(logged, P.vmax)
+    again = Trial(KinematicWorld(P), lsa.SharedAutonomy.from_preset(P, lam=10.0), true_goal=1)
+    while not again.done and len(again.frames()) < len(logged):
+        again.step(replay.velocity(P.vmax, again))
+    np.testing.assert_allclose(again.frames()[["s_x", "s_y"]], logged[["s_x", "s_y"]], atol=1e-9)
