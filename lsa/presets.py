@@ -1,8 +1,9 @@
 """Study presets: every parameter with its unit and where it comes from.
 
-Each field's metadata holds ``unit`` and ``source``. A source reads either
-"paper §..." (stated by the paper) or "chosen: ..." (the paper is silent; the
-reason follows). ``preset.table()`` lists them all, for notebooks and docs.
+Each field's metadata holds its ``unit`` and ``meaning``; each preset's
+``sources`` maps every field to its provenance, either "paper §..." (stated by
+the paper) or "chosen: ..." (the paper is silent; the reason follows).
+``preset.table()`` lists them all, for notebooks and docs.
 
 Units. Eqs. 4-9 mix lengths with nats, so a preset that changes its length
 unit must rescale the parameters that carry one:
@@ -155,8 +156,9 @@ _2D_SOURCES = {
         "so ε only separates a released stick from a deliberate push"
     ),
     "cone_half_angle": (
-        "chosen: ±60°, wide enough for the most legible action at λ = 10 near the goals, "
-        "never sideways (the authors' code used ±57°)"
+        "chosen: ±60°, close to the authors' ±57°; it bounds how far a legible action may turn "
+        "from the goal (at λ = 10 near the goals the best candidate sits at this edge, so the "
+        "robot circles before entering; see notebook 08)"
     ),
     "n_candidates": "chosen: 31 angles, 4° apart, including the straight-to-goal direction",
     "n_directions": "chosen: 72 directions (5° apart) for the normaliser Z of Eq. 4",
