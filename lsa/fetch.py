@@ -11,13 +11,11 @@ already present with the right checksum are kept.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
-import tempfile
 import urllib.request
 from pathlib import Path
 
-from lsa.logs import LogError
+from lsa.logs import LogError, write_atomic
 from lsa.paperdata import COMMIT, REPO, SUBDIR, deidentify, manifest, sha256
 
 DEFAULT_BASE_URL = f"https://raw.githubusercontent.com/{REPO}/{COMMIT}/{SUBDIR}"
@@ -43,10 +41,8 @@ def fetch(dest, base_url: str = DEFAULT_BASE_URL, timeout: float = 60.0) -> list
         if sha256(data) != digest:
             raise LogError(f"{url}: sha256 {sha256(data)[:12]}… does not match the pinned {digest[:12]}…; "
                            "nothing was written for this file")
-        fd, tmp = tempfile.mkstemp(dir=dest, prefix=f".{name}.")
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, target)
+        # a stale or damaged copy (wrong checksum) is replaced by the verified download
+        write_atomic(target, lambda fh, payload=data: fh.write(payload), binary=True, overwrite=True)
         written.append(target)
     return written
 

@@ -61,15 +61,20 @@ def frame_columns(dim: int, n_goals: int) -> list[str]:
             + [f"belief_{i}" for i in range(n_goals)] + ["theta_star", "beta", "legibility"])
 
 
-def _atomic_write(path: Path, write) -> None:
-    """Write through a temporary file in the same folder, then rename: all or nothing."""
+def write_atomic(path: Path, write, *, binary: bool = False, overwrite: bool = False) -> None:
+    """Write through a temporary file in the same folder, then rename: all or nothing.
+
+    ``write(fh)`` fills the file. Unless ``overwrite``, an existing ``path`` is never
+    replaced (logged data are immutable) and LogError says so.
+    """
+    path = Path(path)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(fd, "w", newline="") as fh:
+        with os.fdopen(fd, "wb" if binary else "w", **({} if binary else {"newline": ""})) as fh:
             write(fh)
             fh.flush()
             os.fsync(fh.fileno())
-        if path.exists():
+        if path.exists() and not overwrite:
             raise LogError(f"{path} already exists; logged trials are never overwritten")
         os.replace(tmp, path)
     finally:
@@ -118,8 +123,8 @@ class TrialLogger:
             raise LogError(f"{record_path} already exists; logged trials are never overwritten")
         if frames_path.exists():  # frames of an interrupted trial that never completed
             frames_path.unlink()
-        _atomic_write(frames_path, lambda fh: frames.to_csv(fh, index=False, float_format="%.17g"))
-        _atomic_write(record_path, lambda fh: json.dump(_jsonable(record), fh, indent=1))
+        write_atomic(frames_path, lambda fh: frames.to_csv(fh, index=False, float_format="%.17g"))
+        write_atomic(record_path, lambda fh: json.dump(_jsonable(record), fh, indent=1))
         return record_path
 
 

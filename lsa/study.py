@@ -14,8 +14,6 @@ protocol shows them (which goal to reach, the questions).
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,7 +23,7 @@ import numpy as np
 import lsa
 from lsa import joystick as js
 from lsa.assist import SharedAutonomy
-from lsa.logs import LogError, TrialLogger
+from lsa.logs import LogError, TrialLogger, write_atomic
 from lsa.presets import PAPER_2D, PAPER_CR5, StudyPreset
 from lsa.trial import Trial
 from lsa.worlds.base import World
@@ -138,10 +136,7 @@ class StudySession:
             return stored
         settings = {"seed": int(np.random.SeedSequence().entropy % 2**63) if seed is None else int(seed),
                     "per_condition": int(per_condition), "synthetic": self.synthetic}
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".session.")
-        with os.fdopen(fd, "w") as fh:
-            json.dump(settings, fh, indent=1)
-        os.replace(tmp, path)
+        write_atomic(path, lambda fh: json.dump(settings, fh, indent=1))
         return settings
 
     def _reset_trial_state(self):
