@@ -8,7 +8,7 @@ import numpy as np
 
 from lsa import _checks
 from lsa.authority import Authority
-from lsa.legibility import LegiblePolicy
+from lsa.legibility import Evaluation, LegiblePolicy
 from lsa.model import UserModel, action_grid, norm, posterior
 from lsa.presets import StudyPreset
 
@@ -27,6 +27,7 @@ class StepRecord:
     legibility: float  # L(a_R^t | s^t, θ*) (Eq. 7), nats
     distance: float  # d^t = ‖θ* − s^t‖
     updated: bool  # whether a_H^t updated the belief (False while the stick is idle)
+    evaluation: Evaluation  # every Eq. 8 candidate scored at s^t, b^t (a_r is its best)
 
 
 class SharedAutonomy:
@@ -91,4 +92,4 @@ class SharedAutonomy:
             self.belief = posterior(b, log_lik, self.belief_floor)
         return StepRecord(action=action, a_h=a_h, a_r=ev.action, beta=beta, belief=b,
                           theta_star=target, legibility=float(ev.legibility[ev.best]),
-                          distance=distance, updated=updated)
+                          distance=distance, updated=updated, evaluation=ev)

@@ -291,8 +291,8 @@ class PlayApp:
         rec = trial.step((stick or self.joystick).velocity(self.preset.vmax, trial), lateness)
         overlay = None
         if self.overlay.value:
-            ev = trial.system.policy.evaluate(trial.state, trial.system.goals, trial.system.belief)
-            overlay = {"belief": trial.system.belief, "beta": rec.beta, "legibility": rec.legibility,
+            ev = rec.evaluation  # the candidates this step's a_R was chosen from
+            overlay = {"belief": rec.belief, "beta": rec.beta, "legibility": rec.legibility,
                        "lam": self.lam.value, "candidates": ev.candidates, "a_r": ev.action}
         self.view.draw(trial.state, trial.system.goals, overlay, world=trial.world)
         rate = self.clock.measured_rate()
