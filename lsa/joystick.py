@@ -60,10 +60,7 @@ class ScriptedJoystick(Joystick):
 
 def toward_goal(strength: float = 1.0) -> ScriptedJoystick:
     """A scripted stick pushed at ``strength`` straight at the trial's true goal."""
-    def push(trial):
-        offset = trial.system.goals[trial.true_goal] - trial.state
-        return strength * offset / max(float(np.linalg.norm(offset)), 1e-12)
-    return ScriptedJoystick(push)
+    return ScriptedJoystick(lambda trial: strength * trial.direction_to_goal())
 
 
 class ReplayJoystick(Joystick):

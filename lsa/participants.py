@@ -38,7 +38,7 @@ from lsa.legibility import cone_frame
 from lsa.model import UserModel, action_grid, norm, posterior
 from lsa.presets import documented, parameter_table
 from lsa.study import Participant
-from lsa.trial import Trial
+from lsa.trial import Trial, unit
 
 
 @dataclass(frozen=True)
@@ -114,17 +114,17 @@ class SimulatedParticipant(Participant):
 
     def stick(self, trial: Trial) -> np.ndarray:
         self._perceive(trial)
-        own, goals, p = trial.true_goal, trial.system.goals, self.params
+        own, p = trial.true_goal, self.params
         self.mode = self._decide(own)
         self.log["sim_mode"].append(self.mode)
         for i, oi in enumerate(self.o):
             self.log[f"sim_observer_{i}"].append(float(oi))
         if self.mode == "release":
             return np.zeros(len(trial.state))
-        to_own = _unit(goals[own] - trial.state)
+        to_own = trial.direction_to_goal()
         if self.mode == "correct":
             wrong = int(np.argmax(np.where(np.arange(len(self.o)) == own, -1.0, self.o)))
-            direction, magnitude = _unit(to_own + (to_own - _unit(goals[wrong] - trial.state))), 1.0
+            direction, magnitude = unit(to_own + (to_own - trial.direction_to(wrong))), 1.0
         else:
             direction = self._aim(to_own, trial.world.preset.dt)
             magnitude = float(np.clip(self.rng.normal(p.stick_magnitude, p.magnitude_sd), 0.0, 1.0))
@@ -137,7 +137,7 @@ class SimulatedParticipant(Participant):
         keep = np.exp(-dt / p.noise_time)
         shock = self.rng.normal(0, p.direction_sd, self.aim_error.shape)
         self.aim_error = keep * self.aim_error + np.sqrt(1 - keep**2) * shock
-        return _unit(direction + np.tan(self.aim_error) @ cone_frame(direction)[1:])
+        return unit(direction + np.tan(self.aim_error) @ cone_frame(direction)[1:])
 
     def answer(self, trial: Trial) -> tuple[bool, int]:
         seen = int(np.argmax(self.o))
@@ -165,8 +165,4 @@ class SimulatedParticipant(Participant):
     def frame_columns(self) -> dict[str, list]:
         """Per-frame model state for the log: ``sim_mode`` and the observer belief."""
         return self.log
-
-
-def _unit(v: np.ndarray) -> np.ndarray:
-    return v / max(float(norm(v)), 1e-12)
 

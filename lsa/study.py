@@ -262,8 +262,7 @@ class ScriptedParticipant(Participant):
     than any other; rates 5 and 5."""
 
     def stick(self, trial):
-        offset = trial.system.goals[trial.true_goal] - trial.state
-        return offset / max(float(np.linalg.norm(offset)), 1e-12)
+        return trial.direction_to_goal()
 
     def answer(self, trial):
         heading = trial.last.action

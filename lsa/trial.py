@@ -52,6 +52,14 @@ class Trial:
         d = float(norm(self.system.goals[self.true_goal] - self.state))
         return 1.0 - d / self.start_distance if self.start_distance > 0 else 1.0
 
+    def direction_to(self, goal: int) -> np.ndarray:
+        """Unit vector from the current state toward goal ``goal`` (any fixed one on the goal)."""
+        return unit(self.system.goals[goal] - self.state)
+
+    def direction_to_goal(self) -> np.ndarray:
+        """Unit vector from the current state toward the true goal."""
+        return self.direction_to(self.true_goal)
+
     def step(self, a_h, lateness: float = 0.0) -> StepRecord:
         """One control period: decide in the current state, fuse, move the world.
 
@@ -91,7 +99,10 @@ def run(trial: Trial, user: Callable[[Trial], np.ndarray]) -> Trial:
 def straight_user(speed: float | None = None) -> Callable[[Trial], np.ndarray]:
     """A scripted user pushing straight at the true goal at ``speed`` (default vmax)."""
     def push(trial: Trial) -> np.ndarray:
-        offset = trial.system.goals[trial.true_goal] - trial.state
-        v = trial.world.preset.vmax if speed is None else speed
-        return v * offset / max(float(norm(offset)), 1e-12)
+        return (trial.world.preset.vmax if speed is None else speed) * trial.direction_to_goal()
     return push
+
+
+def unit(v: np.ndarray) -> np.ndarray:
+    """``v`` scaled to length 1 (a zero vector stays zero)."""
+    return v / max(float(norm(v)), 1e-12)
