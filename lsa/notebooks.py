@@ -37,10 +37,23 @@ def strip(nb, keep_checks: bool = True):
         cell.execution_count = number if kept else None
         if not kept:
             cell.outputs = []
+        cell.outputs = merge_streams(cell.outputs)
         for out in cell.outputs:
             out.pop("execution_count", None)
             out.get("metadata", {}).clear() if isinstance(out.get("metadata"), dict) else None
     return nb
+
+
+def merge_streams(outputs: list) -> list:
+    """Join consecutive stdout (or stderr) chunks: how a kernel splits a stream varies run to run."""
+    merged = []
+    for out in outputs:
+        if (out.get("output_type") == "stream" and merged and merged[-1].get("output_type") == "stream"
+                and merged[-1].get("name") == out.get("name")):
+            merged[-1]["text"] = merged[-1]["text"] + out["text"]
+        else:
+            merged.append(out)
+    return merged
 
 
 def problems(path) -> list[str]:
