@@ -17,6 +17,9 @@ The model, in the order it acts each control period:
      chose (failure mode 2).
    * ``push``: otherwise it pushes toward its goal with noise.
    Each frame's mode is logged in the frame table (``sim_mode``), with o(θ).
+   The stick's noise comes from a stream of its own per trial (``stick_noise``), so a
+   trial's noise does not depend on what earlier trials drew: the batched engine
+   (``lsa.batch``) runs all trials at once on the very same draws.
 4. **Answers** at the 50 % pause come from the observer: "understood" when its most
    likely robot goal is its own with o ≥ ``answer_confidence``; the inferred goal
    is argmax o.
@@ -65,6 +68,13 @@ class ParticipantParams:
 MODES = ("push", "release", "correct")
 
 
+def stick_noise(seed: int, trial: int, preset) -> np.ndarray:
+    """The standard-normal draws of one trial's pushing frames, ``(max frames, D)``:
+    row k serves the k-th frame spent pushing, D − 1 aiming shocks then the magnitude."""
+    frames = int(np.ceil(preset.timeout / preset.dt)) + 1
+    return np.random.default_rng([int(seed), int(trial)]).standard_normal((frames, preset.dim))
+
+
 class SimulatedParticipant(Participant):
     """A seeded simulated participant (see the module doc). SYNTHETIC outputs only.
 
@@ -76,6 +86,7 @@ class SimulatedParticipant(Participant):
 
     def __init__(self, seed: int, params: ParticipantParams | None = None):
         self.params = params = params or ParticipantParams()
+        self.seed = int(seed)
         self.rng = np.random.default_rng(seed)
         spread = params.threshold_spread
         # This person's thresholds, drawn once: individual differences within the cohort.
@@ -83,16 +94,24 @@ class SimulatedParticipant(Participant):
         self.correct_confidence = float(np.clip(params.correct_confidence + self.rng.normal(0, spread), 0.55, 0.99))
 
     # -- per trial -------------------------------------------------------------------
+    def observer_model(self, preset) -> UserModel:
+        """The Eq. 4 model the participant reads the robot's motion with."""
+        scale = preset.vmax / 50.0  # length units per px of the 2D study (speeds are matched)
+        return UserModel(beta_r=self.params.observer_beta_r / scale, lambda_e=preset.lambda_e, dt=preset.dt,
+                         actions=action_grid(preset.vmax, preset.dim, preset.n_directions, preset.n_speeds))
+
+    def delay_frames(self, preset) -> int:
+        """Frames between a motion and the participant acting on it, plus one (the queue's length)."""
+        return max(1, int(round(self.params.reaction_delay / preset.dt))) + 1
+
     def begin(self, session, trial: Trial) -> None:
         preset = session.design.preset
-        scale = preset.vmax / 50.0  # length units per px of the 2D study (speeds are matched)
-        self.observer = UserModel(beta_r=self.params.observer_beta_r / scale, lambda_e=preset.lambda_e,
-                                  dt=preset.dt, actions=action_grid(preset.vmax, preset.dim, preset.n_directions,
-                                                                    preset.n_speeds))
+        self.observer = self.observer_model(preset)
         n = len(trial.system.goals)
         self.o = np.full(n, 1.0 / n)
-        self.delay = deque(maxlen=max(1, int(round(self.params.reaction_delay / preset.dt))) + 1)
+        self.delay = deque(maxlen=self.delay_frames(preset))
         self.aim_error = np.zeros(preset.dim - 1)
+        self.noise = iter(stick_noise(self.seed, session.spec.trial, preset))
         self.log: dict[str, list] = {"sim_mode": [], **{f"sim_observer_{i}": [] for i in range(n)}}
         self.mode = "push"
 
@@ -126,16 +145,15 @@ class SimulatedParticipant(Participant):
             wrong = int(np.argmax(np.where(np.arange(len(self.o)) == own, -1.0, self.o)))
             direction, magnitude = unit(to_own + (to_own - trial.direction_to(wrong))), 1.0
         else:
-            direction = self._aim(to_own, trial.world.preset.dt)
-            magnitude = float(np.clip(self.rng.normal(p.stick_magnitude, p.magnitude_sd), 0.0, 1.0))
+            z = next(self.noise)
+            direction = self._aim(to_own, trial.world.preset.dt, p.direction_sd * z[:-1])
+            magnitude = float(np.clip(p.stick_magnitude + p.magnitude_sd * z[-1], 0.0, 1.0))
         return magnitude * direction
 
-    def _aim(self, direction: np.ndarray, dt: float) -> np.ndarray:
+    def _aim(self, direction: np.ndarray, dt: float, shock: np.ndarray) -> np.ndarray:
         """Aim off by a smoothly drifting error: an Ornstein-Uhlenbeck process on the
         D − 1 angles perpendicular to the intended direction."""
-        p = self.params
-        keep = np.exp(-dt / p.noise_time)
-        shock = self.rng.normal(0, p.direction_sd, self.aim_error.shape)
+        keep = np.exp(-dt / self.params.noise_time)
         self.aim_error = keep * self.aim_error + np.sqrt(1 - keep**2) * shock
         return unit(direction + np.tan(self.aim_error) @ cone_frame(direction)[1:])
 
@@ -155,7 +173,10 @@ class SimulatedParticipant(Participant):
         """Ratings model: intuitiveness = 1 + 9·clip(clarity − correcting + 0.3, 0, 1);
         collaboration = 1 + 9·clip(0.5·clarity + 0.5·(1 − pushing) − correcting + 0.3, 0, 1);
         each plus N(0, rating_noise), rounded and clipped to 1..10."""
-        e = self.experience(trial.true_goal)
+        return self.rate_experience(self.experience(trial.true_goal))
+
+    def rate_experience(self, e: dict) -> tuple[int, int]:
+        """The ratings model of ``rate`` on an experience (see ``experience``)."""
         base_i = np.clip(e["clarity"] - e["correcting"] + 0.3, 0.0, 1.0)
         base_c = np.clip(0.5 * e["clarity"] + 0.5 * (1 - e["pushing"]) - e["correcting"] + 0.3, 0.0, 1.0)
         noisy = 1 + 9 * np.array([base_i, base_c]) + self.rng.normal(0, self.params.rating_noise, 2)

@@ -20,7 +20,7 @@ def _play(robot_belief, true_goal=1, lam=10.0, seconds=10.0, seed=0):
     trial = Trial(KinematicWorld(P), lsa.SharedAutonomy.from_preset(P, lam=lam), true_goal=true_goal)
     trial.system.reset(robot_belief)
     person = SimulatedParticipant(seed=seed)
-    person.begin(SimpleNamespace(design=study.PLANE), trial)
+    person.begin(SimpleNamespace(design=study.PLANE, spec=SimpleNamespace(trial=1)), trial)
     while not trial.done and trial.time < seconds:
         trial.step(P.vmax * joystick.apply_dead_zone(person.stick(trial)))
     return person, trial

@@ -1,0 +1,133 @@
+"""The batched engine against the specification: the per-equation kit, step by step and trial by trial."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import lsa
+from lsa import analysis, logs, study
+from lsa.batch import TABLE_TOLERANCE, BatchSharedAutonomy, LogZTable, simulate_plane_study
+from lsa.participants import SimulatedParticipant
+from lsa.worlds import KinematicWorld
+
+P = lsa.PAPER_2D
+
+
+def _random_case(rng, n_goals, n):
+    goals = rng.uniform([0, 0], [800, 600], (n_goals, 2))
+    preset = P.replace(goals=tuple(map(tuple, goals)))
+    near = n // 2  # half the states within a few px of a goal, where log Z is summed exactly
+    states = np.vstack([rng.uniform([0, 0], [800, 600], (n - near, 2)),
+                        goals[rng.integers(n_goals, size=near)] + rng.normal(0, 2.0, (near, 2))])
+    a_h = rng.uniform(-50, 50, (n, 2))
+    a_h[::7] = 0.0  # idle sticks: no belief update
+    a_h[1::11] *= 0.01  # just below and around ε
+    beliefs = rng.dirichlet(np.full(n_goals, 0.5), n)
+    beliefs = np.maximum(beliefs, 1e-6) / np.maximum(beliefs, 1e-6).sum(axis=1, keepdims=True)
+    return preset, rng.choice([0.0, 1.0, 5.0, 10.0], n), states, a_h, beliefs
+
+
+@pytest.mark.parametrize("normaliser", ["exact", "table"])
+@pytest.mark.parametrize("n_goals", [2, 5, 100])
+def test_each_step_matches_shared_autonomy_on_random_inputs(normaliser, n_goals):
+    rng = np.random.default_rng(n_goals)
+    preset, lams, states, a_h, beliefs = _random_case(rng, n_goals, 200)
+    batch = BatchSharedAutonomy(preset, lams, normaliser=normaliser)
+    batch.reset(beliefs)
+    out = batch.step(states, a_h)
+    for i in range(len(lams)):
+        ref = lsa.SharedAutonomy.from_preset(preset, lam=lams[i])
+        ref.reset(beliefs[i])
+        rec = ref.step(states[i], a_h[i])
+        assert (out.theta_star[i], out.updated[i]) == (rec.theta_star, rec.updated)
+        np.testing.assert_allclose(out.action[i], rec.action, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(out.a_r[i], rec.a_r, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(batch.belief[i], ref.belief, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(out.belief[i], beliefs[i], rtol=0, atol=0)
+        np.testing.assert_allclose([out.beta[i], out.distance[i]], [rec.beta, rec.distance], rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(out.legibility[i], rec.legibility, rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("beta_r", [0.3, 1.5, 3.0, 10.0])
+def test_the_table_stays_within_its_stated_bound_at_fresh_points(beta_r):
+    model = lsa.UserModel(beta_r, P.lambda_e, P.dt, lsa.action_grid(P.vmax, 2, P.n_directions, P.n_speeds))
+    table = LogZTable(model)
+    assert table.max_error <= TABLE_TOLERANCE
+    rng = np.random.default_rng(99)
+    d = np.concatenate([table.d_exact * (1 + rng.uniform(0, 1e-3, 300)), rng.uniform(table.d_exact, 50, 300),
+                        10 ** rng.uniform(1.5, 6, 300)])
+    angle = rng.uniform(0, 2 * np.pi, d.size)
+    exact = model.log_normaliser(-np.column_stack([d * np.cos(angle), d * np.sin(angle)]), np.zeros((1, 2)))[:, 0]
+    assert np.max(np.abs(table(d) - exact)) <= TABLE_TOLERANCE
+
+
+def test_a_table_that_misses_its_bound_is_refused_and_short_distances_are_not_served():
+    model = lsa.UserModel(3.0, P.lambda_e, P.dt, lsa.action_grid(P.vmax, 2))
+    with pytest.raises(ValueError, match="tabulated log Z is off by"):
+        LogZTable(model, size=8)
+    table = LogZTable(model)
+    with pytest.raises(ValueError, match="holds d >="):
+        table([table.d_exact / 2])
+    with pytest.raises(ValueError, match="2D model"):
+        LogZTable(lsa.UserModel(3.0, 0.01, 1 / 30, lsa.action_grid(0.05, 3)))
+
+
+def test_bad_inputs_are_named():
+    with pytest.raises(ValueError, match="2D"):
+        BatchSharedAutonomy(lsa.PAPER_CR5, [0.0])
+    with pytest.raises(ValueError, match="lams must be >= 0"):
+        BatchSharedAutonomy(P, [1.0, -2.0])
+    batch = BatchSharedAutonomy(P, [0.0, 5.0])
+    with pytest.raises(ValueError, match="need 2 rows"):
+        batch.step(np.zeros((3, 2)), np.zeros((3, 2)))
+    with pytest.raises(ValueError, match="normaliser"):
+        BatchSharedAutonomy(P, [0.0], normaliser="fast")
+    with pytest.raises(ValueError, match="phases"):
+        simulate_plane_study(participants=1, phases=(3,))
+
+
+def _per_step_cohort(tmp_path, make_world, participants):
+    """The kit's own path, as ``make data`` takes it: StudySession + SimulatedParticipant."""
+    design = study.StudyDesign("plane", P, make_world, study.plane_protocol)
+    root = tmp_path / "synthetic"
+    for k in range(participants):
+        session = study.StudySession(design, root, f"S{k + 1:02d}", seed=2026 * 1000 + k, synthetic=True)
+        study.run_session(session, SimulatedParticipant(seed=2026 * 1000 + 500 + k))
+    return logs.load_trials(root / "plane"), logs.load_frames(root / "plane")
+
+
+@pytest.mark.parametrize("world", ["kinematic", "pymunk"])
+def test_a_batched_cohort_reproduces_the_per_step_cohort_frame_by_frame(tmp_path, world):
+    """Same participants, seeds and protocol; the pymunk world agrees because the trials stay in free space."""
+    from lsa.worlds.plane import PlaneWorld
+
+    trials, frames = _per_step_cohort(tmp_path, KinematicWorld if world == "kinematic" else PlaneWorld, 1)
+    for normaliser in ("exact", "table"):
+        run = simulate_plane_study(participants=1, normaliser=normaliser, frames=True)
+        key = ["participant", "trial"]
+        got = run.trials.sort_values(key).reset_index(drop=True)
+        want = trials.sort_values(key).reset_index(drop=True)
+        exact_cols = ["phase", "lam", "true_goal", "reached_goal", "understood", "inferred_goal_answer",
+                      "robot_goal_at_pause", "intuitiveness", "collaboration", "seed"]
+        pd.testing.assert_frame_equal(got[exact_cols], want[exact_cols])
+        np.testing.assert_allclose(got.duration, want.duration, rtol=1e-12)
+        np.testing.assert_allclose(got.control_effort, want.control_effort, rtol=1e-12)
+        f = run.frames
+        assert len(f) == len(frames) and (f.sim_mode.to_numpy() == frames.sim_mode.to_numpy()).all()
+        numeric = [c for c in f.columns if c not in ("participant", "trial", "sim_mode")]
+        np.testing.assert_allclose(f[numeric].to_numpy(float), frames[numeric].to_numpy(float), rtol=0, atol=1e-9)
+
+
+def test_a_batched_cohort_is_deterministic_and_labelled_synthetic():
+    a = simulate_plane_study(participants=3, phases=(1,)).trials
+    b = simulate_plane_study(participants=3, phases=(1,)).trials
+    pd.testing.assert_frame_equal(a, b)
+    assert a.synthetic.all() and a.source.str.contains("synthetic").all()
+    assert len(a) == 3 * 15 and set(a.phase) == {1}
+    c = simulate_plane_study(participants=3, phases=(1,), seed=7).trials
+    assert not np.allclose(a.control_effort, c.control_effort)
+
+
+def test_the_full_study_feeds_the_paper_statistics():
+    table = analysis.plane_report(simulate_plane_study(participants=6).trials)
+    assert {"understanding_rate", "prediction_accuracy", "control_effort", "intuitiveness"} <= set(table.measure)
