@@ -37,9 +37,9 @@ import pandas as pd
 
 import lsa
 from lsa import _checks
-from lsa.legibility import local_cone
+from lsa.assist import SharedAutonomy
 from lsa.logs import TRIAL_FIELDS, coerce_trials, frame_columns
-from lsa.model import UserModel, action_grid
+from lsa.model import UserModel
 from lsa.participants import MODES, ParticipantParams, SimulatedParticipant, stick_noise
 from lsa.presets import PAPER_2D, StudyPreset
 from lsa.study import plane_protocol
@@ -300,12 +300,12 @@ class BatchSharedAutonomy:
         self.lams = _checks.finite_array("lams", np.atleast_1d(np.asarray(lams, dtype=float)), ndim=1)
         if np.any(self.lams < 0):
             raise ValueError(f"lams must be >= 0, got {self.lams[self.lams < 0]!r}")
-        self.goals = preset.goals_array()
-        self.model = UserModel(preset.beta_r, preset.lambda_e, preset.dt,
-                               action_grid(preset.vmax, 2, preset.n_directions, preset.n_speeds))
+        # the specification's own constructors check every parameter and build the action sets
+        spec = SharedAutonomy.from_preset(preset, lam=0.0)
+        self.goals, self.model = spec.goals, spec.model
         self.normaliser = make_normaliser(self.model, normaliser)
         self.system = system_scalars(preset)
-        self.local = preset.vmax * local_cone(2, preset.cone_half_angle, preset.n_candidates)
+        self.local = spec.policy._local
         self.reset()
 
     @property
@@ -461,12 +461,16 @@ def _trial(own, lam, pause, release_conf, correct_conf, noise, start, goals, sys
             return
 
 
-@nb.njit(cache=True, parallel=True)
 def _trials(owns, lams, pauses, release_conf, correct_conf, noise, start, goals, sys_, norm_, obs_norm, local,
             actions, person, arena, frames, summary, counts):
     for i in nb.prange(owns.shape[0]):
         _trial(owns[i], lams[i], pauses[i], release_conf[i], correct_conf[i], noise[i], start, goals, sys_, norm_,
                obs_norm, local, actions, person, arena, frames[i], summary[i], counts[i])
+
+
+# Trials over all cores; and on one thread, for callers that parallelise themselves (lsa.sweep's
+# workers: numba's thread pools must not be entered from several threads at once).
+_TRIALS = {True: nb.njit(cache=True, parallel=True)(_trials), False: nb.njit(cache=True)(_trials)}
 
 
 SOURCE = f"lsa {lsa.__version__} batched engine, simulated participant (synthetic)"
@@ -487,7 +491,8 @@ class CohortRun:
 
 def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 20, seed: int = 2026,
                          params: ParticipantParams | None = None, per_condition: int = 5,
-                         phases=(1, 2), normaliser: str = "table", frames: bool = False) -> CohortRun:
+                         phases=(1, 2), normaliser: str = "table", frames: bool = False,
+                         parallel: bool = True) -> CohortRun:
     """Simulate the §IV-A study of ``participants`` simulated participants, all trials at once.
 
     The participants, seeds and protocol are those of ``make data`` (``lsa.cohorts``):
@@ -508,6 +513,8 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
         log Z of Eq. 4 (see ``LogZTable``).
     frames : bool
         Also return every frame (memory: about 150 bytes per frame).
+    parallel : bool
+        Spread the trials over all cores (False: one thread, for sweep workers).
 
     Examples
     --------
@@ -547,7 +554,7 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
     columns = frame_columns(2, n_goals) + ["sim_mode"] + [f"sim_observer_{g}" for g in range(n_goals)]
     frame_store = np.zeros((n, noise.shape[1] if frames else 0, len(columns)))
     summary, counts = np.zeros((n, 7)), np.zeros((n, 3))
-    _trials(np.array([sp.goal for sp in specs]), system.lams, np.array([sp.pause for sp in specs]),
+    _TRIALS[bool(parallel)](np.array([sp.goal for sp in specs]), system.lams, np.array([sp.pause for sp in specs]),
             np.array([p.release_confidence for _, p, _ in people]),
             np.array([p.correct_confidence for _, p, _ in people]), noise, preset.start_array(), system.goals,
             system.system, system.normaliser, obs_norm, system.local, system.model.actions, person_scalars, arena,

@@ -1,0 +1,157 @@
+"""Parameter sweeps over synthetic 2D cohorts: all local cores, or a Dask cluster.
+
+Each grid point × seed is one synthetic study (``lsa.batch.simulate_plane_study``)
+summarised into the study's measures per λ condition. Locally the cohorts run in
+worker processes on every core; given a Dask scheduler address the same call
+submits them to that cluster (``dask.distributed``; its workers need this kit
+installed from the same ``environment.lock``). Results come back in grid order,
+so the same call gives the same table wherever it runs.
+
+    >>> from lsa.sweep import sweep
+    >>> table = sweep({"lam": [0.0, 5.0]}, seeds=[1], participants=2, progress=False)
+    >>> table[["lam", "seed", "n_participants"]].values.tolist()
+    [[0.0, 1.0, 2.0], [5.0, 1.0, 2.0]]
+
+Every row is SYNTHETIC (column ``data``).
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import dataclasses
+import itertools
+import multiprocessing
+import os
+from collections.abc import Iterable, Mapping
+
+import pandas as pd
+from tqdm.auto import tqdm
+
+from lsa.participants import ParticipantParams
+from lsa.presets import PAPER_2D, StudyPreset
+
+PHASE1_MEASURES = ("understanding_rate", "prediction_accuracy", "control_effort", "duration")
+PHASE2_MEASURES = ("intuitiveness", "collaboration")
+LAMBDA = "lam"  # grid key: every trial of the cohort at this λ (one condition)
+
+
+def sweep(grid: Mapping[str, Iterable], seeds: Iterable[int] = (2026,), *, participants: int = 20,
+          per_condition: int = 5, phases=(1,), preset: StudyPreset = PAPER_2D, address: str | None = None,
+          workers: int | None = None, progress: bool = True) -> pd.DataFrame:
+    """Simulate a synthetic cohort at every grid point and seed; one row per cohort and λ.
+
+    Parameters
+    ----------
+    grid : mapping of name -> values
+        Parameters to cross. Names are fields of the preset (``beta_base``,
+        ``b_thresh``, ``cone_half_angle`` ...), of ``ParticipantParams``
+        (``observer_beta_r``, ``reaction_delay`` ...), or ``"lam"``: the cohort runs
+        all its trials at that λ instead of the preset's three conditions.
+    seeds : iterable of int
+        Base seeds; each gives a different cohort of simulated participants.
+    participants, per_condition : int
+        Cohort size and Phase-1 trials per λ condition.
+    phases : tuple of int
+        1: understanding, prediction accuracy, effort, duration; 2 adds the ratings.
+    preset : StudyPreset
+        The 2D system the grid varies.
+    address : str, optional
+        A Dask scheduler address (``tcp://host:8786``); default: local processes.
+    workers : int, optional
+        Local worker processes (default: every core).
+    progress : bool
+        Show a progress bar.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Tidy: the grid's columns, ``seed``, ``lam`` (the condition), ``n_participants``,
+        each measure as the mean over participants of their per-condition means, and
+        ``data`` = "synthetic".
+    """
+    grid = {name: list(values) for name, values in grid.items()}
+    _check_names(grid, preset)
+    for name, values in grid.items():
+        if not values:
+            raise ValueError(f"grid entry {name!r} has no values")
+    seeds = [int(s) for s in seeds]
+    if not seeds:
+        raise ValueError("seeds is empty")
+    points = [dict(zip(grid, combo, strict=True)) for combo in itertools.product(*grid.values())]
+    tasks = [(point, seed) for point in points for seed in seeds]
+    settings = {"participants": participants, "per_condition": per_condition, "phases": tuple(phases),
+                "preset": preset}
+    with _executor(address, workers) as pool:
+        futures = {pool.submit(cohort_measures, point, seed, **settings): i for i, (point, seed) in enumerate(tasks)}
+        results: list = [None] * len(tasks)
+        for future in tqdm(cf.as_completed(futures), total=len(tasks), desc="synthetic cohorts",
+                           unit="cohort", disable=not progress):
+            results[futures[future]] = future.result()
+    return pd.concat(results, ignore_index=True)
+
+
+def cohort_measures(point: dict, seed: int, *, participants: int, per_condition: int, phases: tuple,
+                    preset: StudyPreset) -> pd.DataFrame:
+    """One grid point and seed: simulate the cohort (on one thread) and summarise it per λ."""
+    from lsa import analysis
+    from lsa.batch import simulate_plane_study
+
+    preset_fields = {f.name for f in dataclasses.fields(preset)}
+    changes = {k: v for k, v in point.items() if k in preset_fields}
+    if LAMBDA in point:
+        changes["lambdas"] = (float(point[LAMBDA]),)
+    params = ParticipantParams(**{k: v for k, v in point.items() if k in _participant_fields()})
+    run = simulate_plane_study(preset.replace(**changes), participants=participants, seed=seed, params=params,
+                               per_condition=per_condition, phases=phases, parallel=False)
+    trials = analysis.add_derived_measures(run.trials)
+    parts = []
+    for phase, measures in ((1, PHASE1_MEASURES), (2, PHASE2_MEASURES)):
+        if phase in phases:
+            subset = trials[trials.phase == phase]
+            per_person = subset.groupby(["participant", "lam"])[list(measures)].mean()
+            parts.append(per_person.groupby("lam").mean().astype(float))
+    table = pd.concat(parts, axis=1).reset_index()
+    fixed = {name: value for name, value in point.items() if name != LAMBDA}
+    table = table.assign(**fixed, seed=float(seed), n_participants=float(trials.participant.nunique()),
+                         data="synthetic")
+    measures = [c for c in table.columns if c in PHASE1_MEASURES + PHASE2_MEASURES]
+    return table[[*fixed, "seed", "lam", "n_participants", *measures, "data"]]
+
+
+def _participant_fields() -> set[str]:
+    return {f.name for f in dataclasses.fields(ParticipantParams)}
+
+
+def _check_names(grid: dict, preset: StudyPreset) -> None:
+    known = {f.name for f in dataclasses.fields(preset)} | _participant_fields() | {LAMBDA}
+    unknown = sorted(set(grid) - known)
+    if unknown:
+        raise ValueError(f"unknown sweep parameter(s) {unknown}; use preset or ParticipantParams fields, or 'lam'")
+    if LAMBDA in grid and "lambdas" in grid:
+        raise ValueError("sweep either 'lam' or 'lambdas', not both")
+
+
+def _executor(address: str | None, workers: int | None) -> cf.Executor:
+    if address is not None:
+        from distributed import Client
+
+        return _ClientExecutor(Client(address))
+    n = workers or os.cpu_count() or 1
+    if n < 1:
+        raise ValueError(f"workers must be >= 1, got {workers!r}")
+    # spawn, not fork: a forked child would inherit numba's thread pool mid-state
+    return cf.ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"))
+
+
+class _ClientExecutor:
+    """A Dask client's concurrent.futures executor that also closes the client."""
+
+    def __init__(self, client):
+        self.client, self.executor = client, client.get_executor()
+
+    def __enter__(self):
+        return self.executor
+
+    def __exit__(self, *exc):
+        self.executor.shutdown(wait=True)
+        self.client.close()
