@@ -53,6 +53,7 @@ fetch-paper-data: $(STAMP) ## download the authors' CR5 logs (pinned commit, sha
 
 bench: $(STAMP) ## speed benchmarks: the kit against plain references, same run
 	$(PY) benchmarks/bench_step.py
+	$(PY) benchmarks/bench_batch.py
 	$(PY) benchmarks/bench_arm.py
 
 clean: ## remove derived files (never data/raw: logged trials are kept)

@@ -1,8 +1,10 @@
-"""Time SharedAutonomy.step against a plain numpy reference, measured in the same run.
+"""Time one shared-autonomy step, the kit's two ways, against a plain numpy reference.
 
+The kit's paths: ``SharedAutonomy.step`` (the per-equation numpy specification) and
+``BatchSharedAutonomy.step`` with one trial (the compiled engine, tabulated log Z).
 The reference is the obvious vectorised transcription of Eqs. 2-13 that
 recomputes everything on every call (np.linalg.norm, scipy's logsumexp, the
-cone rebuilt each step). Both must agree before anything is timed.
+cone rebuilt each step). All three must agree before anything is timed.
 
     .venv/bin/python benchmarks/bench_step.py
 """
@@ -15,6 +17,7 @@ import numpy as np
 from scipy.special import logsumexp
 
 import lsa
+from lsa.batch import BatchSharedAutonomy
 
 P = lsa.PAPER_2D
 
@@ -54,25 +57,37 @@ def per_call(fn, repeat=7, number=300):
 
 def bench(n_goals: int, aim: float, rng) -> str:
     goals = P.goals_array() if n_goals == 2 else rng.uniform(P.workspace_lo, P.workspace_hi, (n_goals, 2))
-    system = lsa.SharedAutonomy.from_preset(P.replace(goals=tuple(map(tuple, goals))), lam=5.0)
+    preset = P.replace(goals=tuple(map(tuple, goals)))
+    system = lsa.SharedAutonomy.from_preset(preset, lam=5.0)
+    engine = BatchSharedAutonomy(preset, [5.0])
     s, a_h = np.array([300.0, 280.0]), np.array([45.0, 10.0])
     belief = rng.dirichlet(np.ones(n_goals))
     system.reset(belief)
+    engine.reset(belief)
     rec = system.step(s, a_h)
+    fast = engine.step(s[None], a_h[None])
     ref_action, ref_belief = plain_step(s, a_h, belief, goals, 5.0)
     np.testing.assert_allclose(rec.action, ref_action, atol=1e-9)
     np.testing.assert_allclose(system.belief, ref_belief, atol=1e-12)
+    np.testing.assert_allclose(fast.action[0], rec.action, atol=1e-12)
+    np.testing.assert_allclose(engine.belief[0], system.belief, atol=1e-12)
 
     def kit():
         system.belief = belief
         system.step(s, a_h)
 
-    t_kit = per_call(kit)
+    states, sticks = s[None].copy(), a_h[None].copy()
+
+    def compiled():
+        engine.belief[:] = belief
+        engine.step(states, sticks)
+
+    t_kit, t_fast = per_call(kit), per_call(compiled, number=3000)
     t_ref = per_call(lambda: plain_step(s, a_h, belief, goals, 5.0))
     return (f"{n_goals:>3} goals, {len(system.model.actions)} actions, {P.n_candidates} candidates: "
-            f"kit {t_kit * 1e6:7.1f} us/step, plain reference {t_ref * 1e6:7.1f} us/step, "
-            f"speed-up x{t_ref / t_kit:4.2f}; aim {aim * 1e6:.0f} us ({'met' if t_kit <= aim else 'not met'}); "
-            f"real time needs {P.dt * 1e3:.1f} ms")
+            f"plain reference {t_ref * 1e6:7.1f} us; SharedAutonomy {t_kit * 1e6:6.1f} us (x{t_ref / t_kit:4.1f}); "
+            f"compiled engine {t_fast * 1e6:5.1f} us (x{t_ref / t_fast:5.1f}); aim {aim * 1e6:.0f} us "
+            f"({'met' if t_fast <= aim else 'not met'})")
 
 
 def main():

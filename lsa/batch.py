@@ -27,6 +27,7 @@ own error against the exact sum when built and refuses to serve above
 
 from __future__ import annotations
 
+import functools
 import math
 from collections import namedtuple
 from dataclasses import dataclass
@@ -123,11 +124,16 @@ def exact_normaliser(model: UserModel) -> Normaliser:
 
 
 def make_normaliser(model: UserModel, kind: str) -> Normaliser:
-    if kind == "table":
-        return LogZTable(model).normaliser()
-    if kind == "exact":
-        return exact_normaliser(model)
-    raise ValueError(f"normaliser must be 'table' or 'exact', got {kind!r}")
+    """The normaliser of ``kind`` for ``model``; tables are cached (a what-if redraw reuses them)."""
+    if kind not in ("table", "exact"):
+        raise ValueError(f"normaliser must be 'table' or 'exact', got {kind!r}")
+    return _normaliser(kind, model.beta_r, model.lambda_e, model.dt, model.actions.tobytes(), model.actions.shape)
+
+
+@functools.lru_cache(maxsize=32)
+def _normaliser(kind, beta_r, lambda_e, dt, actions: bytes, shape) -> Normaliser:
+    model = UserModel(beta_r, lambda_e, dt, np.frombuffer(actions).reshape(shape))
+    return LogZTable(model).normaliser() if kind == "table" else exact_normaliser(model)
 
 
 def system_scalars(preset: StudyPreset) -> System:

@@ -1,0 +1,224 @@
+"""Notebook 07's live what-if study: sliders re-run the whole SYNTHETIC 2D study.
+
+Each slider release re-simulates every Phase-1 trial of the cohort on the batched
+engine (``lsa.batch``: 20 simulated participants × 15 trials by default), reruns the
+§IV-B Friedman tests and redraws the results panels. Nothing here is the paper's
+data; every figure says so.
+"""
+
+from __future__ import annotations
+
+import io
+import time
+from dataclasses import dataclass
+
+import ipywidgets as widgets
+import numpy as np
+import pandas as pd
+import seaborn as sns
+from matplotlib.collections import LineCollection
+from matplotlib.colors import to_rgba_array
+from matplotlib.figure import Figure
+
+from lsa import analysis, figures
+from lsa.batch import simulate_plane_study
+from lsa.participants import ParticipantParams
+from lsa.presets import PAPER_2D, StudyPreset
+
+MEASURES = (("understanding_rate", "understanding rate"), ("prediction_accuracy", "prediction accuracy"),
+            ("control_effort", "control effort (px/s, Eq. 14)"), ("duration", "task duration (s)"))
+
+
+@dataclass(frozen=True)
+class Knob:
+    """One slider: what it sets, its range and how a slider value maps to the parameter."""
+
+    name: str  # preset field, ParticipantParams field, or lam_<k> (the k-th condition's λ)
+    label: str
+    lo: float
+    hi: float
+    step: float
+    scale: float = 1.0  # parameter = slider value × scale (degrees shown, radians used)
+
+
+KNOBS = (
+    Knob("lam_0", "λ, condition 1", 0.0, 20.0, 0.5),
+    Knob("lam_1", "λ, condition 2", 0.0, 20.0, 0.5),
+    Knob("lam_2", "λ, condition 3", 0.0, 20.0, 0.5),
+    Knob("beta_base", "β_base (Eq. 11)", 0.0, 1.0, 0.05),
+    Knob("beta_min", "β_min (Eq. 11)", 0.0, 1.0, 0.05),
+    Knob("b_thresh", "b_thresh (Eq. 12)", 0.0, 0.95, 0.05),
+    Knob("observer_beta_r", "participant's β_r (1/px)", 0.25, 6.0, 0.25),
+    Knob("release_confidence", "lets go at o ≥", 0.55, 0.99, 0.01),
+    Knob("correct_confidence", "pushes back at o ≥", 0.55, 0.99, 0.01),
+    Knob("reaction_delay", "reaction delay (s)", 0.0, 0.6, 0.05),
+    Knob("direction_sd", "aiming noise (°)", 0.0, 20.0, 1.0, scale=float(np.pi / 180)),
+)
+
+
+def study_results(trials: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Per-participant means of the Phase-1 measures (long) and their Friedman tests."""
+    phase1 = analysis.add_derived_measures(trials[trials.phase == 1])
+    names = [m for m, _ in MEASURES]
+    return analysis.per_participant(phase1, names), analysis.friedman_table(phase1, names)
+
+
+def draw_results(fig: Figure, long: pd.DataFrame, tests: pd.DataFrame) -> None:
+    """The four results panels, redrawn into ``fig``: each participant's condition means
+    (dots, joined per participant), the cohort mean (bar) and the Friedman p-value.
+    Lighter than ``lsa.figures``' panels (one scatter per panel, no layout engine), to
+    redraw well within a second."""
+    fig.clear()
+    conds = sorted(long.lam.unique())
+    colours = to_rgba_array([figures.CONDITION_COLOURS.get(c, sns.color_palette("deep")[k])
+                             for k, c in enumerate(conds)])
+    people = sorted(long.participant.unique())
+    jitter = np.random.default_rng(0).uniform(-0.12, 0.12, (len(people), len(conds)))  # same jitter every redraw
+    friedman = tests[tests.test == "friedman"].set_index("measure").p
+    axes = fig.subplots(1, len(MEASURES))
+    for k, (ax, (measure, label)) in enumerate(zip(axes, MEASURES, strict=True)):
+        wide = long[long.measure == measure].pivot(index="participant", columns="lam", values="value")
+        wide = wide.reindex(index=people, columns=conds).to_numpy()
+        xs = np.arange(len(conds)) + jitter
+        ax.add_collection(LineCollection(np.stack([xs, wide], axis=-1), colors="0.7", linewidths=0.5))
+        ax.scatter(xs.ravel(), wide.ravel(), c=np.tile(colours, (len(people), 1)), s=14, edgecolor="k",
+                   linewidth=0.3, zorder=2)
+        means = np.nanmean(wide, axis=0)
+        ax.hlines(means, np.arange(len(conds)) - 0.3, np.arange(len(conds)) + 0.3, colors="k", lw=2, zorder=3)
+        ax.set_xticks(range(len(conds)), [f"λ = {c:g}" for c in conds])
+        ax.set_xlim(-0.5, len(conds) - 0.5)
+        ax.set_ylabel(label)
+        ax.set_title(f"({'abcd'[k]}) Friedman p = {friedman.get(measure, np.nan):.2g}", loc="left", fontsize=9)
+    n = len(people)
+    fig.suptitle(figures.title(f"What if? 2D study, Phase 1, {n} participants", synthetic=True), fontsize=11)
+    fig.subplots_adjust(left=0.05, right=0.99, bottom=0.12, top=0.78, wspace=0.35)
+
+
+class WhatIfApp:
+    """Sliders → ``simulate_plane_study`` → Friedman tests → panels, on every slider release.
+
+    ``timing`` holds the seconds the last update spent simulating, testing and drawing.
+    Headless (nbval), set a slider's ``value`` in code: the same update runs.
+    """
+
+    def __init__(self, preset: StudyPreset = PAPER_2D, params: ParticipantParams | None = None, *,
+                 participants: int = 20, seed: int = 2026):
+        self.preset, self.params = preset, params or ParticipantParams()
+        self.participants, self.seed = participants, seed
+        self.sliders = {k.name: widgets.FloatSlider(value=self._default(k), min=k.lo, max=k.hi, step=k.step,
+                                                    description=k.label, continuous_update=False,
+                                                    style={"description_width": "150px"},
+                                                    layout=widgets.Layout(width="360px"))
+                        for k in KNOBS}
+        self.reset_button = widgets.Button(description="back to defaults", icon="undo")
+        self.reset_button.on_click(lambda _: self.reset())
+        self.image = widgets.Image(format="png", layout=widgets.Layout(width="100%"))
+        self.status = widgets.HTML()
+        self.status.add_class("lsa-whatif-status")
+        self.fig = Figure(figsize=(13, 3.6), dpi=80)
+        self.timing: dict[str, float] = {}
+        self.results: tuple[pd.DataFrame, pd.DataFrame] | None = None
+        self._hold = False
+        for slider in self.sliders.values():
+            slider.observe(self._changed, "value")
+        self.update()
+
+    def _default(self, knob: Knob) -> float:
+        if knob.name.startswith("lam_"):
+            return float(self.preset.lambdas[int(knob.name[4:])])
+        source = self.preset if hasattr(self.preset, knob.name) else self.params
+        return float(getattr(source, knob.name)) / knob.scale
+
+    def settings(self) -> tuple[StudyPreset, ParticipantParams]:
+        """The preset and participant parameters the sliders describe."""
+        values = {k.name: self.sliders[k.name].value * k.scale for k in KNOBS}
+        lambdas = tuple(values.pop(f"lam_{i}") for i in range(3))
+        system = {k: v for k, v in values.items() if hasattr(self.preset, k)}
+        people = {k: v for k, v in values.items() if k not in system}
+        return (self.preset.replace(lambdas=lambdas, **system),
+                ParticipantParams(**{**vars(self.params), **people}))
+
+    def reset(self) -> None:
+        """All sliders back to the preset's and the participant model's defaults, one update."""
+        self._hold = True
+        try:
+            for k in KNOBS:
+                self.sliders[k.name].value = self._default(k)
+        finally:
+            self._hold = False
+        self.update()
+
+    def _changed(self, _change) -> None:
+        if not self._hold:
+            self.update()
+
+    def update(self) -> None:
+        """Re-simulate the study at the sliders' settings and redraw; a bad setting is reported, not drawn."""
+        start = time.perf_counter()
+        try:
+            preset, params = self.settings()
+            trials = simulate_plane_study(preset, participants=self.participants, seed=self.seed, params=params,
+                                          phases=(1,)).trials
+        except ValueError as err:
+            self.status.value = f"<b>Not simulated:</b> {err}"
+            return
+        simulated = time.perf_counter()
+        self.results = study_results(trials)
+        tested = time.perf_counter()
+        draw_results(self.fig, *self.results)
+        buffer = io.BytesIO()
+        self.fig.savefig(buffer, format="png")
+        self.image.value = buffer.getvalue()
+        done = time.perf_counter()
+        self.timing = {"simulate": simulated - start, "test": tested - simulated, "draw": done - tested,
+                       "total": done - start}
+        self.status.value = (f"{len(trials)} synthetic trials re-simulated in {self.timing['simulate']:.2f} s, "
+                             f"tested in {self.timing['test']:.2f} s, drawn in {self.timing['draw']:.2f} s "
+                             f"(total {self.timing['total']:.2f} s)")
+
+    def widget(self) -> widgets.Widget:
+        controls = widgets.VBox([*self.sliders.values(), self.reset_button],
+                                layout=widgets.Layout(min_width="370px"))
+        return widgets.VBox([widgets.HBox([controls, widgets.VBox([self.image, self.status])])])
+
+
+def tuned_lambda(table: pd.DataFrame, clarity: str = "prediction_accuracy", within: float = 0.05):
+    """The smallest λ of a ``lsa.sweep`` table whose mean ``clarity`` (over seeds) is within
+    ``within`` of the sweep's best: past it, more legibility buys little clarity but still
+    costs time. Returns that λ and the per-λ means over seeds.
+
+    Examples
+    --------
+    >>> t = pd.DataFrame({"lam": [0.0, 1.0, 2.0], "seed": 1.0, "prediction_accuracy": [0.2, 0.88, 0.9]})
+    >>> tuned_lambda(t)[0]
+    1.0
+    """
+    if clarity not in table:
+        raise ValueError(f"the sweep table has no {clarity!r} column")
+    means = table.groupby("lam").mean(numeric_only=True).drop(columns="seed", errors="ignore")
+    good = means.index[means[clarity] >= means[clarity].max() - within]
+    return float(good.min()), means
+
+
+def sweep_figure(table: pd.DataFrame, chosen: float):
+    """Clarity, effort and duration against λ (mean ± SD over the sweep's seeds), ``chosen`` marked."""
+    import matplotlib.pyplot as plt
+
+    stats = table.select_dtypes("number").groupby("lam").agg(["mean", "std"])
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.4), constrained_layout=True)
+    panels = [(("understanding_rate", "understanding rate"), ("prediction_accuracy", "prediction accuracy")),
+              (("control_effort", "control effort (px/s, Eq. 14)"),), (("duration", "task duration (s)"),)]
+    for k, (ax, panel) in enumerate(zip(axes, panels, strict=True)):
+        for measure, label in panel:
+            ax.errorbar(stats.index, stats[measure]["mean"], yerr=stats[measure]["std"].fillna(0), marker="o",
+                        ms=4, capsize=2, label=label)
+        ax.axvline(chosen, color="k", ls="--", lw=0.8)
+        ax.set(xlabel="λ (every trial of the cohort)", ylabel=panel[0][1] if len(panel) == 1 else "rate")
+        ax.set_title(f"({'abc'[k]})", loc="left", fontsize=10)
+        if len(panel) > 1:
+            ax.legend(fontsize=8, loc="lower right")
+    n = int(table.n_participants.iloc[0])
+    seeds = table.seed.nunique()
+    fig.suptitle(figures.title(f"λ sweep: {seeds} cohorts of {n} per λ; dashed: tuned λ = {chosen:g}", True),
+                 fontsize=11)
+    return fig
