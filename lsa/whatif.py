@@ -110,9 +110,12 @@ class WhatIfApp:
                                                     style={"description_width": "150px"},
                                                     layout=widgets.Layout(width="360px"))
                         for k in KNOBS}
+        for name, slider in self.sliders.items():
+            slider.add_class(f"lsa-whatif-{name}")
         self.reset_button = widgets.Button(description="back to defaults", icon="undo")
         self.reset_button.on_click(lambda _: self.reset())
         self.image = widgets.Image(format="png", layout=widgets.Layout(width="100%"))
+        self.image.add_class("lsa-whatif-figure")
         self.status = widgets.HTML()
         self.status.add_class("lsa-whatif-status")
         self.fig = Figure(figsize=(13, 3.6), dpi=80)

@@ -82,6 +82,8 @@ def running_lab():
     artifacts.mkdir()
     port, token = _free_port(), secrets.token_hex(16)
     env = {k: v for k, v in os.environ.items() if k not in ("LSA_HEADLESS", "LSA_FAST")}
+    # fast mode keeps notebook 07's checks and sweep small; outputs go to the temporary folder
+    env.update(LSA_FAST="1", LSA_OUT=str(work / "out"))
     env.update(LSA_LOG_ROOT=str(work / "logs"), JUPYTERLAB_SETTINGS_DIR=str(work / "settings"),
                JUPYTER_RUNTIME_DIR=str(work / "runtime"))
     cmd = [str(Path(sys.executable).with_name("jupyter")), "lab", "--no-browser", "--ip=127.0.0.1",
@@ -246,4 +248,46 @@ def test_cr5_study_in_the_browser(browser, lab):
     page.evaluate("window.__pad.axes = [0, 0, 0, 0]")
     page.screenshot(path=shots / "07-cr5-gamepad-up.png")
     assert vz_stick - vz_released > 15.0, (vz_released, vz_stick)
+    page.context.close()
+
+
+def test_what_if_redraws_within_a_second_of_slider_release(browser, lab):
+    page = _open(browser, lab, "07-what-if.ipynb")
+    figure = page.locator("img.lsa-whatif-figure").first
+    figure.wait_for(state="visible", timeout=180_000)
+    # the cells after the app (the sweep) must finish: a busy kernel cannot answer the slider
+    page.wait_for_function(
+        "document.querySelector('.jp-Notebook-ExecutionIndicator')?.dataset.status === 'idle'", timeout=300_000)
+    figure.scroll_into_view_if_needed()
+    page.evaluate("""() => {
+      window.__changed = null; window.__released = null;
+      new MutationObserver(() => { window.__changed = performance.now(); })
+        .observe(document.querySelector('img.lsa-whatif-figure'), {attributes: true, attributeFilter: ['src']});
+      document.addEventListener('pointerup', () => { window.__released = performance.now(); }, {capture: true});
+    }""")
+    readout = page.locator(".lsa-whatif-beta_min .widget-readout")
+    before = readout.inner_text()
+    handle = page.locator(".lsa-whatif-beta_min .noUi-handle").first
+    handle.scroll_into_view_if_needed()
+    time.sleep(0.5)  # let the notebook finish scrolling before reading where the handle is
+    box = handle.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 12, y, steps=4)  # about +0.1 on the 0..1 track
+    page.mouse.up()
+    try:
+        page.wait_for_function("window.__changed !== null && window.__released !== null", timeout=15_000)
+    except Exception:
+        print("what-if: no redraw seen; changed, released =", page.evaluate("[window.__changed, window.__released]"), readout.inner_text(),
+              page.locator(".lsa-whatif-status").inner_text(), box)
+        page.screenshot(path=lab["artifacts"] / "08-what-if-fail.png")
+        raise
+    latency = page.evaluate("(window.__changed - window.__released) / 1000")
+    page.screenshot(path=lab["artifacts"] / "08-what-if.png")
+    status = page.locator(".lsa-whatif-status").inner_text()
+    print(f"what-if: beta_min {before} -> {readout.inner_text()}, figure updated {latency:.2f} s after release; {status}")
+    assert readout.inner_text() != before, "the drag did not move the slider"
+    assert "synthetic trials re-simulated" in status
+    assert 0 < latency < 1.0, f"the figure took {latency:.2f} s after the slider's release"
     page.context.close()

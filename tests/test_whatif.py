@@ -1,0 +1,61 @@
+"""Notebook 07's what-if app, headless: a slider change re-runs the study; a bad one is named, not drawn."""
+
+import pandas as pd
+import pytest
+
+from lsa import analysis
+from lsa.batch import simulate_plane_study
+from lsa.whatif import KNOBS, WhatIfApp, study_results, tuned_lambda
+
+
+@pytest.fixture(scope="module")
+def app():
+    return WhatIfApp(participants=4)
+
+
+def test_a_slider_change_re_simulates_the_study_at_the_new_setting(app):
+    app.sliders["beta_min"].value = 0.4
+    preset, _ = app.settings()
+    assert preset.beta_min == 0.4
+    expected = study_results(simulate_plane_study(preset, participants=4, phases=(1,)).trials)
+    pd.testing.assert_frame_equal(app.results[0], expected[0])
+    assert "re-simulated" in app.status.value and bytes(app.image.value).startswith(b"\x89PNG")
+    app.reset()
+
+
+def test_participant_knobs_reach_the_participant_model_in_its_units(app):
+    app.sliders["direction_sd"].value = 12.0  # degrees on the slider
+    _, params = app.settings()
+    assert params.direction_sd == pytest.approx(12.0 * 3.141592653589793 / 180)
+    app.reset()
+    assert {k.name: app.sliders[k.name].value for k in KNOBS}["direction_sd"] == pytest.approx(8.0)
+
+
+def test_an_impossible_setting_is_named_and_the_last_figure_kept(app):
+    figure = app.image.value
+    app.sliders["beta_min"].value = 0.9
+    assert "beta_min=0.9" in app.status.value and "beta_base=0.6" in app.status.value
+    assert app.image.value == figure
+    app.reset()
+    assert "re-simulated" in app.status.value
+
+
+def test_the_panels_show_the_paper_statistics_of_the_cohort(app):
+    long, tests = app.results
+    trials = simulate_plane_study(participants=4, phases=(1,)).trials
+    phase1 = analysis.add_derived_measures(trials)
+    effort = phase1.groupby(["participant", "lam"]).control_effort.mean().groupby("lam").mean()
+    means = long[long.measure == "control_effort"].groupby("lam").value.mean()
+    pd.testing.assert_series_equal(means, effort, check_names=False)
+    assert set(tests[tests.test == "friedman"].measure) == {"understanding_rate", "prediction_accuracy",
+                                                             "control_effort", "duration"}
+
+
+def test_tuned_lambda_is_the_smallest_within_tolerance_of_the_best():
+    t = pd.DataFrame({"lam": [0.0, 0.0, 2.0, 2.0, 8.0, 8.0], "seed": [1.0, 2.0] * 3,
+                      "prediction_accuracy": [0.1, 0.3, 0.84, 0.86, 0.9, 0.86]})
+    chosen, means = tuned_lambda(t)
+    assert chosen == 2.0 and means.loc[8.0, "prediction_accuracy"] == pytest.approx(0.88)
+    assert tuned_lambda(t, within=0.01)[0] == 8.0
+    with pytest.raises(ValueError, match="'clarity'"):
+        tuned_lambda(t, clarity="clarity")
