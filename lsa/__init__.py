@@ -19,6 +19,8 @@ Eq.        what                                        where
 
 The core (``model``, ``legibility``, ``authority``, ``assist``, ``presets``) is
 pure numpy; worlds, widgets, logs, statistics and figures live around it.
+``lsa.batch`` compiles Eq. 1 for many 2D trials at once (what-if studies and
+sweeps) and is tested against the functions above, which stay the specification.
 """
 
 from lsa.assist import SharedAutonomy, StepRecord

@@ -120,7 +120,7 @@ class LogZTable:
 
 def exact_normaliser(model: UserModel) -> Normaliser:
     """Eq. 4's normaliser summed over the action set at every distance."""
-    return Normaliser(model.beta_r, np.zeros(4), 1.0, math.inf)
+    return Normaliser(model.beta_r, np.zeros(4), 1.0, math.inf)  # d >= ∞ never holds: the table is never read
 
 
 def make_normaliser(model: UserModel, kind: str) -> Normaliser:
