@@ -39,13 +39,20 @@ import pandas as pd
 import lsa
 from lsa import _checks
 from lsa.assist import SharedAutonomy
+from lsa.joystick import DEAD_ZONE
 from lsa.logs import TRIAL_FIELDS, coerce_trials, frame_columns
 from lsa.model import UserModel
-from lsa.participants import MODES, ParticipantParams, SimulatedParticipant, stick_noise
+from lsa.participants import (
+    MODES,
+    OBSERVER_FLOOR,
+    ParticipantParams,
+    SimulatedParticipant,
+    stick_noise,
+)
 from lsa.presets import PAPER_2D, StudyPreset
 from lsa.study import plane_protocol
 
-TABLE_SIZE = 4096  # points over 1/d; measured error ~5e-13 nats at the 2D preset
+TABLE_SIZE = 4096  # points over 1/d; at the 2D preset the measured error is 5.5e-14 nats
 TABLE_TOLERANCE = 1e-9  # nats: largest log Z error a table may have (|Δ Eq. 7| <= 2x, |Δ log b| <= 2x per step)
 TABLE_CHECKS = 2000  # random (d, angle) points each table is checked at when built
 FAR = 1e12  # length standing for d = ∞ (w = 1/d = 0) in the table
@@ -354,7 +361,6 @@ Person = namedtuple("Person", "lag keep shock_gain direction_sd magnitude magnit
 Arena = namedtuple("Arena", "lo_x lo_y hi_x hi_y goal_radius timeout vmax")
 
 PUSH, RELEASE, CORRECT = (MODES.index(m) for m in ("push", "release", "correct"))
-OBSERVER_FLOOR = 1e-4  # as SimulatedParticipant._perceive
 
 
 @nb.njit(cache=True)
@@ -551,7 +557,7 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
     obs_norm = make_normaliser(first.observer_model(preset), normaliser)
     keep = float(np.exp(-preset.dt / params.noise_time))
     person_scalars = Person(first.delay_frames(preset), keep, float(np.sqrt(1 - keep**2)), params.direction_sd,
-                            params.stick_magnitude, params.magnitude_sd, _dead_zone(), params.answer_confidence,
+                            params.stick_magnitude, params.magnitude_sd, DEAD_ZONE, params.answer_confidence,
                             OBSERVER_FLOOR)
     lo = np.asarray(preset.workspace_lo, dtype=float) + preset.agent_radius
     hi = np.asarray(preset.workspace_hi, dtype=float) - preset.agent_radius
@@ -570,12 +576,6 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
     trials = coerce_trials(pd.DataFrame(rows)[list(TRIAL_FIELDS)],
                            [f"batched {r['participant']} trial {r['trial']}" for r in rows])
     return CohortRun(trials, _frame_table(frame_store, summary, columns, rows) if frames else None)
-
-
-def _dead_zone() -> float:
-    from lsa.joystick import DEAD_ZONE
-
-    return DEAD_ZONE
 
 
 def _record(pid, person, session_seed, spec, summary, counts) -> dict:

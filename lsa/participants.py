@@ -66,6 +66,7 @@ class ParticipantParams:
 
 
 MODES = ("push", "release", "correct")
+OBSERVER_FLOOR = 1e-4  # the observer never rules a goal out for good (the Eq. 2 floor of its belief)
 
 
 def stick_noise(seed: int, trial: int, preset) -> np.ndarray:
@@ -123,7 +124,7 @@ class SimulatedParticipant(Participant):
             seen, where = self.delay.popleft()
             if norm(seen) > 1e-9:
                 log_lik = self.observer.log_prob(seen, where, trial.system.goals)
-                self.o = posterior(self.o, log_lik, 1e-4)
+                self.o = posterior(self.o, log_lik, OBSERVER_FLOOR)
 
     def _decide(self, own: int) -> str:
         others = np.delete(self.o, own)
