@@ -60,6 +60,8 @@ def study_results(trials: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Per-participant means of the Phase-1 measures (long) and their Friedman tests."""
     phase1 = analysis.add_derived_measures(trials[trials.phase == 1])
     names = [m for m, _ in MEASURES]
+    if phase1.lam.nunique() < 2:  # all conditions at one λ: nothing to compare
+        return analysis.per_participant(phase1, names), pd.DataFrame(columns=["measure", "test", "p"])
     return analysis.per_participant(phase1, names), analysis.friedman_table(phase1, names)
 
 
@@ -88,7 +90,8 @@ def draw_results(fig: Figure, long: pd.DataFrame, tests: pd.DataFrame) -> None:
         ax.set_xticks(range(len(conds)), [f"λ = {c:g}" for c in conds])
         ax.set_xlim(-0.5, len(conds) - 0.5)
         ax.set_ylabel(label)
-        ax.set_title(f"({'abcd'[k]}) Friedman p = {friedman.get(measure, np.nan):.2g}", loc="left", fontsize=9)
+        test = f"Friedman p = {friedman[measure]:.2g}" if measure in friedman else "one λ: no test"
+        ax.set_title(f"({'abcd'[k]}) {test}", loc="left", fontsize=9)
     n = len(people)
     fig.suptitle(figures.title(f"What if? 2D study, Phase 1, {n} participants", synthetic=True), fontsize=11)
     fig.subplots_adjust(left=0.05, right=0.99, bottom=0.12, top=0.78, wspace=0.35)

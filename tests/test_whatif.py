@@ -51,6 +51,14 @@ def test_the_panels_show_the_paper_statistics_of_the_cohort(app):
                                                              "control_effort", "duration"}
 
 
+def test_one_shared_lambda_draws_without_a_test(app):
+    for k in range(3):
+        app.sliders[f"lam_{k}"].value = 2.0
+    long, tests = app.results
+    assert set(long.lam) == {2.0} and tests.empty and "re-simulated" in app.status.value
+    app.reset()
+
+
 def test_tuned_lambda_is_the_smallest_within_tolerance_of_the_best():
     t = pd.DataFrame({"lam": [0.0, 0.0, 2.0, 2.0, 8.0, 8.0], "seed": [1.0, 2.0] * 3,
                       "prediction_accuracy": [0.1, 0.3, 0.84, 0.86, 0.9, 0.86]})
