@@ -58,7 +58,8 @@ def sweep(grid: Mapping[str, Iterable], seeds: Iterable[int] = (2026,), *, parti
     address : str, optional
         A Dask scheduler address (``tcp://host:8786``); default: local processes.
     workers : int, optional
-        Local worker processes (default: every core).
+        Local worker processes (default: every core). They are spawned, so a script that
+        calls ``sweep`` must do so under ``if __name__ == "__main__":``.
     progress : bool
         Show a progress bar.
 
