@@ -97,34 +97,41 @@ def cohort_measures(point: dict, seed: int, *, participants: int, per_condition:
     from lsa import analysis
     from lsa.batch import simulate_plane_study
 
-    preset_fields = {f.name for f in dataclasses.fields(preset)}
-    changes = {k: v for k, v in point.items() if k in preset_fields}
-    if LAMBDA in point:
-        changes["lambdas"] = (float(point[LAMBDA]),)
-    params = ParticipantParams(**{k: v for k, v in point.items() if k in _participant_fields()})
-    run = simulate_plane_study(preset.replace(**changes), participants=participants, seed=seed, params=params,
+    cohort_preset, params = configure(point, preset)
+    run = simulate_plane_study(cohort_preset, participants=participants, seed=seed, params=params,
                                per_condition=per_condition, phases=phases, parallel=False)
     trials = analysis.add_derived_measures(run.trials)
     parts = []
     for phase, measures in ((1, PHASE1_MEASURES), (2, PHASE2_MEASURES)):
         if phase in phases:
-            subset = trials[trials.phase == phase]
-            per_person = subset.groupby(["participant", "lam"])[list(measures)].mean()
-            parts.append(per_person.groupby("lam").mean().astype(float))
+            long = analysis.per_participant(trials[trials.phase == phase], measures)
+            parts.append(long.groupby(["lam", "measure"]).value.mean().unstack("measure"))
     table = pd.concat(parts, axis=1).reset_index()
     fixed = {name: value for name, value in point.items() if name != LAMBDA}
     table = table.assign(**fixed, seed=float(seed), n_participants=float(trials.participant.nunique()),
                          data="synthetic")
-    measures = [c for c in table.columns if c in PHASE1_MEASURES + PHASE2_MEASURES]
+    measures = [m for m in PHASE1_MEASURES + PHASE2_MEASURES if m in table]
     return table[[*fixed, "seed", "lam", "n_participants", *measures, "data"]]
 
 
-def _participant_fields() -> set[str]:
-    return {f.name for f in dataclasses.fields(ParticipantParams)}
+def configure(settings: Mapping, preset: StudyPreset = PAPER_2D,
+              params: ParticipantParams | None = None) -> tuple[StudyPreset, ParticipantParams]:
+    """Apply named settings: preset fields to ``preset``, ``ParticipantParams`` fields to
+    ``params`` (default: the model's defaults), and ``"lam"`` as the one λ condition."""
+    _check_names(settings, preset)
+    changes = {k: v for k, v in settings.items() if k in _fields(preset)}
+    if LAMBDA in settings:
+        changes["lambdas"] = (float(settings[LAMBDA]),)
+    people = {k: v for k, v in settings.items() if k in _fields(ParticipantParams)}
+    return preset.replace(**changes), dataclasses.replace(params or ParticipantParams(), **people)
 
 
-def _check_names(grid: dict, preset: StudyPreset) -> None:
-    known = {f.name for f in dataclasses.fields(preset)} | _participant_fields() | {LAMBDA}
+def _fields(cls) -> set[str]:
+    return {f.name for f in dataclasses.fields(cls)}
+
+
+def _check_names(grid: Mapping, preset: StudyPreset) -> None:
+    known = _fields(preset) | _fields(ParticipantParams) | {LAMBDA}
     unknown = sorted(set(grid) - known)
     if unknown:
         raise ValueError(f"unknown sweep parameter(s) {unknown}; use preset or ParticipantParams fields, or 'lam'")

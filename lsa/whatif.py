@@ -24,6 +24,7 @@ from lsa import analysis, figures
 from lsa.batch import simulate_plane_study
 from lsa.participants import ParticipantParams
 from lsa.presets import PAPER_2D, StudyPreset
+from lsa.sweep import configure
 
 MEASURES = (("understanding_rate", "understanding rate"), ("prediction_accuracy", "prediction accuracy"),
             ("control_effort", "control effort (px/s, Eq. 14)"), ("duration", "task duration (s)"))
@@ -138,11 +139,8 @@ class WhatIfApp:
     def settings(self) -> tuple[StudyPreset, ParticipantParams]:
         """The preset and participant parameters the sliders describe."""
         values = {k.name: self.sliders[k.name].value * k.scale for k in KNOBS}
-        lambdas = tuple(values.pop(f"lam_{i}") for i in range(3))
-        system = {k: v for k, v in values.items() if hasattr(self.preset, k)}
-        people = {k: v for k, v in values.items() if k not in system}
-        return (self.preset.replace(lambdas=lambdas, **system),
-                ParticipantParams(**{**vars(self.params), **people}))
+        values["lambdas"] = tuple(values.pop(f"lam_{i}") for i in range(3))
+        return configure(values, self.preset, self.params)
 
     def reset(self) -> None:
         """All sliders back to the preset's and the participant model's defaults, one update."""
