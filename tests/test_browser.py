@@ -143,6 +143,15 @@ def _open(browser, lab, notebook: str):
     return page
 
 
+def _live_view(browser, lab, notebook: str, timeout: float):
+    """Open ``notebook``, run it, and return the page and its live view once shown."""
+    page = _open(browser, lab, notebook)
+    view = page.locator(".lsa-play-view").first
+    view.wait_for(state="visible", timeout=timeout)
+    view.scroll_into_view_if_needed()
+    return page, view
+
+
 def _state(page, css=".lsa-play-status") -> tuple[float, list[float]]:
     status = page.locator(css, has_text="t =")
     status.wait_for(timeout=20_000)  # empty until the loop's first frame after Start
@@ -169,11 +178,8 @@ def _hold(page, key: str, seconds: float) -> list[float]:
 
 
 def test_plane_study_in_the_browser(browser, lab):
-    page = _open(browser, lab, "03-plane-study.ipynb")
+    page, view = _live_view(browser, lab, "03-plane-study.ipynb", timeout=120_000)
     shots = lab["artifacts"]
-    view = page.locator(".lsa-play-view").first
-    view.wait_for(state="visible", timeout=120_000)
-    view.scroll_into_view_if_needed()
     page.screenshot(path=shots / "01-plane-notebook.png")
 
     page.locator(".lsa-play-start").click()
@@ -227,11 +233,8 @@ def test_plane_study_in_the_browser(browser, lab):
 
 
 def test_cr5_study_in_the_browser(browser, lab):
-    page = _open(browser, lab, "04-cr5-study.ipynb")
+    page, view = _live_view(browser, lab, "04-cr5-study.ipynb", timeout=180_000)
     shots = lab["artifacts"]
-    view = page.locator(".lsa-play-view").first
-    view.wait_for(state="visible", timeout=180_000)
-    view.scroll_into_view_if_needed()
     before = view.get_attribute("src")
     page.locator(".lsa-play-start").first.click()
     view.hover()
