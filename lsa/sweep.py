@@ -105,7 +105,7 @@ def cohort_measures(point: dict, seed: int, *, participants: int, per_condition:
     for phase, measures in ((1, PHASE1_MEASURES), (2, PHASE2_MEASURES)):
         if phase in phases:
             long = analysis.per_participant(trials[trials.phase == phase], measures)
-            parts.append(long.groupby(["lam", "measure"]).value.mean().unstack("measure"))
+            parts.append(long.groupby(["lam", "measure"]).value.mean().unstack("measure").rename_axis(columns=None))
     table = pd.concat(parts, axis=1).reset_index()
     fixed = {name: value for name, value in point.items() if name != LAMBDA}
     table = table.assign(**fixed, seed=float(seed), n_participants=float(trials.participant.nunique()),
