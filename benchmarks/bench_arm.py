@@ -16,9 +16,9 @@ import numpy as np
 import pybullet
 
 import lsa
-from lsa.trial import Trial, run, straight_user
-from lsa.worlds import cr5
-from lsa.worlds.arm import ArmWorld
+from lsa.sim.trial import Trial, run, straight_user
+from lsa.sim.worlds import cr5
+from lsa.sim.worlds.arm import ArmWorld
 
 
 def main():

@@ -22,9 +22,9 @@ from bench_step import plain_step
 
 import lsa
 from lsa import study
-from lsa.batch import BatchSharedAutonomy, simulate_plane_study
-from lsa.participants import SimulatedParticipant
-from lsa.worlds import KinematicWorld
+from lsa.sim.batch import BatchSharedAutonomy, simulate_plane_study
+from lsa.sim.participants import SimulatedParticipant
+from lsa.sim.worlds import KinematicWorld
 
 P = lsa.PAPER_2D
 N = 1024

@@ -17,7 +17,7 @@ import numpy as np
 from scipy.special import logsumexp
 
 import lsa
-from lsa.batch import BatchSharedAutonomy
+from lsa.sim.batch import BatchSharedAutonomy
 
 P = lsa.PAPER_2D
 

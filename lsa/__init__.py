@@ -14,23 +14,22 @@ Eq.        what                                        where
 9          task value                                  ``task_value``
 10         authority blend                             ``Authority.blend``
 11-13      adaptive authority β(b, d)                  ``Authority.beta``
-14         control effort                              ``lsa.analysis.control_effort``
+14         control effort                              ``lsa.stats.analysis.control_effort``
 =========  ==========================================  ==================
 
 The core (``model``, ``legibility``, ``authority``, ``assist``, ``presets``) is
 pure numpy; worlds, widgets, logs, statistics and figures live around it.
-``lsa.batch`` compiles Eq. 1 for many 2D trials at once (what-if studies and
+``lsa.sim.batch`` compiles Eq. 1 for many 2D trials at once (what-if studies and
 sweeps) and is tested against the functions above, which stay the specification.
 """
 
-from lsa.assist import SharedAutonomy, StepRecord
-from lsa.authority import Authority
-from lsa.legibility import Evaluation, LegiblePolicy, cone_directions, legibility, task_value
-from lsa.model import UserModel, action_grid, unit_directions, update_belief
-from lsa.presets import PAPER_2D, PAPER_CR5, StudyPreset
-from lsa.worlds.cr5 import CR5_URDF
-
-__version__ = "0.1.0"
+from lsa.core.assist import SharedAutonomy, StepRecord
+from lsa.core.authority import Authority
+from lsa.core.legibility import Evaluation, LegiblePolicy, cone_directions, legibility, task_value
+from lsa.core.model import UserModel, action_grid, unit_directions, update_belief
+from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
+from lsa.data import __version__ as __version__
+from lsa.sim.worlds.cr5 import CR5_URDF
 
 __all__ = [
     "CR5_URDF", "PAPER_2D", "PAPER_CR5", "Authority", "Evaluation", "LegiblePolicy", "SharedAutonomy",

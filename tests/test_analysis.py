@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 import scipy.stats
 
-from lsa import analysis
+from lsa.stats import analysis
 
 
 def _trials(rng, n=12, lams=(0.0, 5.0, 10.0), per=5, shift=(0.0, 1.0, 1.5)):
@@ -16,12 +16,6 @@ def _trials(rng, n=12, lams=(0.0, 5.0, 10.0), per=5, shift=(0.0, 1.0, 1.5)):
                 rows.append(dict(participant=f"P{p:02d}", lam=lam, trial=k,
                                  x=rng.normal(sh, 1.0), y=float(rng.integers(1, 11))))
     return pd.DataFrame(rows)
-
-
-def test_control_effort_is_eq14():
-    assert analysis.control_effort([[3.0, 4.0], [0.0, 0.0], [0.0, 1.5]]) == pytest.approx(6.5 / 3)
-    with pytest.raises(ValueError, match=r"shape \(0,\)"):
-        analysis.control_effort([])
 
 
 def test_per_participant_means_and_exclusion_warning_names_them():

@@ -5,9 +5,9 @@ import pybullet
 import pytest
 
 import lsa
-from lsa.trial import Trial, run, straight_user
-from lsa.worlds import cr5
-from lsa.worlds.arm import ArmWorld
+from lsa.sim.trial import Trial, run, straight_user
+from lsa.sim.worlds import cr5
+from lsa.sim.worlds.arm import ArmWorld
 
 P = lsa.PAPER_CR5
 

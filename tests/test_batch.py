@@ -5,10 +5,12 @@ import pandas as pd
 import pytest
 
 import lsa
-from lsa import analysis, logs, study
-from lsa.batch import TABLE_TOLERANCE, BatchSharedAutonomy, LogZTable, simulate_plane_study
-from lsa.participants import SimulatedParticipant
-from lsa.worlds import KinematicWorld
+from lsa import study
+from lsa.data import logs
+from lsa.sim.batch import TABLE_TOLERANCE, BatchSharedAutonomy, LogZTable, simulate_plane_study
+from lsa.sim.participants import SimulatedParticipant
+from lsa.sim.worlds import KinematicWorld
+from lsa.stats import analysis
 
 P = lsa.PAPER_2D
 
@@ -99,7 +101,7 @@ def _per_step_cohort(tmp_path, make_world, participants):
 @pytest.mark.parametrize("world", ["kinematic", "pymunk"])
 def test_a_batched_cohort_reproduces_the_per_step_cohort_frame_by_frame(tmp_path, world):
     """Same participants, seeds and protocol; the pymunk world agrees because the trials stay in free space."""
-    from lsa.worlds.plane import PlaneWorld
+    from lsa.sim.worlds.plane import PlaneWorld
 
     trials, frames = _per_step_cohort(tmp_path, KinematicWorld if world == "kinematic" else PlaneWorld, 1)
     for normaliser in ("exact", "table"):

@@ -37,7 +37,7 @@ def run(kc, code: str, timeout: float = 30.0) -> str:
 
 
 def test_stick_changes_reach_the_running_loop(kernel):
-    run(kernel, "import numpy as np\nfrom lsa import live, study\n"
+    run(kernel, "import numpy as np\nfrom lsa import study\nfrom lsa.study import live\n"
                 "app = live.PlayApp(study.PLANE, lam=0.0, goal=1)\npad = app.joystick.joysticks[2]\n"
                 "app.start()")
     time.sleep(0.5)

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from lsa import logs
+from lsa.data import logs
 
 
 def _record(n, **kw):

@@ -11,8 +11,9 @@ import pandas as pd
 import pytest
 from conftest import cr5_data_dir
 
-from lsa import analysis, fetch, paperdata
-from lsa.logs import LogError
+from lsa import analysis as analysis_cli
+from lsa.data.logs import LogError
+from lsa.stats import fetch, paperdata
 
 DATA = cr5_data_dir()
 needs_data = pytest.mark.skipif(DATA is None and not os.environ.get("CI"),
@@ -29,7 +30,7 @@ def published():
 @needs_data
 def test_section_v_b_is_reproduced_exactly(published, tmp_path):
     out = tmp_path / "cr5.csv"
-    assert analysis.main(["cr5", "--data", str(DATA), "--out", str(out)]) == 0
+    assert analysis_cli.main(["cr5", "--data", str(DATA), "--out", str(out)]) == 0
     table = pd.read_csv(out).set_index(["measure", "test"])
     paper = {  # §V-B: mean ± sd (λ=0) → mean ± sd (λ=1), W, p
         "intuitiveness": (5.08, 1.48, 8.25, 2.06, 5.50, "0.003"),

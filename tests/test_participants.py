@@ -7,10 +7,12 @@ import numpy as np
 import pytest
 
 import lsa
-from lsa import cohorts, joystick, logs, study
-from lsa.participants import MODES, ParticipantParams, SimulatedParticipant
-from lsa.trial import Trial
-from lsa.worlds import KinematicWorld
+from lsa import study
+from lsa.data import logs
+from lsa.sim.participants import MODES, ParticipantParams, SimulatedParticipant
+from lsa.sim.trial import Trial
+from lsa.sim.worlds import KinematicWorld
+from lsa.study import cohorts, joystick
 
 P = lsa.PAPER_2D
 

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 import lsa
-from lsa.trial import Trial, run, straight_user
-from lsa.worlds import KinematicWorld
-from lsa.worlds.plane import PlaneWorld
+from lsa.sim.trial import Trial, run, straight_user
+from lsa.sim.worlds import KinematicWorld
+from lsa.sim.worlds.plane import PlaneWorld
 
 P = lsa.PAPER_2D
 

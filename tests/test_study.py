@@ -5,8 +5,9 @@ from collections import Counter
 import numpy as np
 import pytest
 
-from lsa import joystick as js
-from lsa import logs, study
+from lsa import study
+from lsa.data import logs
+from lsa.study import joystick as js
 
 
 def test_plane_protocol_counts_balance_and_seeded_order():

@@ -1,12 +1,12 @@
-"""lsa.sweep: local processes and a Dask LocalCluster give the same tidy table."""
+"""lsa.sim.sweep: local processes and a Dask LocalCluster give the same tidy table."""
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from lsa.batch import simulate_plane_study
-from lsa.presets import PAPER_2D
-from lsa.sweep import PHASE1_MEASURES, cohort_measures, sweep
+from lsa.core.presets import PAPER_2D
+from lsa.sim.batch import simulate_plane_study
+from lsa.sim.sweep import PHASE1_MEASURES, cohort_measures, sweep
 
 GRID = {"lam": [0.0, 10.0], "beta_min": [0.2, 0.4], "observer_beta_r": [1.5]}
 

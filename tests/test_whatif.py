@@ -3,9 +3,9 @@
 import pandas as pd
 import pytest
 
-from lsa import analysis
-from lsa.batch import simulate_plane_study
-from lsa.whatif import KNOBS, WhatIfApp, study_results, tuned_lambda
+from lsa.sim.batch import simulate_plane_study
+from lsa.stats import analysis
+from lsa.study.whatif import KNOBS, WhatIfApp, study_results, tuned_lambda
 
 
 @pytest.fixture(scope="module")

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 import lsa
-from lsa.trial import Trial, run, straight_user
-from lsa.worlds import KinematicWorld, clip_speed
+from lsa.sim.trial import Trial, run, straight_user
+from lsa.sim.worlds import KinematicWorld, clip_speed
 
 
 def test_one_second_at_50_px_s_moves_50_px():
@@ -55,7 +55,7 @@ def test_trial_frames_summary_and_progress():
     for k in range(60):
         trial.step(push(trial) if k % 2 else np.zeros(2), lateness=0.002)
     f = trial.frames()
-    assert len(f) == 60 and list(f.columns) == lsa.logs.frame_columns(2, 2)
+    assert len(f) == 60 and list(f.columns) == lsa.data.logs.frame_columns(2, 2)
     assert (f.lateness == 0.002).all() and f.t.iloc[-1] == pytest.approx(59 / 30)
     assert trial.summary()["control_effort"] == pytest.approx(12.5)  # Eq. 14: half the frames at 25
     assert 0 < trial.progress < 0.5 and trial.summary()["reached_goal"] is None

@@ -1,7 +1,7 @@
 """The numbers the paper reports (§IV-B, §V-B), for side-by-side comparison.
 
 These are the paper's text, typed in once; the kit's own results always come
-from logged trials through ``lsa.analysis``.
+from logged trials through ``lsa.stats.analysis``.
 """
 
 import pandas as pd

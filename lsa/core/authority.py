@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from lsa import _checks
-from lsa.model import norm
+from lsa.core import checks
+from lsa.core.model import norm
 
 
 class Authority:
@@ -32,16 +32,16 @@ class Authority:
 
     def __init__(self, beta_base: float, beta_min: float, b_thresh: float, d_min: float,
                  d_max: float, eps: float):
-        self.beta_base = _checks.in_range("beta_base", beta_base, 0.0, 1.0)
-        self.beta_min = _checks.in_range("beta_min", beta_min, 0.0, 1.0)
+        self.beta_base = checks.in_range("beta_base", beta_base, 0.0, 1.0)
+        self.beta_min = checks.in_range("beta_min", beta_min, 0.0, 1.0)
         if beta_min > beta_base:
             raise ValueError(f"beta_min={beta_min!r} must not exceed beta_base={beta_base!r}")
-        self.b_thresh = _checks.in_range("b_thresh", b_thresh, 0.0, 1.0, hi_open=True)
-        self.d_min = _checks.non_negative("d_min", d_min)
-        self.d_max = _checks.non_negative("d_max", d_max)
+        self.b_thresh = checks.in_range("b_thresh", b_thresh, 0.0, 1.0, hi_open=True)
+        self.d_min = checks.non_negative("d_min", d_min)
+        self.d_max = checks.non_negative("d_max", d_max)
         if d_min >= d_max:
             raise ValueError(f"d_min={d_min!r} must be less than d_max={d_max!r}")
-        self.eps = _checks.non_negative("eps", eps)
+        self.eps = checks.non_negative("eps", eps)
 
     def confidence_modulation(self, b):
         """Eq. 12: α(b) = clip((b − b_thresh) / (1 − b_thresh), 0, 1)."""
@@ -73,8 +73,8 @@ class Authority:
 
     def blend(self, a_h, a_r, beta):
         """Eq. 10: a = a_R if ‖a_H‖ < ε, else β a_H + (1 − β) a_R (row-wise)."""
-        a_h = _checks.finite_array("a_h", a_h)
-        a_r = _checks.finite_array("a_r", a_r, dim=a_h.shape[-1])
+        a_h = checks.finite_array("a_h", a_h)
+        a_r = checks.finite_array("a_r", a_r, dim=a_h.shape[-1])
         beta = np.asarray(beta, dtype=float)
         if not np.all((beta >= 0) & (beta <= 1)):
             raise ValueError(f"beta must be in [0, 1], got {beta!r}")

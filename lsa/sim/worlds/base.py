@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from lsa.model import norm
-from lsa.presets import StudyPreset
+from lsa.core.model import norm
+from lsa.core.presets import StudyPreset
 
 
 def clip_speed(a: np.ndarray, vmax: float) -> np.ndarray:
@@ -20,7 +20,7 @@ class World:
     ``inside_goals`` lists the goal regions the state is in. The worlds do not
     end trials: in the paper's 2D layout the two 20 px regions overlap (the
     goals are 36 px apart), so a straight approach to Goal 1 passes through
-    Goal 0's region; a trial ends when its own goal is reached (``lsa.trial``).
+    Goal 0's region; a trial ends when its own goal is reached (``lsa.sim.trial``).
 
     Subclasses implement ``_reset(rng) -> state`` and ``_advance(velocity) -> state``
     (one control period at a velocity already clipped to ``vmax``).

@@ -20,48 +20,14 @@ from pathlib import Path
 
 import numpy as np
 
-import lsa
-from lsa import joystick as js
-from lsa.assist import SharedAutonomy
-from lsa.logs import LogError, TrialLogger, write_atomic
-from lsa.presets import PAPER_2D, PAPER_CR5, StudyPreset
-from lsa.trial import Trial
-from lsa.worlds.base import World
-
-
-@dataclass(frozen=True)
-class TrialSpec:
-    """One trial of a protocol: its phase, λ, true goal, and what to ask."""
-
-    trial: int  # 1-based index within the participant's session
-    phase: int
-    lam: float
-    goal: int
-    pause: bool  # midpoint questions at 50 % progress (plane Phase 1)
-    rate: bool  # 1-10 ratings after the trial
-
-
-def plane_protocol(seed: int, preset: StudyPreset = PAPER_2D, per_condition: int = 5) -> list[TrialSpec]:
-    """§IV-A. Phase 1: ``per_condition`` trials per λ in a seeded random order, with a random
-    goal each, pausing at 50 %. Phase 2: one trial per λ in sequence, then ratings."""
-    rng = np.random.default_rng(seed)
-    lams = np.repeat(preset.lambdas, per_condition)
-    rng.shuffle(lams)
-    n_goals = len(preset.goals)
-    specs = [TrialSpec(i + 1, 1, float(lam), int(rng.integers(n_goals)), True, False) for i, lam in enumerate(lams)]
-    specs += [TrialSpec(len(specs) + k + 1, 2, float(lam), int(rng.integers(n_goals)), False, True)
-              for k, lam in enumerate(preset.lambdas)]
-    return specs
-
-
-def cr5_protocol(seed: int, preset: StudyPreset = PAPER_CR5, per_condition: int = 5) -> list[TrialSpec]:
-    """§V-A: ``per_condition`` trials per λ, seeded random order and goals, no pause
-    (stopping the arm mid-motion would be unsafe), ratings after every trial."""
-    rng = np.random.default_rng(seed)
-    lams = np.repeat(preset.lambdas, per_condition)
-    rng.shuffle(lams)
-    return [TrialSpec(i + 1, 1, float(lam), int(rng.integers(len(preset.goals))), False, True)
-            for i, lam in enumerate(lams)]
+from lsa.core.assist import SharedAutonomy
+from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
+from lsa.data import __version__
+from lsa.data.logs import LogError, TrialLogger, write_atomic
+from lsa.data.protocol import Participant, TrialSpec, cr5_protocol, plane_protocol
+from lsa.sim.trial import Trial
+from lsa.sim.worlds.base import World
+from lsa.study import joystick as js
 
 
 @dataclass(frozen=True)
@@ -75,13 +41,13 @@ class StudyDesign:
 
 
 def _plane_world(preset):
-    from lsa.worlds.plane import PlaneWorld
+    from lsa.sim.worlds.plane import PlaneWorld
 
     return PlaneWorld(preset)
 
 
 def _arm_world(preset):
-    from lsa.worlds.arm import ArmWorld
+    from lsa.sim.worlds.arm import ArmWorld
 
     return ArmWorld(preset)
 
@@ -119,7 +85,7 @@ class StudySession:
         self.design, self.synthetic = design, synthetic
         self.logger = TrialLogger(root, design.name, participant, resume=resume)
         self.participant = participant
-        self.source = source or f"lsa {lsa.__version__}"
+        self.source = source or f"lsa {__version__}"
         settings = self._session_settings(seed, per_condition, resume)
         self.seed, self.per_condition = settings["seed"], settings["per_condition"]
         self.specs = design.protocol(self.seed, design.preset, per_condition=self.per_condition)
@@ -234,28 +200,6 @@ def _unit(design: StudyDesign) -> str:
     return "px" if design.preset.dim == 2 else "m"
 
 
-class Participant:
-    """What a stand-in participant does: the stick, the two answers, the ratings."""
-
-    synthetic = True
-
-    def begin(self, session: StudySession, trial: Trial) -> None:
-        """Called when a trial starts (it knows its true goal, as a person would)."""
-
-    def stick(self, trial: Trial) -> np.ndarray:
-        raise NotImplementedError
-
-    def answer(self, trial: Trial) -> tuple[bool, int]:
-        raise NotImplementedError
-
-    def rate(self, trial: Trial) -> tuple[int, int]:
-        raise NotImplementedError
-
-    def frame_columns(self) -> dict[str, list]:
-        """Extra per-frame columns for the log (a simulated participant's mode, say)."""
-        return {}
-
-
 class ScriptedParticipant(Participant):
     """A fixed script for tests and demos, not a model of people: pushes straight at its
     goal; says the robot understood when the last fused motion points nearer its goal
@@ -283,7 +227,7 @@ def run_session(session: StudySession, participant: Participant, max_trials: int
         trial = session.begin_trial()
         participant.begin(session, trial)
         # the stand-in pushes the stick; the joystick's dead zone applies as for a person
-        while (event := session.tick(vmax * js.apply_dead_zone(participant.stick(trial)))) != "ended":
+        while (event := session.tick(vmax * js.apply_dead_zone(participant.stick(trial), session.design.preset.dead_zone))) != "ended":
             if event == "pause":
                 session.answer(*participant.answer(trial))
         if session.spec.rate:

@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lsa import _checks
-from lsa.model import UserModel, norm
+from lsa.core import checks
+from lsa.core.model import UserModel, norm
 
 GOLDEN_ANGLE = np.pi * (3.0 - np.sqrt(5.0))
 
@@ -18,7 +18,7 @@ def legibility(model: UserModel, a, s, goals, target: int) -> np.ndarray:
     Positive when ``a`` is more typical of goal ``target`` than of any other
     goal. Shape ``a.shape[:-1]``. Needs at least two goals (a competitor).
     """
-    goals = _checks.goals_array(goals, min_goals=2)
+    goals = checks.goals_array(goals, min_goals=2)
     target = _goal_index(target, goals.shape[0])
     return legibility_from_log_prob(model.log_prob(a, s, goals), target)
 
@@ -31,9 +31,9 @@ def legibility_from_log_prob(log_prob: np.ndarray, target: int) -> np.ndarray:
 
 def task_value(a, s, goal, dt: float) -> np.ndarray:
     """Eq. 9: Q(a, s, θ*) = −‖θ* − (s + Δt·a)‖, the distance left after one step."""
-    goal = _checks.finite_array("goal", goal, ndim=1)
-    s = _checks.finite_array("s", s, dim=goal.shape[0])
-    a = _checks.finite_array("a", a, dim=goal.shape[0])
+    goal = checks.finite_array("goal", goal, ndim=1)
+    s = checks.finite_array("s", s, dim=goal.shape[0])
+    a = checks.finite_array("a", a, dim=goal.shape[0])
     return task_value_kernel(a, s, goal, dt)
 
 
@@ -103,34 +103,34 @@ class LegiblePolicy:
 
     A_R holds ``n_candidates`` actions of speed ``vmax`` spread over a cone of
     ``half_angle`` around the direction to θ* (§III-D). ``q_unit`` is the length
-    in which Q is counted (see ``lsa.presets``): Eq. 8 adds nats to a length, so
+    in which Q is counted (see ``lsa.core.presets``): Eq. 8 adds nats to a length, so
     λ only keeps its meaning across unit systems if Q's unit is fixed.
     """
 
     def __init__(self, model: UserModel, lam: float, vmax: float, *, half_angle: float = np.deg2rad(60),
                  n_candidates: int = 31, q_unit: float = 1.0):
         self.model = model
-        self.lam = _checks.non_negative("lam", lam)
-        self.vmax = _checks.positive("vmax", vmax)
-        self.half_angle = _checks.in_range("half_angle", half_angle, 0.0, np.pi)
+        self.lam = checks.non_negative("lam", lam)
+        self.vmax = checks.positive("vmax", vmax)
+        self.half_angle = checks.in_range("half_angle", half_angle, 0.0, np.pi)
         if int(n_candidates) < 1:
             raise ValueError(f"n_candidates must be >= 1, got {n_candidates!r}")
         self.n_candidates = int(n_candidates)
-        self.q_unit = _checks.positive("q_unit", q_unit)
+        self.q_unit = checks.positive("q_unit", q_unit)
         self._local = vmax * local_cone(model.dim, self.half_angle, self.n_candidates)
 
     def candidates(self, s, goal) -> np.ndarray:
         """The candidate set A_R: ``(n_candidates, D)`` actions of speed vmax."""
-        goal = _checks.finite_array("goal", goal, dim=self.model.dim, ndim=1)
-        return self._candidates(_checks.finite_array("s", s, dim=goal.shape[0], ndim=1), goal)
+        goal = checks.finite_array("goal", goal, dim=self.model.dim, ndim=1)
+        return self._candidates(checks.finite_array("s", s, dim=goal.shape[0], ndim=1), goal)
 
     def evaluate(self, s, goals, belief) -> Evaluation:
         """Score every candidate for θ* = argmax belief (Eqs. 7-9)."""
-        goals = _checks.goals_array(goals, min_goals=2)
-        s = _checks.finite_array("s", s, dim=self.model.dim, ndim=1)
+        goals = checks.goals_array(goals, min_goals=2)
+        s = checks.finite_array("s", s, dim=self.model.dim, ndim=1)
         if goals.shape[1] != self.model.dim:
             raise ValueError(f"goals are {goals.shape[1]}-D but the model is {self.model.dim}-D")
-        b = _checks.distribution("belief", belief, goals.shape[0])
+        b = checks.distribution("belief", belief, goals.shape[0])
         return self._evaluate(s, goals, b, self.model._log_z(s, goals))
 
     def act(self, s, goals, belief) -> np.ndarray:

@@ -1,13 +1,13 @@
 """Parameter sweeps over synthetic 2D cohorts: all local cores, or a Dask cluster.
 
-Each grid point × seed is one synthetic study (``lsa.batch.simulate_plane_study``)
+Each grid point × seed is one synthetic study (``lsa.sim.batch.simulate_plane_study``)
 summarised into the study's measures per λ condition. Locally the cohorts run in
 worker processes on every core; given a Dask scheduler address the same call
 submits them to that cluster (``dask.distributed``; its workers need this kit
 installed from the same ``environment.lock``). Results come back in grid order,
 so the same call gives the same table wherever it runs.
 
-    >>> from lsa.sweep import sweep
+    >>> from lsa.sim.sweep import sweep
     >>> table = sweep({"lam": [0.0, 5.0]}, seeds=[1], participants=2, progress=False)
     >>> table[["lam", "seed", "n_participants"]].values.tolist()
     [[0.0, 1.0, 2.0], [5.0, 1.0, 2.0]]
@@ -27,8 +27,8 @@ from collections.abc import Iterable, Mapping
 import pandas as pd
 from tqdm.auto import tqdm
 
-from lsa.participants import ParticipantParams
-from lsa.presets import PAPER_2D, StudyPreset
+from lsa.core.presets import PAPER_2D, StudyPreset
+from lsa.sim.participants import ParticipantParams
 
 PHASE1_MEASURES = ("understanding_rate", "prediction_accuracy", "control_effort", "duration")
 PHASE2_MEASURES = ("intuitiveness", "collaboration")
@@ -94,8 +94,8 @@ def sweep(grid: Mapping[str, Iterable], seeds: Iterable[int] = (2026,), *, parti
 def cohort_measures(point: dict, seed: int, *, participants: int, per_condition: int, phases: tuple,
                     preset: StudyPreset) -> pd.DataFrame:
     """One grid point and seed: simulate the cohort (on one thread) and summarise it per λ."""
-    from lsa import analysis
-    from lsa.batch import simulate_plane_study
+    from lsa.sim.batch import simulate_plane_study
+    from lsa.stats import analysis
 
     cohort_preset, params = configure(point, preset)
     run = simulate_plane_study(cohort_preset, participants=participants, seed=seed, params=params,

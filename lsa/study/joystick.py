@@ -5,7 +5,7 @@ world's frame (2D: screen x right, y down), each component in [-1, 1], with
 the dead zone applied; ``velocity(vmax, trial)`` scales it to a_H. Widget
 joysticks ignore ``trial``; scripted ones use it to see the state.
 
-Dead zone: radial, ``DEAD_ZONE`` = 0.1 of full deflection. Below it the stick
+Dead zone: radial, ``StudyPreset.dead_zone`` (0.1 of full deflection in both PAPER presets). Below it the stick
 reads zero (a resting stick drifts a few percent); above it the magnitude is
 rescaled so that output still spans 0..1 smoothly. The authors' code zeroed
 each axis below 0.1 (2D) and 0.15 (CR5).
@@ -17,7 +17,9 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-DEAD_ZONE = 0.1  # fraction of full deflection
+from lsa.core.presets import PAPER_2D
+
+DEAD_ZONE = PAPER_2D.dead_zone  # the joysticks' default; a session passes its preset's
 
 
 def apply_dead_zone(stick, dead_zone: float = DEAD_ZONE) -> np.ndarray:

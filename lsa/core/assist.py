@@ -6,11 +6,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lsa import _checks
-from lsa.authority import Authority
-from lsa.legibility import Evaluation, LegiblePolicy
-from lsa.model import UserModel, action_grid, norm, posterior
-from lsa.presets import StudyPreset
+from lsa.core import checks
+from lsa.core.authority import Authority
+from lsa.core.legibility import Evaluation, LegiblePolicy
+from lsa.core.model import UserModel, action_grid, norm, posterior
+from lsa.core.presets import StudyPreset
 
 
 @dataclass(frozen=True)
@@ -48,11 +48,11 @@ class SharedAutonomy:
         self.model = model
         self.policy = policy
         self.authority = authority
-        self.goals = _checks.goals_array(goals, min_goals=2)
+        self.goals = checks.goals_array(goals, min_goals=2)
         if self.goals.shape[1] != model.dim:
             raise ValueError(f"goals are {self.goals.shape[1]}-D but the model is {model.dim}-D")
         n = self.goals.shape[0]
-        self.belief_floor = _checks.in_range("belief_floor", belief_floor, 0.0, 1.0 / n, hi_open=True)
+        self.belief_floor = checks.in_range("belief_floor", belief_floor, 0.0, 1.0 / n, hi_open=True)
         self.reset()
 
     @classmethod
@@ -72,12 +72,12 @@ class SharedAutonomy:
     def reset(self, belief=None) -> None:
         """Start a trial: uniform belief unless one is given."""
         n = self.goals.shape[0]
-        self.belief = np.full(n, 1.0 / n) if belief is None else _checks.distribution("belief", belief, n)
+        self.belief = np.full(n, 1.0 / n) if belief is None else checks.distribution("belief", belief, n)
 
     def step(self, s, a_h) -> StepRecord:
         """Act on b^t, fuse with a_H^t, then update the belief to b^{t+1}."""
-        s = _checks.finite_array("s", s, dim=self.model.dim, ndim=1)
-        a_h = _checks.finite_array("a_h", a_h, dim=self.model.dim, ndim=1)
+        s = checks.finite_array("s", s, dim=self.model.dim, ndim=1)
+        a_h = checks.finite_array("a_h", a_h, dim=self.model.dim, ndim=1)
         b = self.belief
         log_z = self.model._log_z(s, self.goals)  # shared by Eqs. 7 and 2 at this state
         ev = self.policy._evaluate(s, self.goals, b, log_z)

@@ -21,11 +21,12 @@ import ipywidgets as w
 import numpy as np
 from ipycanvas import Canvas, hold_canvas
 
-from lsa import joystick as js
-from lsa import paths
-from lsa.assist import SharedAutonomy
-from lsa.study import Participant, StudyDesign, StudySession, run_session
-from lsa.trial import Trial
+from lsa.core.assist import SharedAutonomy
+from lsa.data import paths
+from lsa.data.protocol import Participant
+from lsa.sim.trial import Trial
+from lsa.study import joystick as js
+from lsa.study.session import StudyDesign, StudySession, run_session
 
 GOAL_COLOURS = ("#6a4c93", "#1982c4", "#8ac926", "#ff924c")
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lsa import _checks
+from lsa.core import checks
 
 
 def action_grid(vmax: float, dim: int, n_directions: int = 72, n_speeds: int = 4) -> np.ndarray:
@@ -20,7 +20,7 @@ def action_grid(vmax: float, dim: int, n_directions: int = 72, n_speeds: int = 4
     sphere) times ``n_speeds`` speeds ``vmax * k / n_speeds`` (k = 1..n_speeds),
     plus the zero action. Returns ``(n_directions * n_speeds + 1, dim)``.
     """
-    _checks.positive("vmax", vmax)
+    checks.positive("vmax", vmax)
     if dim not in (2, 3):
         raise ValueError(f"dim must be 2 or 3, got {dim!r}")
     if n_directions < 3 or n_speeds < 1:
@@ -78,10 +78,10 @@ class UserModel:
     """
 
     def __init__(self, beta_r: float, lambda_e: float, dt: float, actions):
-        self.beta_r = _checks.positive("beta_r", beta_r)
-        self.lambda_e = _checks.non_negative("lambda_e", lambda_e)
-        self.dt = _checks.positive("dt", dt)
-        self.actions = _checks.finite_array("actions", actions, ndim=2)
+        self.beta_r = checks.positive("beta_r", beta_r)
+        self.lambda_e = checks.non_negative("lambda_e", lambda_e)
+        self.dt = checks.positive("dt", dt)
+        self.actions = checks.finite_array("actions", actions, ndim=2)
         if self.actions.shape[0] < 2:
             raise ValueError(f"actions must hold at least 2 actions, got {self.actions.shape[0]}")
         self._action_speed = norm(self.actions)
@@ -97,8 +97,8 @@ class UserModel:
 
     def log_normaliser(self, s, goals) -> np.ndarray:
         """log Z(s, θ) of Eq. 4 over the action set; shape ``s.shape[:-1] + (G,)``."""
-        goals = _checks.goals_array(goals)
-        return self._log_z(_checks.finite_array("s", s, dim=goals.shape[1]), goals)
+        goals = checks.goals_array(goals)
+        return self._log_z(checks.finite_array("s", s, dim=goals.shape[1]), goals)
 
     def log_prob(self, a, s, goals) -> np.ndarray:
         """Eq. 4: log π_H(a | s, θ) = β_r R(a, s, θ) − log Z(s, θ), for every goal θ.
@@ -129,11 +129,11 @@ class UserModel:
         return self.beta_r * self._reward(a, s, goals, norm(a)) - log_z
 
     def _inputs(self, a, s, goals):
-        goals = _checks.goals_array(goals)
+        goals = checks.goals_array(goals)
         d = goals.shape[1]
         if d != self.dim:
             raise ValueError(f"goals are {d}-D but the model's actions are {self.dim}-D")
-        return goals, _checks.finite_array("s", s, dim=d), _checks.finite_array("a", a, dim=d)
+        return goals, checks.finite_array("s", s, dim=d), checks.finite_array("a", a, dim=d)
 
 
 def update_belief(belief, model: UserModel, a_h, s, goals, floor: float = 1e-6) -> np.ndarray:
@@ -144,10 +144,10 @@ def update_belief(belief, model: UserModel, a_h, s, goals, floor: float = 1e-6) 
     underflow and the user can still switch goals after overwhelming evidence.
     The result is always a finite distribution.
     """
-    goals = _checks.goals_array(goals)
+    goals = checks.goals_array(goals)
     n = goals.shape[0]
-    b = _checks.distribution("belief", belief, n)
-    _checks.in_range("floor", floor, 0.0, 1.0 / n, hi_open=True)
+    b = checks.distribution("belief", belief, n)
+    checks.in_range("floor", floor, 0.0, 1.0 / n, hi_open=True)
     return posterior(b, model.log_prob(a_h, s, goals), floor)
 
 

@@ -1,15 +1,15 @@
 """The batched 2D engine: N independent trials per call, compiled with numba.
 
-The per-equation functions (``lsa.model``, ``lsa.legibility``, ``lsa.authority``,
-``lsa.assist``) are the specification. This module fuses one shared-autonomy
+The per-equation functions (``lsa.core.model``, ``lsa.core.legibility``, ``lsa.core.authority``,
+``lsa.core.assist``) are the specification. This module fuses one shared-autonomy
 step (Eq. 1: Eqs. 2, 4, 5, 7-13 in the order of ``SharedAutonomy.step``) into a
 compiled loop over trials, and runs whole synthetic 2D studies on it: the
-simulated participant of ``lsa.participants``, the kinematic world and the
+simulated participant of ``lsa.sim.participants``, the kinematic world and the
 §IV-A protocol, every trial of a cohort at once. ``tests/test_batch.py`` holds it
 to the specification: each step to 1e-12 on random inputs, each simulated trial
 frame by frame against the per-step kit.
 
-Where it is used: the live what-if notebook (07) and ``lsa.sweep``. Where the
+Where it is used: the live what-if notebook (07) and ``lsa.sim.sweep``. Where the
 pymunk world is still needed: ``make data`` and the live studies keep
 ``PlaneWorld``, whose walls stop the agent by contact; the engine's world is
 ``KinematicWorld``'s box clip, which agrees with pymunk in free space, where the
@@ -36,21 +36,20 @@ import numba as nb
 import numpy as np
 import pandas as pd
 
-import lsa
-from lsa import _checks
-from lsa.assist import SharedAutonomy
-from lsa.joystick import DEAD_ZONE
-from lsa.logs import TRIAL_FIELDS, coerce_trials, frame_columns
-from lsa.model import UserModel
-from lsa.participants import (
+from lsa.core import checks
+from lsa.core.assist import SharedAutonomy
+from lsa.core.model import UserModel
+from lsa.core.presets import PAPER_2D, StudyPreset
+from lsa.data import __version__
+from lsa.data.logs import TRIAL_FIELDS, coerce_trials, frame_columns
+from lsa.data.protocol import plane_protocol
+from lsa.sim.participants import (
     MODES,
     OBSERVER_FLOOR,
     ParticipantParams,
     SimulatedParticipant,
     stick_noise,
 )
-from lsa.presets import PAPER_2D, StudyPreset
-from lsa.study import plane_protocol
 
 TABLE_SIZE = 4096  # points over 1/d; at the 2D preset the measured error is 5.5e-14 nats
 TABLE_TOLERANCE = 1e-9  # nats: largest log Z error a table may have (|Δ Eq. 7| <= 2x, |Δ log b| <= 2x per step)
@@ -85,7 +84,7 @@ class LogZTable:
     Examples
     --------
     >>> import lsa
-    >>> from lsa.batch import LogZTable
+    >>> from lsa.sim.batch import LogZTable
     >>> m = lsa.UserModel(3.0, 0.01, 1 / 30, lsa.action_grid(50.0, 2))
     >>> LogZTable(m).max_error < 1e-9
     True
@@ -299,7 +298,7 @@ class BatchSharedAutonomy:
     Examples
     --------
     >>> import numpy as np, lsa
-    >>> from lsa.batch import BatchSharedAutonomy
+    >>> from lsa.sim.batch import BatchSharedAutonomy
     >>> sa = BatchSharedAutonomy(lsa.PAPER_2D, lams=[0.0, 5.0, 10.0])
     >>> out = sa.step(np.tile([100.0, 300.0], (3, 1)), np.tile([50.0, 0.0], (3, 1)))
     >>> out.action.shape, sa.belief.shape
@@ -310,7 +309,7 @@ class BatchSharedAutonomy:
         if preset.dim != 2:
             raise ValueError(f"the batched engine is 2D; {preset.name!r} is {preset.dim}-D")
         self.preset = preset
-        self.lams = _checks.finite_array("lams", np.atleast_1d(np.asarray(lams, dtype=float)), ndim=1)
+        self.lams = checks.finite_array("lams", np.atleast_1d(np.asarray(lams, dtype=float)), ndim=1)
         if np.any(self.lams < 0):
             raise ValueError(f"lams must be >= 0, got {self.lams[self.lams < 0]!r}")
         # the specification's own constructors check every parameter and build the action sets
@@ -333,13 +332,13 @@ class BatchSharedAutonomy:
             return
         b = np.broadcast_to(np.asarray(belief, dtype=float), (self.n, g)).copy()
         for row in b:
-            _checks.distribution("belief", row, g)
+            checks.distribution("belief", row, g)
         self.belief = b
 
     def step(self, states, a_h) -> BatchStep:
         """Act on b^t, fuse with a_H^t, update to b^{t+1}, for every trial; shapes (N, 2)."""
-        states = _checks.finite_array("states", states, dim=2, ndim=2)
-        a_h = _checks.finite_array("a_h", a_h, dim=2, ndim=2)
+        states = checks.finite_array("states", states, dim=2, ndim=2)
+        a_h = checks.finite_array("a_h", a_h, dim=2, ndim=2)
         if states.shape[0] != self.n or a_h.shape[0] != self.n:
             raise ValueError(f"states and a_h need {self.n} rows, got {states.shape[0]} and {a_h.shape[0]}")
         before = self.belief.copy()
@@ -352,7 +351,7 @@ class BatchSharedAutonomy:
         return BatchStep(belief=before, **out)
 
 
-# -- whole trials: the simulated participant of lsa.participants in the kinematic world -------
+# -- whole trials: the simulated participant of lsa.sim.participants in the kinematic world -------
 
 # Participant scalars: delay in frames, OU coefficients, noise scales, dead zone, answer threshold.
 Person = namedtuple("Person", "lag keep shock_gain direction_sd magnitude magnitude_sd dead_zone answer_confidence "
@@ -480,20 +479,20 @@ def _trials(owns, lams, pauses, release_conf, correct_conf, noise, start, goals,
                obs_norm, local, actions, person, arena, frames[i], summary[i], counts[i])
 
 
-# Trials over all cores; and on one thread, for callers that parallelise themselves (lsa.sweep's
+# Trials over all cores; and on one thread, for callers that parallelise themselves (lsa.sim.sweep's
 # workers: numba's thread pools must not be entered from several threads at once).
 _TRIALS = {True: nb.njit(cache=True, parallel=True)(_trials), False: nb.njit(cache=True)(_trials)}
 
 
-SOURCE = f"lsa {lsa.__version__} batched engine, simulated participant (synthetic)"
+SOURCE = f"lsa {__version__} batched engine, simulated participant (synthetic)"
 
 
 @dataclass(frozen=True)
 class CohortRun:
     """A synthetic 2D study run on the batched engine. SYNTHETIC, never the paper's data.
 
-    ``trials`` is a kit trial table (``lsa.logs.TRIAL_FIELDS``, ``synthetic`` true), so
-    ``lsa.analysis`` reads it as it reads logs; ``frames`` (if asked for) has the
+    ``trials`` is a kit trial table (``lsa.data.logs.TRIAL_FIELDS``, ``synthetic`` true), so
+    ``lsa.stats.analysis`` reads it as it reads logs; ``frames`` (if asked for) has the
     columns of a logged frame table plus ``participant`` and ``trial``.
     """
 
@@ -507,7 +506,7 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
                          parallel: bool = True) -> CohortRun:
     """Simulate the §IV-A study of ``participants`` simulated participants, all trials at once.
 
-    The participants, seeds and protocol are those of ``make data`` (``lsa.cohorts``):
+    The participants, seeds and protocol are those of ``make data`` (``lsa.study.cohorts``):
     participant k gets session seed ``seed·1000 + k`` and participant seed
     ``seed·1000 + 500 + k``; only the world differs (the kinematic box, not pymunk).
 
@@ -530,7 +529,7 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
 
     Examples
     --------
-    >>> from lsa.batch import simulate_plane_study
+    >>> from lsa.sim.batch import simulate_plane_study
     >>> run = simulate_plane_study(participants=2, phases=(1,))
     >>> run.trials.groupby("lam").size().to_dict()
     {0.0: 10, 5.0: 10, 10.0: 10}
@@ -557,7 +556,7 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
     obs_norm = make_normaliser(first.observer_model(preset), normaliser)
     keep = float(np.exp(-preset.dt / params.noise_time))
     person_scalars = Person(first.delay_frames(preset), keep, float(np.sqrt(1 - keep**2)), params.direction_sd,
-                            params.stick_magnitude, params.magnitude_sd, DEAD_ZONE, params.answer_confidence,
+                            params.stick_magnitude, params.magnitude_sd, preset.dead_zone, params.answer_confidence,
                             OBSERVER_FLOOR)
     lo = np.asarray(preset.workspace_lo, dtype=float) + preset.agent_radius
     hi = np.asarray(preset.workspace_hi, dtype=float) - preset.agent_radius

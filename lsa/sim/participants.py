@@ -19,7 +19,7 @@ The model, in the order it acts each control period:
    Each frame's mode is logged in the frame table (``sim_mode``), with o(θ).
    The stick's noise comes from a stream of its own per trial (``stick_noise``), so a
    trial's noise does not depend on what earlier trials drew: the batched engine
-   (``lsa.batch``) runs all trials at once on the very same draws.
+   (``lsa.sim.batch``) runs all trials at once on the very same draws.
 4. **Answers** at the 50 % pause come from the observer: "understood" when its most
    likely robot goal is its own with o ≥ ``answer_confidence``; the inferred goal
    is argmax o.
@@ -37,11 +37,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lsa.legibility import cone_frame
-from lsa.model import UserModel, action_grid, norm, posterior
-from lsa.presets import documented, parameter_table
-from lsa.study import Participant
-from lsa.trial import Trial, unit
+from lsa.core.legibility import cone_frame
+from lsa.core.model import UserModel, action_grid, norm, posterior
+from lsa.core.presets import documented, parameter_table
+from lsa.data.protocol import Participant
+from lsa.sim.trial import Trial, unit
 
 
 @dataclass(frozen=True)

@@ -4,7 +4,7 @@ State s is the tool point (m, robot base frame). Each control period the fused
 Cartesian velocity (clipped to vmax by the base class) advances a reference
 point, kept inside the workspace box and never more than ``MAX_LEAD`` ahead of
 the tool. Resolved-rate IK on the
-published kinematics (``lsa.worlds.cr5``) turns it into joint targets, holding
+published kinematics (``lsa.sim.worlds.cr5``) turns it into joint targets, holding
 the tool pointing at the table. pybullet then tracks them under position control
 (``maxVelocity`` passed, since POSITION_CONTROL ignores URDF limits) for
 ``substeps`` physics steps. ``tracking_error`` is the distance between the
@@ -21,9 +21,9 @@ import numpy as np
 import pybullet
 from pybullet_utils.bullet_client import BulletClient
 
-from lsa.presets import PAPER_CR5, StudyPreset
-from lsa.worlds import cr5
-from lsa.worlds.base import World
+from lsa.core.presets import PAPER_CR5, StudyPreset
+from lsa.sim.worlds import cr5
+from lsa.sim.worlds.base import World
 
 TABLE_TOP = 0.325  # m, base frame; the goal boxes (5 cm cubes) stand on it
 BOX_SIZE = 0.05  # m

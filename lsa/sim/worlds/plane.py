@@ -15,8 +15,8 @@ from __future__ import annotations
 import numpy as np
 import pymunk
 
-from lsa.presets import StudyPreset
-from lsa.worlds.base import World
+from lsa.core.presets import StudyPreset
+from lsa.sim.worlds.base import World
 
 WALL_THICKNESS = 5.0  # px; segments sit just outside the workspace so the full 800×600 is usable
 DRIVE_FORCE = 1e4  # mass·px/s²: reaches 50 px/s within one substep (needs 6000), yet loses to contacts

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lsa.worlds.base import World
+from lsa.sim.worlds.base import World
 
 
 class KinematicWorld(World):

@@ -18,8 +18,8 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import seaborn as sns  # noqa: E402
 
-from lsa.analysis import add_derived_measures, per_participant  # noqa: E402
-from lsa.authority import Authority  # noqa: E402
+from lsa.core.authority import Authority  # noqa: E402
+from lsa.stats.analysis import add_derived_measures, per_participant  # noqa: E402
 
 # The paper's colours: Standard SA red, legible teal (medium legibility between them).
 CONDITION_COLOURS = {0.0: "#d1495b", 5.0: "#edae49", 10.0: "#00798c", 1.0: "#00798c"}

@@ -69,6 +69,7 @@ class StudyPreset:
     beta_r: float = documented(3.0, "1/length", "user-model rationality (Eq. 4)")
     lambda_e: float = documented(0.01, "s", "effort weight (Eq. 5)")
     eps: float = documented(1.0, "length/s", "input threshold of Eq. 10")
+    dead_zone: float = documented(0.1, "× full deflection", "stick deflection read as zero (radial, rescaled above)")
     cone_half_angle: float = documented(float(np.deg2rad(60.0)), "rad", "candidate cone half-angle")
     n_candidates: int = documented(31, "-", "candidate robot actions per step (Eq. 8)")
     n_directions: int = documented(72, "-", "directions in the user-model action set")
@@ -155,6 +156,10 @@ _2D_SOURCES = {
         "chosen: 2 % of vmax; the joystick's dead zone already zeroes stick noise, "
         "so ε only separates a released stick from a deliberate push"
     ),
+    "dead_zone": (
+        "chosen: 0.1 of full deflection, radial, the magnitude rescaled above it so the output "
+        "spans 0..1 smoothly (the authors' code zeroed each axis below 0.1, not rescaled)"
+    ),
     "cone_half_angle": (
         "chosen: ±60°, close to the authors' ±57°; it bounds how far a legible action may turn "
         "from the goal (at λ = 10 near the goals the best candidate sits at this edge, so the "
@@ -191,6 +196,7 @@ PAPER_2D = StudyPreset(
         beta_r=3.0,  # 1/px
         lambda_e=0.01,  # s
         eps=1.0,  # px/s
+        dead_zone=0.1,
         cone_half_angle=float(np.deg2rad(60.0)),  # rad
         n_candidates=31,
         n_directions=72,
@@ -233,6 +239,7 @@ _CR5_SOURCES = {
     "d_max_frac": "paper §V-A: identical to §IV-A",
     "beta_r": "chosen: 3000 /m keeps beta_r·vmax = 150 /s, the 2D evidence rate",
     "eps": "chosen: 2 % of vmax, as in 2D",
+    "dead_zone": "chosen: 0.1 radial, as in 2D (the authors' CR5 code zeroed each axis below 0.15)",
     "q_unit": "chosen: Q in mm (0.001 m), the authors' CR5 unit, so λ = 1 keeps its meaning",
     "goal_radius": "chosen: 20 mm, the authors' code",
     "agent_radius": "chosen: 0, the tool point is a point; the workspace box is its limit",
@@ -261,6 +268,7 @@ PAPER_CR5 = StudyPreset(
         beta_r=3000.0,  # 1/m
         lambda_e=0.01,  # s
         eps=0.001,  # m/s
+        dead_zone=0.1,
         cone_half_angle=float(np.deg2rad(60.0)),  # rad
         n_candidates=37,
         n_directions=146,

@@ -1,7 +1,7 @@
 """Notebook 07's live what-if study: sliders re-run the whole SYNTHETIC 2D study.
 
 Each slider release re-simulates every Phase-1 trial of the cohort on the batched
-engine (``lsa.batch``: 20 simulated participants × 15 trials by default), reruns the
+engine (``lsa.sim.batch``: 20 simulated participants × 15 trials by default), reruns the
 §IV-B Friedman tests and redraws the results panels. Nothing here is the paper's
 data; every figure says so.
 """
@@ -20,11 +20,11 @@ from matplotlib.collections import LineCollection
 from matplotlib.colors import to_rgba_array
 from matplotlib.figure import Figure
 
-from lsa import analysis, figures
-from lsa.batch import simulate_plane_study
-from lsa.participants import ParticipantParams
-from lsa.presets import PAPER_2D, StudyPreset
-from lsa.sweep import configure
+from lsa.core.presets import PAPER_2D, StudyPreset
+from lsa.sim.batch import simulate_plane_study
+from lsa.sim.participants import ParticipantParams
+from lsa.sim.sweep import configure
+from lsa.stats import analysis, figures
 
 MEASURES = (("understanding_rate", "understanding rate"), ("prediction_accuracy", "prediction accuracy"),
             ("control_effort", "control effort (px/s, Eq. 14)"), ("duration", "task duration (s)"))
@@ -69,7 +69,7 @@ def study_results(trials: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame]:
 def draw_results(fig: Figure, long: pd.DataFrame, tests: pd.DataFrame) -> None:
     """The four results panels, redrawn into ``fig``: each participant's condition means
     (dots, joined per participant), the cohort mean (bar) and the Friedman p-value.
-    Lighter than ``lsa.figures``' panels (one scatter per panel, no layout engine), to
+    Lighter than ``lsa.stats.figures``' panels (one scatter per panel, no layout engine), to
     redraw well within a second."""
     fig.clear()
     conds = sorted(long.lam.unique())
@@ -187,7 +187,7 @@ class WhatIfApp:
 
 
 def tuned_lambda(table: pd.DataFrame, clarity: str = "prediction_accuracy", within: float = 0.05):
-    """The smallest λ of a ``lsa.sweep`` table whose mean ``clarity`` (over seeds) is within
+    """The smallest λ of a ``lsa.sim.sweep`` table whose mean ``clarity`` (over seeds) is within
     ``within`` of the sweep's best: past it, more legibility buys little clarity but still
     costs time. Returns that λ and the per-λ means over seeds.
 

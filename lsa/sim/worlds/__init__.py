@@ -5,10 +5,10 @@
 * ``ArmWorld``: the CR5 arm on pybullet.
 
 The simulator-backed worlds import their simulator only when used:
-``from lsa.worlds.plane import PlaneWorld``, ``from lsa.worlds.arm import ArmWorld``.
+``from lsa.sim.worlds.plane import PlaneWorld``, ``from lsa.sim.worlds.arm import ArmWorld``.
 """
 
-from lsa.worlds.base import World, clip_speed
-from lsa.worlds.kinematic import KinematicWorld
+from lsa.sim.worlds.base import World, clip_speed
+from lsa.sim.worlds.kinematic import KinematicWorld
 
 __all__ = ["KinematicWorld", "World", "clip_speed"]

@@ -12,11 +12,11 @@ from collections.abc import Callable
 import numpy as np
 import pandas as pd
 
-from lsa.analysis import control_effort
-from lsa.assist import SharedAutonomy, StepRecord
-from lsa.logs import frame_columns
-from lsa.model import norm
-from lsa.worlds.base import World
+from lsa.core.assist import SharedAutonomy, StepRecord
+from lsa.core.measures import control_effort
+from lsa.core.model import norm
+from lsa.data.logs import frame_columns
+from lsa.sim.worlds.base import World
 
 
 class Trial:

@@ -22,8 +22,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from lsa.analysis import control_effort
-from lsa.logs import TRIAL_FIELDS, LogError, coerce_trials
+from lsa.core.measures import control_effort
+from lsa.data import paths
+from lsa.data.logs import TRIAL_FIELDS, LogError, coerce_trials
 
 REPO = "Jinwei-Liu/legible_shared_autonomy_CR5"
 COMMIT = "f759c4ad01c7e4ddcb986bff8a0fbdea49023751"
@@ -47,7 +48,7 @@ def manifest() -> dict[str, str]:
 def default_data_dir() -> Path | None:
     """Where the published logs are: $LSA_CR5_DATA, else data/external/cr5-study."""
     env = os.environ.get("LSA_CR5_DATA")
-    path = Path(env) if env else Path(__file__).resolve().parents[1] / "data" / "external" / "cr5-study"
+    path = Path(env) if env else paths.ROOT / "data" / "external" / "cr5-study"
     return path if path.is_dir() else None
 
 

@@ -1,0 +1,73 @@
+"""The study protocols (§IV-A, §V-A) as data, and what a stand-in participant must do.
+
+The trial order is the part of a study every layer needs: the session runs it live,
+the batched engine simulates it, the analysis reads it back from the logs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
+
+
+@dataclass(frozen=True)
+class TrialSpec:
+    """One trial of a protocol: its phase, λ, true goal, and what to ask."""
+
+    trial: int  # 1-based index within the participant's session
+    phase: int
+    lam: float
+    goal: int
+    pause: bool  # midpoint questions at 50 % progress (plane Phase 1)
+    rate: bool  # 1-10 ratings after the trial
+
+
+def plane_protocol(seed: int, preset: StudyPreset = PAPER_2D, per_condition: int = 5) -> list[TrialSpec]:
+    """§IV-A. Phase 1: ``per_condition`` trials per λ in a seeded random order, with a random
+    goal each, pausing at 50 %. Phase 2: one trial per λ in sequence, then ratings."""
+    rng = np.random.default_rng(seed)
+    lams = np.repeat(preset.lambdas, per_condition)
+    rng.shuffle(lams)
+    n_goals = len(preset.goals)
+    specs = [TrialSpec(i + 1, 1, float(lam), int(rng.integers(n_goals)), True, False) for i, lam in enumerate(lams)]
+    specs += [TrialSpec(len(specs) + k + 1, 2, float(lam), int(rng.integers(n_goals)), False, True)
+              for k, lam in enumerate(preset.lambdas)]
+    return specs
+
+
+def cr5_protocol(seed: int, preset: StudyPreset = PAPER_CR5, per_condition: int = 5) -> list[TrialSpec]:
+    """§V-A: ``per_condition`` trials per λ, seeded random order and goals, no pause
+    (stopping the arm mid-motion would be unsafe), ratings after every trial."""
+    rng = np.random.default_rng(seed)
+    lams = np.repeat(preset.lambdas, per_condition)
+    rng.shuffle(lams)
+    return [TrialSpec(i + 1, 1, float(lam), int(rng.integers(len(preset.goals))), False, True)
+            for i, lam in enumerate(lams)]
+
+
+class Participant:
+    """What a stand-in participant does: the stick, the two answers, the ratings.
+
+    Each method is given the running ``lsa.sim.trial.Trial`` (its state, last step, goals).
+    """
+
+    synthetic = True
+
+    def begin(self, session, trial) -> None:
+        """Called when a trial starts (it knows its true goal, as a person would)."""
+
+    def stick(self, trial) -> np.ndarray:
+        raise NotImplementedError
+
+    def answer(self, trial) -> tuple[bool, int]:
+        raise NotImplementedError
+
+    def rate(self, trial) -> tuple[int, int]:
+        raise NotImplementedError
+
+    def frame_columns(self) -> dict[str, list]:
+        """Extra per-frame columns for the log (a simulated participant's mode, say)."""
+        return {}

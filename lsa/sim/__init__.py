@@ -1,0 +1,1 @@
+"""Simulation: worlds, one trial, simulated participants, the batched engine and sweeps."""

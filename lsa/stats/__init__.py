@@ -1,0 +1,1 @@
+"""The paper's statistics and figures, the authors' published data, and what the paper reports."""

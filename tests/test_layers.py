@@ -1,0 +1,86 @@
+"""The import layers: each package imports only from its own layer and the layers below.
+
+core < data < stats < sim < study < the commands and apps at the top of ``lsa``. The core
+imports nothing outside numpy and itself. Walked from the source, so a lazy import
+inside a function counts as much as one at the top.
+"""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+import lsa
+
+PACKAGE = Path(lsa.__file__).parent
+LAYERS = ["core", "data", "stats", "sim", "study"]  # bottom to top; top-level modules sit above all
+CORE_THIRD_PARTY = {"numpy"}
+STDLIB_OK = {"__future__", "dataclasses", "math", "typing", "collections", "functools"}
+
+
+def _module_layer(dotted: str) -> int:
+    parts = dotted.split(".")
+    if parts[0] != "lsa" or len(parts) == 1:
+        return len(LAYERS)  # `import lsa` (the public namespace) counts as the top
+    return LAYERS.index(parts[1]) if parts[1] in LAYERS else len(LAYERS)
+
+
+def _imports(path: Path):
+    tree = ast.parse(path.read_text(), filename=str(path))
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                yield node.lineno, alias.name
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            if node.module == "lsa":  # `from lsa import x`: x is a submodule or a public name
+                for alias in node.names:
+                    yield node.lineno, f"lsa.{alias.name}"
+            else:
+                yield node.lineno, node.module
+
+
+def _sources():
+    for path in sorted(PACKAGE.rglob("*.py")):
+        rel = path.relative_to(PACKAGE.parent).with_suffix("")
+        yield path, ".".join(rel.parts).removesuffix(".__init__")
+
+
+def _upward_imports():
+    bad = []
+    for path, module in _sources():
+        here = _module_layer(module)
+        for line, target in _imports(path):
+            if target.startswith("lsa") and _module_layer(target) > here:
+                bad.append(f"{path.relative_to(PACKAGE.parent)}:{line} ({LAYERS[here] if here < len(LAYERS) else 'top'}) imports {target}")
+    return bad
+
+
+def test_nothing_imports_upward():
+    assert _upward_imports() == []
+
+
+def test_core_imports_only_numpy_and_itself():
+    bad = []
+    for path, module in _sources():
+        if _module_layer(module) != 0:
+            continue
+        for line, target in _imports(path):
+            root = target.split(".")[0]
+            inside = target.startswith("lsa.core")
+            if not (inside or root in CORE_THIRD_PARTY or root in STDLIB_OK):
+                bad.append(f"{path.name}:{line} imports {target}")
+    assert bad == []
+
+
+def test_the_walker_sees_an_upward_import(tmp_path, monkeypatch):
+    """The check itself can fail: a core module that imports the study layer is caught."""
+    fake = tmp_path / "lsa" / "core"
+    fake.mkdir(parents=True)
+    (fake / "bad.py").write_text("def f():\n    from lsa.study import live\n")
+    monkeypatch.setattr("test_layers.PACKAGE", tmp_path / "lsa")
+    assert _upward_imports() == ["lsa/core/bad.py:2 (core) imports lsa.study"]
+
+
+@pytest.mark.parametrize("name", lsa.__all__)
+def test_public_names_stay_importable_from_lsa(name):
+    assert getattr(lsa, name) is not None
