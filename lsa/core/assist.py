@@ -9,7 +9,7 @@ import numpy as np
 from lsa.core import checks
 from lsa.core.authority import Authority
 from lsa.core.legibility import Evaluation, LegiblePolicy
-from lsa.core.model import UserModel, action_grid, norm, posterior
+from lsa.core.model import UserModel, action_grid, norm, update_belief_kernel
 from lsa.core.presets import StudyPreset
 
 
@@ -79,17 +79,17 @@ class SharedAutonomy:
         s = checks.finite_array("s", s, dim=self.model.dim, ndim=1)
         a_h = checks.finite_array("a_h", a_h, dim=self.model.dim, ndim=1)
         b = self.belief
-        log_z = self.model._log_z(s, self.goals)  # shared by Eqs. 7 and 2 at this state
-        ev = self.policy._evaluate(s, self.goals, b, log_z)
+        log_z = self.model.log_normaliser_kernel(s, self.goals)  # shared by Eqs. 7 and 2 at this state
+        ev = self.policy.evaluate_kernel(s, self.goals, b, log_z)
         target = ev.target
         distance = float(norm(self.goals[target] - s))
         auth = self.authority
-        beta = float(auth._beta(auth._alpha(b[target]), auth._gamma(distance)))
-        action = auth._blend(a_h, ev.action, beta)
+        beta = float(auth.beta_kernel(auth.confidence_modulation_kernel(b[target]), auth.distance_modulation_kernel(distance)))
+        action = auth.blend_kernel(a_h, ev.action, beta)
         updated = bool(norm(a_h) >= auth.eps)
         if updated:
-            log_lik = self.model._log_prob(a_h, s, self.goals, log_z)
-            self.belief = posterior(b, log_lik, self.belief_floor)
+            log_lik = self.model.log_prob_kernel(a_h, s, self.goals, log_z)
+            self.belief = update_belief_kernel(b, log_lik, self.belief_floor)
         return StepRecord(action=action, a_h=a_h, a_r=ev.action, beta=beta, belief=b,
                           theta_star=target, legibility=float(ev.legibility[ev.best]),
                           distance=distance, updated=updated, evaluation=ev)

@@ -48,27 +48,27 @@ class Authority:
         b = np.asarray(b, dtype=float)
         if not np.all((b >= 0) & (b <= 1)):
             raise ValueError(f"confidence b must be in [0, 1], got {b!r}")
-        return self._alpha(b)
+        return self.confidence_modulation_kernel(b)
 
     def distance_modulation(self, d):
         """Eq. 13: γ(d) = clip((d_max − d) / (d_max − d_min), 0, 1)."""
         d = np.asarray(d, dtype=float)
         if not np.all(np.isfinite(d) & (d >= 0)):
             raise ValueError(f"distance d must be finite and >= 0, got {d!r}")
-        return self._gamma(d)
+        return self.distance_modulation_kernel(d)
 
     def beta(self, b, d):
         """Eq. 11: β = β_base − α(b) γ(d) (β_base − β_min); broadcasts over b and d."""
-        return self._beta(self.confidence_modulation(b), self.distance_modulation(d))
+        return self.beta_kernel(self.confidence_modulation(b), self.distance_modulation(d))
 
     # Kernels of Eqs. 10-13 on checked inputs.
-    def _alpha(self, b):
+    def confidence_modulation_kernel(self, b):
         return np.clip((b - self.b_thresh) / (1.0 - self.b_thresh), 0.0, 1.0)
 
-    def _gamma(self, d):
+    def distance_modulation_kernel(self, d):
         return np.clip((self.d_max - d) / (self.d_max - self.d_min), 0.0, 1.0)
 
-    def _beta(self, alpha, gamma):
+    def beta_kernel(self, alpha, gamma):
         return self.beta_base - alpha * gamma * (self.beta_base - self.beta_min)
 
     def blend(self, a_h, a_r, beta):
@@ -78,9 +78,9 @@ class Authority:
         beta = np.asarray(beta, dtype=float)
         if not np.all((beta >= 0) & (beta <= 1)):
             raise ValueError(f"beta must be in [0, 1], got {beta!r}")
-        return self._blend(a_h, a_r, beta)
+        return self.blend_kernel(a_h, a_r, beta)
 
-    def _blend(self, a_h, a_r, beta):
+    def blend_kernel(self, a_h, a_r, beta):
         beta = np.asarray(beta)[..., None]
         released = norm(a_h)[..., None] < self.eps
         return np.where(released, a_r, beta * a_h + (1.0 - beta) * a_r)

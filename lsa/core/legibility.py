@@ -20,10 +20,10 @@ def legibility(model: UserModel, a, s, goals, target: int) -> np.ndarray:
     """
     goals = checks.goals_array(goals, min_goals=2)
     target = _goal_index(target, goals.shape[0])
-    return legibility_from_log_prob(model.log_prob(a, s, goals), target)
+    return legibility_kernel(model.log_prob(a, s, goals), target)
 
 
-def legibility_from_log_prob(log_prob: np.ndarray, target: int) -> np.ndarray:
+def legibility_kernel(log_prob: np.ndarray, target: int) -> np.ndarray:
     """Kernel of Eq. 7 on log π_H over goals (last axis) already computed."""
     others = np.delete(log_prob, target, axis=-1)
     return log_prob[..., target] - others.max(axis=-1)
@@ -117,12 +117,12 @@ class LegiblePolicy:
             raise ValueError(f"n_candidates must be >= 1, got {n_candidates!r}")
         self.n_candidates = int(n_candidates)
         self.q_unit = checks.positive("q_unit", q_unit)
-        self._local = vmax * local_cone(model.dim, self.half_angle, self.n_candidates)
+        self.local_candidates = vmax * local_cone(model.dim, self.half_angle, self.n_candidates)
 
     def candidates(self, s, goal) -> np.ndarray:
         """The candidate set A_R: ``(n_candidates, D)`` actions of speed vmax."""
         goal = checks.finite_array("goal", goal, dim=self.model.dim, ndim=1)
-        return self._candidates(checks.finite_array("s", s, dim=goal.shape[0], ndim=1), goal)
+        return self.candidates_kernel(checks.finite_array("s", s, dim=goal.shape[0], ndim=1), goal)
 
     def evaluate(self, s, goals, belief) -> Evaluation:
         """Score every candidate for θ* = argmax belief (Eqs. 7-9)."""
@@ -131,23 +131,23 @@ class LegiblePolicy:
         if goals.shape[1] != self.model.dim:
             raise ValueError(f"goals are {goals.shape[1]}-D but the model is {self.model.dim}-D")
         b = checks.distribution("belief", belief, goals.shape[0])
-        return self._evaluate(s, goals, b, self.model._log_z(s, goals))
+        return self.evaluate_kernel(s, goals, b, self.model.log_normaliser_kernel(s, goals))
 
     def act(self, s, goals, belief) -> np.ndarray:
         """The best candidate a_R* of Eq. 8."""
         return self.evaluate(s, goals, belief).action
 
-    def _candidates(self, s, goal):
+    def candidates_kernel(self, s, goal):
         offset = goal - s
         dist = norm(offset)
         # On the goal itself the direction is undefined; any fixed one keeps results finite.
         axis = offset / dist if dist > 0 else np.eye(goal.shape[0])[0]
-        return self._local @ cone_frame(axis)
+        return self.local_candidates @ cone_frame(axis)
 
-    def _evaluate(self, s, goals, b, log_z) -> Evaluation:
+    def evaluate_kernel(self, s, goals, b, log_z) -> Evaluation:
         target = int(np.argmax(b))
-        cands = self._candidates(s, goals[target])
-        leg = legibility_from_log_prob(self.model._log_prob(cands, s, goals, log_z), target)
+        cands = self.candidates_kernel(s, goals[target])
+        leg = legibility_kernel(self.model.log_prob_kernel(cands, s, goals, log_z), target)
         q = task_value_kernel(cands, s, goals[target], self.model.dt)
         score = self.lam * leg + q / self.q_unit
         return Evaluation(cands, leg, q, score, int(np.argmax(score)), target)

@@ -84,7 +84,7 @@ class UserModel:
         self.actions = checks.finite_array("actions", actions, ndim=2)
         if self.actions.shape[0] < 2:
             raise ValueError(f"actions must hold at least 2 actions, got {self.actions.shape[0]}")
-        self._action_speed = norm(self.actions)
+        self.action_speeds = norm(self.actions)
 
     @property
     def dim(self) -> int:
@@ -93,12 +93,12 @@ class UserModel:
     def reward(self, a, s, goals) -> np.ndarray:
         """Eq. 5: R(a, s, θ) = ‖θ − s‖ − ‖θ − (s + Δt·a)‖ − λ_e‖a‖, for every goal θ."""
         goals, s, a = self._inputs(a, s, goals)
-        return self._reward(a, s, goals, norm(a))
+        return self.reward_kernel(a, s, goals, norm(a))
 
     def log_normaliser(self, s, goals) -> np.ndarray:
         """log Z(s, θ) of Eq. 4 over the action set; shape ``s.shape[:-1] + (G,)``."""
         goals = checks.goals_array(goals)
-        return self._log_z(checks.finite_array("s", s, dim=goals.shape[1]), goals)
+        return self.log_normaliser_kernel(checks.finite_array("s", s, dim=goals.shape[1]), goals)
 
     def log_prob(self, a, s, goals) -> np.ndarray:
         """Eq. 4: log π_H(a | s, θ) = β_r R(a, s, θ) − log Z(s, θ), for every goal θ.
@@ -108,10 +108,10 @@ class UserModel:
         normaliser.
         """
         goals, s, a = self._inputs(a, s, goals)
-        return self._log_prob(a, s, goals, self._log_z(s, goals))
+        return self.log_prob_kernel(a, s, goals, self.log_normaliser_kernel(s, goals))
 
     # Kernels: the same equations without input checks, for callers that checked once.
-    def _reward(self, a, s, goals, speed):
+    def reward_kernel(self, a, s, goals, speed):
         rel = goals - s[..., None, :]  # θ − s
         before = norm(rel)
         # ‖θ−s‖² − ‖θ−s−Δt·a‖² = 2Δt a·(θ−s) − Δt²‖a‖²; dividing by the sum of the two
@@ -121,12 +121,12 @@ class UserModel:
         progress = gain / np.maximum(before + after, np.finfo(float).tiny)
         return progress - self.lambda_e * speed[..., None]
 
-    def _log_z(self, s, goals):
-        r = self._reward(self.actions, s[..., None, :], goals, self._action_speed)
+    def log_normaliser_kernel(self, s, goals):
+        r = self.reward_kernel(self.actions, s[..., None, :], goals, self.action_speeds)
         return _logsumexp(self.beta_r * r, axis=-2)
 
-    def _log_prob(self, a, s, goals, log_z):
-        return self.beta_r * self._reward(a, s, goals, norm(a)) - log_z
+    def log_prob_kernel(self, a, s, goals, log_z):
+        return self.beta_r * self.reward_kernel(a, s, goals, norm(a)) - log_z
 
     def _inputs(self, a, s, goals):
         goals = checks.goals_array(goals)
@@ -139,7 +139,7 @@ class UserModel:
 def update_belief(belief, model: UserModel, a_h, s, goals, floor: float = 1e-6) -> np.ndarray:
     """Eq. 2: b'(θ) ∝ π_H(a_H | s, θ) b(θ), computed in log space.
 
-    Each goal then keeps at least ``floor`` probability (the posterior is mixed
+    Each goal then keeps at least ``floor`` probability (the update_belief_kernel is mixed
     with a uniform share ``floor`` per goal), so no goal is lost for good to
     underflow and the user can still switch goals after overwhelming evidence.
     The result is always a finite distribution.
@@ -148,10 +148,10 @@ def update_belief(belief, model: UserModel, a_h, s, goals, floor: float = 1e-6) 
     n = goals.shape[0]
     b = checks.distribution("belief", belief, n)
     checks.in_range("floor", floor, 0.0, 1.0 / n, hi_open=True)
-    return posterior(b, model.log_prob(a_h, s, goals), floor)
+    return update_belief_kernel(b, model.log_prob(a_h, s, goals), floor)
 
 
-def posterior(belief: np.ndarray, log_likelihood: np.ndarray, floor: float) -> np.ndarray:
+def update_belief_kernel(belief: np.ndarray, log_likelihood: np.ndarray, floor: float) -> np.ndarray:
     """Kernel of Eq. 2 on checked inputs: normalise b·π_H in log space, then floor."""
     with np.errstate(divide="ignore"):
         log_post = np.log(belief) + log_likelihood

@@ -96,7 +96,7 @@ class LogZTable:
         if int(size) < 8:
             raise ValueError(f"size must be >= 8, got {size!r}")
         self.model = model
-        self.d_exact = 2.0 * model.dt * float(np.max(model._action_speed))
+        self.d_exact = 2.0 * model.dt * float(np.max(model.action_speeds))
         # Catmull-Rom reads points i-1..i+2, so the table runs two steps past 1/d_exact.
         self.w_step = 1.0 / self.d_exact / (int(size) - 3)
         w = np.arange(int(size)) * self.w_step
@@ -118,7 +118,7 @@ class LogZTable:
 
     def _exact(self, d, angle):
         s = -np.column_stack([d * np.cos(angle), d * np.sin(angle)])
-        return self.model._log_z(s, np.zeros((1, 2)))[:, 0]
+        return self.model.log_normaliser_kernel(s, np.zeros((1, 2)))[:, 0]
 
     def normaliser(self) -> Normaliser:
         return Normaliser(self.model.beta_r, self.values, self.w_step, self.d_exact)
@@ -156,7 +156,7 @@ def _norm(x, y):
 
 @nb.njit(cache=True)
 def _reward(ax, ay, sx, sy, gx, gy, dt, lambda_e):
-    """Eq. 5, as ``UserModel._reward`` (the same stable form of the progress)."""
+    """Eq. 5, as ``UserModel.reward_kernel`` (the same stable form of the progress)."""
     rx, ry = gx - sx, gy - sy
     before = _norm(rx, ry)
     speed = _norm(ax, ay)
@@ -176,7 +176,7 @@ def _interpolate(table, x):
 
 @nb.njit(cache=True)
 def _log_z(sx, sy, gx, gy, actions, norm_, dt, lambda_e):
-    """Eq. 4's log Z(s, θ) as ``UserModel._log_z``: tabulated far out, else a streaming logsumexp."""
+    """Eq. 4's log Z(s, θ) as ``UserModel.log_normaliser_kernel``: tabulated far out, else a streaming logsumexp."""
     beta_r, table, w_step, d_exact = norm_
     d = _norm(gx - sx, gy - sy)
     if d >= d_exact:
@@ -193,7 +193,7 @@ def _log_z(sx, sy, gx, gy, actions, norm_, dt, lambda_e):
 
 @nb.njit(cache=True)
 def _posterior(b, log_lik, floor):
-    """Eq. 2 as ``model.posterior``: b ∝ b·π_H in log space, then the floor; in place."""
+    """Eq. 2 as ``model.update_belief_kernel``: b ∝ b·π_H in log space, then the floor; in place."""
     n = b.shape[0]
     m = -math.inf
     for g in range(n):
@@ -317,7 +317,7 @@ class BatchSharedAutonomy:
         self.goals, self.model = spec.goals, spec.model
         self.normaliser = make_normaliser(self.model, normaliser)
         self.system = system_scalars(preset)
-        self.local = spec.policy._local
+        self.local = spec.policy.local_candidates
         self.reset()
 
     @property

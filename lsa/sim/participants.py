@@ -38,7 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lsa.core.legibility import cone_frame
-from lsa.core.model import UserModel, action_grid, norm, posterior
+from lsa.core.model import UserModel, action_grid, norm, update_belief_kernel
 from lsa.core.presets import documented, parameter_table
 from lsa.data.protocol import Participant
 from lsa.sim.trial import Trial, unit
@@ -124,7 +124,7 @@ class SimulatedParticipant(Participant):
             seen, where = self.delay.popleft()
             if norm(seen) > 1e-9:
                 log_lik = self.observer.log_prob(seen, where, trial.system.goals)
-                self.o = posterior(self.o, log_lik, OBSERVER_FLOOR)
+                self.o = update_belief_kernel(self.o, log_lik, OBSERVER_FLOOR)
 
     def _decide(self, own: int) -> str:
         others = np.delete(self.o, own)
