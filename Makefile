@@ -26,7 +26,7 @@ $(STAMP): environment.lock pyproject.toml
 	touch $@
 
 lock: ## regenerate environment.lock (hashed pins) from pyproject.toml
-	uv pip compile pyproject.toml --all-extras --generate-hashes --python-version 3.11.7 \
+	$(UV) pip compile pyproject.toml --all-extras --generate-hashes --python-version 3.11.7 \
 	  --python-platform x86_64-manylinux_2_28 -o environment.lock
 
 lint: $(STAMP) ## ruff over lsa, tests, benchmarks and notebooks
