@@ -10,13 +10,14 @@ from lsa.core import checks
 from lsa.core.authority import Authority
 from lsa.core.legibility import Evaluation, LegiblePolicy
 from lsa.core.model import UserModel, action_grid, norm, update_belief_kernel
-from lsa.core.presets import StudyPreset
+from lsa.core.presets import FLOOR_KINDS, UPDATE_ORDERS, StudyPreset
 
 
 @dataclass(frozen=True)
 class StepRecord:
-    """What one control step decided. ``belief`` is b^t, the belief the robot
-    acted on; the updated b^{t+1} is ``SharedAutonomy.belief`` afterwards."""
+    """What one control step decided. ``belief`` is the belief the robot acted on
+    (b^t in the paper's order, b^{t+1} in the authors'); the belief after the
+    step is ``SharedAutonomy.belief``."""
 
     action: np.ndarray  # fused a^t (Eq. 10)
     a_h: np.ndarray  # user input a_H^t
@@ -33,9 +34,10 @@ class StepRecord:
 class SharedAutonomy:
     """The per-step loop of Eq. 1 for one trial.
 
-    Each ``step(s, a_h)`` follows the paper's order: the robot acts on the
-    current belief b^t (Eqs. 3, 8, 11), the action is fused (Eq. 10), then
-    a_H^t updates the belief to b^{t+1} (Eq. 2).
+    Each ``step(s, a_h)`` follows the paper's order (``update_order="act-then-update"``):
+    the robot acts on the current belief b^t (Eqs. 3, 8, 11), the action is fused
+    (Eq. 10), then a_H^t updates the belief to b^{t+1} (Eq. 2). The authors' code
+    updates first and acts on the updated belief (``"update-then-act"``).
 
     Idle stick: when ‖a_H‖ < ε the belief is not updated. The paper is silent;
     a released stick says nothing about the goal (the user may be delegating,
@@ -44,30 +46,33 @@ class SharedAutonomy:
     """
 
     def __init__(self, model: UserModel, policy: LegiblePolicy, authority: Authority, goals,
-                 *, belief_floor: float = 1e-6):
+                 *, belief_floor: float = 1e-6, floor_kind: str = "mix", update_order: str = "act-then-update"):
         self.model = model
         self.policy = policy
         self.authority = authority
         self.goals = checks.goals_array(goals, min_goals=2)
-        if self.goals.shape[1] != model.dim:
-            raise ValueError(f"goals are {self.goals.shape[1]}-D but the model is {model.dim}-D")
+        if self.goals.shape[1] != policy.dim:
+            raise ValueError(f"goals are {self.goals.shape[1]}-D but the policy is {policy.dim}-D")
         n = self.goals.shape[0]
         self.belief_floor = checks.in_range("belief_floor", belief_floor, 0.0, 1.0 / n, hi_open=True)
+        self.floor_kind = checks.one_of("floor_kind", floor_kind, FLOOR_KINDS)
+        self.update_order = checks.one_of("update_order", update_order, UPDATE_ORDERS)
         self.reset()
 
     @classmethod
     def from_preset(cls, preset: StudyPreset, lam: float) -> SharedAutonomy:
-        """Build the system of a study preset at legibility weight ``lam``."""
-        model = UserModel(
-            beta_r=preset.beta_r, lambda_e=preset.lambda_e, dt=preset.dt,
-            actions=action_grid(preset.vmax, preset.dim, preset.n_directions, preset.n_speeds),
-        )
-        policy = LegiblePolicy(model, lam=lam, vmax=preset.vmax, half_angle=preset.cone_half_angle,
-                               n_candidates=preset.n_candidates, q_unit=preset.q_unit)
+        """Build the system of a study preset at legibility weight ``lam``, every option followed."""
+        model = user_model(preset)
+        # Eq. 7 judges a candidate over its own horizon, with the evidence per second kept.
+        judge = model if preset.h_legibility == preset.h_reward else model.scaled(preset.h_legibility)
+        policy = LegiblePolicy(judge, lam=lam, vmax=preset.vmax, half_angle=preset.cone_half_angle,
+                               n_candidates=preset.n_candidates, q_unit=preset.q_unit, q_horizon=preset.h_q,
+                               layout=preset.candidates, dim=preset.dim)
         authority = Authority(beta_base=preset.beta_base, beta_min=preset.beta_min,
                               b_thresh=preset.b_thresh, d_min=preset.d_min, d_max=preset.d_max,
                               eps=preset.eps)
-        return cls(model, policy, authority, preset.goals_array(), belief_floor=preset.belief_floor)
+        return cls(model, policy, authority, preset.goals_array(), belief_floor=preset.belief_floor,
+                   floor_kind=preset.floor_kind, update_order=preset.update_order)
 
     def reset(self, belief=None) -> None:
         """Start a trial: uniform belief unless one is given."""
@@ -75,21 +80,35 @@ class SharedAutonomy:
         self.belief = np.full(n, 1.0 / n) if belief is None else checks.distribution("belief", belief, n)
 
     def step(self, s, a_h) -> StepRecord:
-        """Act on b^t, fuse with a_H^t, then update the belief to b^{t+1}."""
-        s = checks.finite_array("s", s, dim=self.model.dim, ndim=1)
-        a_h = checks.finite_array("a_h", a_h, dim=self.model.dim, ndim=1)
-        b = self.belief
+        """One step of Eq. 1: act, fuse with a_H^t and update the belief, in ``update_order``."""
+        s = checks.finite_array("s", s, dim=self.policy.dim, ndim=1)
+        a_h = checks.finite_array("a_h", a_h, dim=self.policy.dim, ndim=1)
         log_z = self.model.log_normaliser_kernel(s, self.goals)  # shared by Eqs. 7 and 2 at this state
-        ev = self.policy.evaluate_kernel(s, self.goals, b, log_z)
+        updated = bool(norm(a_h) >= self.authority.eps)
+        if self.update_order == "update-then-act" and updated:
+            self._update(s, a_h, log_z)
+        b = self.belief
+        judge_log_z = log_z if self.policy.model is self.model else self.policy.model.log_normaliser_kernel(s, self.goals)
+        ev = self.policy.evaluate_kernel(s, self.goals, b, judge_log_z)
         target = ev.target
         distance = float(norm(self.goals[target] - s))
         auth = self.authority
-        beta = float(auth.beta_kernel(auth.confidence_modulation_kernel(b[target]), auth.distance_modulation_kernel(distance)))
+        beta = float(auth.beta_kernel(auth.confidence_modulation_kernel(b[target]),
+                                      auth.distance_modulation_kernel(distance)))
         action = auth.blend_kernel(a_h, ev.action, beta)
-        updated = bool(norm(a_h) >= auth.eps)
-        if updated:
-            log_lik = self.model.log_prob_kernel(a_h, s, self.goals, log_z)
-            self.belief = update_belief_kernel(b, log_lik, self.belief_floor)
+        if self.update_order == "act-then-update" and updated:
+            self._update(s, a_h, log_z)
         return StepRecord(action=action, a_h=a_h, a_r=ev.action, beta=beta, belief=b,
                           theta_star=target, legibility=float(ev.legibility[ev.best]),
                           distance=distance, updated=updated, evaluation=ev)
+
+    def _update(self, s, a_h, log_z) -> None:
+        log_lik = self.model.log_prob_kernel(a_h, s, self.goals, log_z)
+        self.belief = update_belief_kernel(self.belief, log_lik, self.belief_floor, self.floor_kind)
+
+
+def user_model(preset: StudyPreset) -> UserModel:
+    """The robot's user model of a preset (Eqs. 4, 5), with its normaliser and horizon."""
+    return UserModel(beta_r=preset.beta_r, lambda_e=preset.lambda_e, dt=preset.h_reward,
+                     actions=action_grid(preset.vmax, preset.dim, preset.n_directions, preset.n_speeds),
+                     normalised=preset.normaliser == "actions")

@@ -7,7 +7,10 @@ import numpy as np
 
 def finite_array(name: str, value, *, dim: int | None = None, ndim: int | None = None) -> np.ndarray:
     """``value`` as a float array; ValueError if non-finite or of the wrong dimension."""
-    arr = np.asarray(value, dtype=float)
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be an array of numbers, got {value!r}") from None
     if ndim is not None and arr.ndim != ndim:
         raise ValueError(f"{name} must have {ndim} dimension(s), got shape {arr.shape}")
     if dim is not None and (arr.ndim == 0 or arr.shape[-1] != dim):
@@ -21,22 +24,47 @@ def goals_array(goals, *, min_goals: int = 1) -> np.ndarray:
     g = finite_array("goals", goals, ndim=2)
     if g.shape[0] < min_goals:
         raise ValueError(f"goals: need at least {min_goals} goals, got {g.shape[0]}")
+    if len(np.unique(g, axis=0)) < g.shape[0]:
+        raise ValueError(f"goals: two goals are at the same place, got {goals!r}")
     return g
 
 
+def number(name: str, value) -> float:
+    """A real number (bools and strings are refused by name, not by a cryptic numpy error)."""
+    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+        raise ValueError(f"{name} must be a number, got {value!r}")
+    return float(value)
+
+
+def whole(name: str, value, lo: int = 1) -> int:
+    """A whole number >= lo (2.7 is refused, not truncated)."""
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < lo:
+        raise ValueError(f"{name} must be a whole number >= {lo}, got {value!r}")
+    return int(value)
+
+
+def one_of(name: str, value, allowed) -> str:
+    if value not in allowed:
+        raise ValueError(f"{name} must be one of {tuple(allowed)}, got {value!r}")
+    return value
+
+
 def positive(name: str, value: float) -> float:
+    value = number(name, value)
     if not (np.isfinite(value) and value > 0):
         raise ValueError(f"{name} must be > 0, got {value!r}")
     return float(value)
 
 
 def non_negative(name: str, value: float) -> float:
+    value = number(name, value)
     if not (np.isfinite(value) and value >= 0):
         raise ValueError(f"{name} must be >= 0, got {value!r}")
     return float(value)
 
 
 def in_range(name: str, value: float, lo: float, hi: float, *, hi_open: bool = False) -> float:
+    value = number(name, value)
     ok = np.isfinite(value) and lo <= value and (value < hi if hi_open else value <= hi)
     if not ok:
         bracket = ")" if hi_open else "]"

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from lsa.core import checks
+from lsa.core.presets import FLOOR_KINDS
 
 
 def action_grid(vmax: float, dim: int, n_directions: int = 72, n_speeds: int = 4) -> np.ndarray:
@@ -44,8 +45,26 @@ def unit_directions(n: int, dim: int) -> np.ndarray:
 
 
 def norm(x: np.ndarray) -> np.ndarray:
-    """Euclidean norm over the last axis (cheaper per call than np.linalg.norm)."""
-    return np.sqrt(np.einsum("...d,...d->...", x, x))
+    """Euclidean norm over the last axis, finite for every finite input up to 1e300.
+
+    Each row is divided by a power of two near its largest component before
+    squaring: exact, so the result has the bits of the plain formula wherever
+    that one does not overflow.
+    """
+    x = np.asarray(x, dtype=float)
+    exponent = np.frexp(np.max(np.abs(x), axis=-1, initial=0.0))[1]
+    scale = np.ldexp(1.0, exponent)
+    y = x / scale[..., None]
+    return scale * np.sqrt(np.einsum("...d,...d->...", y, y))
+
+
+def _max_abs(x) -> float:
+    return float(np.max(np.abs(x), initial=0.0))
+
+
+def _power_of_two(x: float) -> float:
+    """The power of two nearest above ``x`` (1 for 0): dividing by it is exact."""
+    return float(np.ldexp(1.0, int(np.frexp(x)[1]))) if x > 0 else 1.0
 
 
 def _logsumexp(x: np.ndarray, axis: int) -> np.ndarray:
@@ -63,10 +82,15 @@ class UserModel:
     lambda_e : float
         Effort weight, seconds (Eq. 5): reward length lost per unit of speed.
     dt : float
-        Control period, seconds. The reward looks at ``s + dt * a`` (Eq. 5), so
-        the evidence per second does not depend on the loop rate.
-    actions : array (M, D)
+        Δt of Eq. 5, seconds: the reward looks at ``s + dt * a``. The PAPER presets
+        use the control period, so the evidence per second does not depend on the
+        loop rate; the authors' code used the velocity as a displacement (1 s).
+    actions : array (M, D), optional
         The discrete action set over which Eq. 4 is normalised (see ``action_grid``).
+        ``None`` means no normaliser (``normalised=False``).
+    normalised : bool
+        Divide by Z(s, θ) as Eq. 4 does (True), or not, as the authors' code did.
+        Without Z the effort term is the same for every goal and cancels in Eqs. 2 and 7.
 
     Examples
     --------
@@ -77,18 +101,34 @@ class UserModel:
     (2,)
     """
 
-    def __init__(self, beta_r: float, lambda_e: float, dt: float, actions):
+    def __init__(self, beta_r: float, lambda_e: float, dt: float, actions=None, *, normalised: bool = True):
         self.beta_r = checks.positive("beta_r", beta_r)
         self.lambda_e = checks.non_negative("lambda_e", lambda_e)
         self.dt = checks.positive("dt", dt)
+        self.normalised = bool(normalised)
+        if actions is None:
+            if self.normalised:
+                raise ValueError("actions: a normalised model (Eq. 4's Z) needs an action set")
+            self.actions = self.action_speeds = None
+            return
         self.actions = checks.finite_array("actions", actions, ndim=2)
         if self.actions.shape[0] < 2:
             raise ValueError(f"actions must hold at least 2 actions, got {self.actions.shape[0]}")
         self.action_speeds = norm(self.actions)
 
+    def scaled(self, dt: float) -> UserModel:
+        """The same user judged over another Δt, with β_r scaled by self.dt / dt.
+
+        To first order in the step the evidence of a move is unchanged; only how
+        a long look-ahead saturates (overshooting a goal) differs.
+        """
+        beta_r = self.beta_r * self.dt / checks.positive("dt", dt)
+        return UserModel(beta_r, self.lambda_e, dt, self.actions, normalised=self.normalised)
+
     @property
-    def dim(self) -> int:
-        return self.actions.shape[1]
+    def dim(self) -> int | None:
+        """2 or 3; None for an unnormalised model, which works in any dimension."""
+        return None if self.actions is None else self.actions.shape[1]
 
     def reward(self, a, s, goals) -> np.ndarray:
         """Eq. 5: R(a, s, θ) = ‖θ − s‖ − ‖θ − (s + Δt·a)‖ − λ_e‖a‖, for every goal θ."""
@@ -113,15 +153,21 @@ class UserModel:
     # Kernels: the same equations without input checks, for callers that checked once.
     def reward_kernel(self, a, s, goals, speed):
         rel = goals - s[..., None, :]  # θ − s
+        # Lengths are divided by one power of two near the largest of them before squaring:
+        # exact in floating point, so ordinary inputs give the same bits, and 1e300 stays finite.
+        scale = _power_of_two(max(_max_abs(rel), self.dt * _max_abs(speed)))
+        rel, a, reach = rel / scale, a / scale, self.dt * (speed[..., None] / scale)
         before = norm(rel)
         # ‖θ−s‖² − ‖θ−s−Δt·a‖² = 2Δt a·(θ−s) − Δt²‖a‖²; dividing by the sum of the two
         # distances gives their difference exactly, without cancelling two large numbers.
-        gain = 2.0 * self.dt * np.einsum("...d,...gd->...g", a, rel) - (self.dt * speed[..., None]) ** 2
+        gain = 2.0 * self.dt * np.einsum("...d,...gd->...g", a, rel) - reach**2
         after = np.sqrt(np.maximum(before**2 - gain, 0.0))
-        progress = gain / np.maximum(before + after, np.finfo(float).tiny)
+        progress = scale * (gain / np.maximum(before + after, np.finfo(float).tiny))
         return progress - self.lambda_e * speed[..., None]
 
     def log_normaliser_kernel(self, s, goals):
+        if not self.normalised:
+            return np.zeros(s.shape[:-1] + (goals.shape[0],))
         r = self.reward_kernel(self.actions, s[..., None, :], goals, self.action_speeds)
         return _logsumexp(self.beta_r * r, axis=-2)
 
@@ -136,24 +182,29 @@ class UserModel:
         return goals, checks.finite_array("s", s, dim=d), checks.finite_array("a", a, dim=d)
 
 
-def update_belief(belief, model: UserModel, a_h, s, goals, floor: float = 1e-6) -> np.ndarray:
+def update_belief(belief, model: UserModel, a_h, s, goals, floor: float = 1e-6, floor_kind: str = "mix") -> np.ndarray:
     """Eq. 2: b'(θ) ∝ π_H(a_H | s, θ) b(θ), computed in log space.
 
-    Each goal then keeps at least ``floor`` probability (the update_belief_kernel is mixed
-    with a uniform share ``floor`` per goal), so no goal is lost for good to
-    underflow and the user can still switch goals after overwhelming evidence.
-    The result is always a finite distribution.
+    ``floor_kind="mix"`` (the kit): each goal then keeps at least ``floor``
+    probability (the posterior is mixed with a uniform share ``floor`` per goal),
+    so no goal is lost for good to underflow and the user can still switch goals
+    after overwhelming evidence. ``"additive"`` (the authors' code): log(b + floor)
+    replaces log b before the update. The result is always a finite distribution.
     """
     goals = checks.goals_array(goals)
     n = goals.shape[0]
     b = checks.distribution("belief", belief, n)
+    checks.one_of("floor_kind", floor_kind, FLOOR_KINDS)
     checks.in_range("floor", floor, 0.0, 1.0 / n, hi_open=True)
-    return update_belief_kernel(b, model.log_prob(a_h, s, goals), floor)
+    return update_belief_kernel(b, model.log_prob(a_h, s, goals), floor, floor_kind)
 
 
-def update_belief_kernel(belief: np.ndarray, log_likelihood: np.ndarray, floor: float) -> np.ndarray:
+def update_belief_kernel(belief: np.ndarray, log_likelihood: np.ndarray, floor: float,
+                         floor_kind: str = "mix") -> np.ndarray:
     """Kernel of Eq. 2 on checked inputs: normalise b·π_H in log space, then floor."""
     with np.errstate(divide="ignore"):
-        log_post = np.log(belief) + log_likelihood
+        log_post = np.log(belief + floor if floor_kind == "additive" else belief) + log_likelihood
     log_post -= _logsumexp(log_post, axis=-1)[..., None]
+    if floor_kind == "additive":
+        return np.exp(log_post)
     return (1.0 - belief.shape[-1] * floor) * np.exp(log_post) + floor

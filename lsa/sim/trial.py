@@ -32,6 +32,8 @@ class Trial:
         self.start_distance = float(norm(system.goals[self.true_goal] - self.state))
         self.last: StepRecord | None = None
         self._rows: list[np.ndarray] = []
+        # the authors' code keeps everything still until the user's first input (preset.wait_for_input)
+        self.started = not world.preset.wait_for_input
 
     @property
     def reached(self) -> bool:
@@ -69,10 +71,12 @@ class Trial:
         if self.done:
             raise RuntimeError("the trial is over; start a new Trial")
         rec = self.system.step(self.state, a_h)
+        self.started = self.started or rec.updated
+        executed = rec.action if self.started else np.zeros_like(rec.action)
         self._rows.append(np.concatenate([
-            [self.world.time, lateness], self.state, rec.a_h, rec.a_r, rec.action, rec.belief,
+            [self.world.time, lateness], self.state, rec.a_h, rec.a_r, executed, rec.belief,
             [rec.theta_star, rec.beta, rec.legibility]]))
-        self.state = self.world.step(rec.action)
+        self.state = self.world.step(executed)
         self.last = rec
         return rec
 

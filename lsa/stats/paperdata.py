@@ -23,13 +23,13 @@ import numpy as np
 import pandas as pd
 
 from lsa.core.measures import control_effort
+from lsa.core.presets import length_factor
 from lsa.data import paths
 from lsa.data.logs import TRIAL_FIELDS, LogError, coerce_trials
 
 REPO = "Jinwei-Liu/legible_shared_autonomy_CR5"
 COMMIT = "f759c4ad01c7e4ddcb986bff8a0fbdea49023751"
 SUBDIR = "user_study_data"
-MM = 0.001  # the authors log millimetres; the kit's arm unit is the metre
 
 PARTICIPANTS = (
     "P20260223_193332", "P20260223_194028", "P20260223_195042", "P20260224_102004",
@@ -74,10 +74,11 @@ def verify(folder) -> None:
             raise LogError(f"{path}: sha256 does not match the pinned release ({digest[:12]}…)")
 
 
-def read_cr5_study(folder=None) -> tuple[pd.DataFrame, pd.DataFrame]:
+def read_cr5_study(folder=None, *, length_unit: str = "m") -> tuple[pd.DataFrame, pd.DataFrame]:
     """Import the published CR5 logs as the kit's tidy (trials, frames) tables.
 
-    Positions and velocities are converted from mm to m; control effort is
+    Positions and velocities are converted from the logs' mm to ``length_unit``
+    (m by default; "mm" keeps the logged numbers exactly); control effort is
     recomputed from the frames by Eq. 14 (and checked against the authors'
     ``avg_user_effort``). Ratings come from the spreadsheets; λ, goal and
     duration must agree between spreadsheet and JSON.
@@ -95,8 +96,9 @@ def read_cr5_study(folder=None) -> tuple[pd.DataFrame, pd.DataFrame]:
     if not json_paths:
         raise LogError(f"{folder}: no participant files P*.json")
     trials, frames, origins = [], [], []
+    scale = length_factor("mm", length_unit)
     for path in json_paths:
-        t, f = _read_participant(path)
+        t, f = _read_participant(path, scale, length_unit)
         trials += t
         frames.append(f)
         origins += [path] * len(t)
@@ -110,7 +112,7 @@ def _field(obj: dict, key: str, path: Path, where: str):
     return obj[key]
 
 
-def _read_participant(path: Path):
+def _read_participant(path: Path, scale: float, length_unit: str):
     try:
         data = json.loads(path.read_bytes())
     except json.JSONDecodeError as exc:
@@ -125,11 +127,11 @@ def _read_participant(path: Path):
         raw = _field(rnd, "frames", path, where)
         if not raw:
             raise LogError(f"{path}: {where} has no frames")
-        frame = _frame_table(raw, path, where)
+        frame = _frame_table(raw, path, where, scale)
         effort = control_effort(frame[["a_h_x", "a_h_y", "a_h_z"]].to_numpy())
-        logged = float(_field(rnd, "avg_user_effort", path, where)) * MM
+        logged = float(_field(rnd, "avg_user_effort", path, where)) * scale
         if not np.isclose(effort, logged, rtol=1e-9):
-            raise LogError(f"{path}: {where} avg_user_effort {logged / MM} disagrees with its frames")
+            raise LogError(f"{path}: {where} avg_user_effort {logged / scale} disagrees with its frames")
         lam, goal = float(_field(rnd, "task_weight", path, where)), int(_field(rnd, "target_goal", path, where))
         duration = float(_field(rnd, "duration", path, where))
         score = scores.get(n)
@@ -142,7 +144,7 @@ def _read_participant(path: Path):
             study="cr5", participant=pid, phase=1, trial=n, lam=lam, true_goal=goal,
             reached_goal=None, duration=duration, control_effort=effort, understood=None,
             inferred_goal_answer=None, robot_goal_at_pause=None, intuitiveness=int(score["Intuitiveness_Score"]),
-            collaboration=int(score["Collaboration_Score"]), length_unit="m", seed=None,
+            collaboration=int(score["Collaboration_Score"]), length_unit=length_unit, seed=None,
             synthetic=False, source=f"{REPO}@{COMMIT[:7]} (authors' published logs)"))
         frame.insert(0, "trial", n)
         frame.insert(0, "participant", pid)
@@ -151,10 +153,10 @@ def _read_participant(path: Path):
     return trials, pd.concat(frames, ignore_index=True)
 
 
-def _frame_table(raw: list, path: Path, where: str) -> pd.DataFrame:
+def _frame_table(raw: list, path: Path, where: str, scale: float) -> pd.DataFrame:
     try:
         t = pd.to_datetime([fr["time"] for fr in raw])
-        vec = {key: np.asarray([fr[key] for fr in raw], dtype=float) * MM
+        vec = {key: np.asarray([fr[key] for fr in raw], dtype=float) * scale
                for key in ("position", "user_input", "robot_action", "combined_action")}
         beliefs = np.asarray([fr["beliefs"] for fr in raw], dtype=float)
         beta = np.asarray([fr["beta"] for fr in raw], dtype=float)

@@ -1,0 +1,30 @@
+"""python -m lsa.replay cr5 --data DIR --preset NAME --out FILE.csv: logged frames through a preset."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from lsa import cli
+from lsa.stats import paperdata, replay
+
+
+def main(argv=None) -> int:
+    parser = cli.parser("lsa.replay", __doc__.split(": ")[1])
+    parser.add_argument("study", choices=["cr5"], help="the log format (the authors' CR5 JSON)")
+    parser.add_argument("--data", required=True, type=Path, help="folder of P*.json (and Scores_P*.xlsx) files")
+    parser.add_argument("--preset", default="authors_cr5", help="paper_cr5, authors_cr5, ...")
+    parser.add_argument("--out", required=True, type=Path, help="CSV file: one row per trial")
+    args = parser.parse_args(argv)
+    preset = replay.preset_named(args.preset)
+    trials, frames = paperdata.read_cr5_study(args.data, length_unit=preset.length_unit)
+    table = replay.replay(trials, frames, preset)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    table.to_csv(args.out, index=False, float_format="%.6g")
+    print(replay.summary(table, preset.name))
+    print(f"wrote {len(table)} rows to {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(cli.run(main))
