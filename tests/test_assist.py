@@ -69,6 +69,23 @@ def test_every_preset_value_has_a_unit_and_a_source(preset):
     assert {"beta_r", "lambda_e", "eps", "cone_half_angle", "n_candidates", "n_directions"} <= chosen
 
 
+@pytest.mark.parametrize("preset", [lsa.AUTHORS_2D, lsa.AUTHORS_CR5], ids=["2d", "cr5"])
+def test_authors_presets_cite_the_authors_code(preset):
+    for row in preset.table():
+        assert row["source"].startswith(("authors' code: ", "unused: ", "chosen: ", "label")), row
+    said = [r for r in preset.table() if r["source"].startswith("authors' code: ")]
+    assert len(said) >= len(preset.table()) - 4  # only the label, the unused Z grid and the timeout are not theirs
+
+
+def test_a_preset_needs_a_source_for_every_field():
+    entries = {r["parameter"]: (r["value"], r["source"]) for r in lsa.PAPER_2D.table()}
+    entries["beta_r"] = (3.0, "")
+    with pytest.raises(ValueError, match=r"gives no source for \['beta_r'\]"):
+        lsa.StudyPreset.of(**entries)
+    with pytest.raises(TypeError, match="missing"):
+        lsa.StudyPreset(name="bare")
+
+
 def test_paper_2d_values():
     p = lsa.PAPER_2D
     assert p.d_workspace == pytest.approx(1000.0)

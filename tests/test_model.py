@@ -45,7 +45,7 @@ def test_log_prob_is_normalised_over_the_action_set(dim):
 
 def test_shapes_follow_actions_and_goals():
     m = lsa.UserModel(beta_r=3.0, lambda_e=0.01, dt=1 / 30, actions=lsa.action_grid(50.0, 2))
-    goals = np.zeros((5, 2)) + [[1.0, 2.0]]
+    goals = np.arange(10.0).reshape(5, 2)
     assert m.log_prob(np.ones((4, 6, 2)), np.zeros(2), goals).shape == (4, 6, 5)
     assert m.reward(np.ones(2), np.zeros(2), goals).shape == (5,)
 
@@ -111,7 +111,7 @@ def test_bad_inputs_name_themselves(tiny_model):
     with pytest.raises(ValueError, match=r"s has shape \(3,\)"):
         tiny_model.log_prob(np.zeros(2), np.zeros(3), goals)
     with pytest.raises(ValueError, match="goals are 3-D but the model's actions are 2-D"):
-        tiny_model.log_prob(np.zeros(3), np.zeros(3), np.ones((2, 3)))
+        tiny_model.log_prob(np.zeros(3), np.zeros(3), np.eye(3)[:2])
     with pytest.raises(ValueError, match="belief must be a probability distribution"):
         lsa.update_belief([0.7, 0.7], tiny_model, np.zeros(2), np.zeros(2), goals)
     with pytest.raises(ValueError, match=r"belief must have shape \(2,\)"):

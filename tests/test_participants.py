@@ -10,6 +10,7 @@ import lsa
 from lsa import study
 from lsa.data import logs
 from lsa.sim.participants import MODES, ParticipantParams, SimulatedParticipant
+from lsa.sim.stick import apply_dead_zone
 from lsa.sim.trial import Trial
 from lsa.sim.worlds import KinematicWorld
 from lsa.study import cohorts, joystick
@@ -24,7 +25,7 @@ def _play(robot_belief, true_goal=1, lam=10.0, seconds=10.0, seed=0):
     person = SimulatedParticipant(seed=seed)
     person.begin(SimpleNamespace(design=study.PLANE, spec=SimpleNamespace(trial=1)), trial)
     while not trial.done and trial.time < seconds:
-        trial.step(P.vmax * joystick.apply_dead_zone(person.stick(trial)))
+        trial.step(P.vmax * apply_dead_zone(person.stick(trial), P.dead_zone))
     return person, trial
 
 

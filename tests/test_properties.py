@@ -44,8 +44,8 @@ def test_beta_stays_between_beta_min_and_beta_base(b, d, base, lo, thresh, dmin,
 def test_lambda_zero_acts_straight_at_the_inferred_goal(s, g, dim, pick):
     s, goals = np.array(s)[:dim], np.array(g)[:, :dim]
     target = pick % len(goals)
-    if np.linalg.norm(goals[target] - s) < 1e-3:
-        return
+    if np.linalg.norm(goals[target] - s) < 1e-3 or len(np.unique(goals, axis=0)) < len(goals):
+        return  # on the goal the direction is undefined; two goals in one place are refused
     belief = np.full(len(goals), 0.1 / (len(goals) - 1))
     belief[target] = 0.9
     a = lsa.LegiblePolicy(_model(dim), lam=0.0, vmax=50.0, n_candidates=31).act(s, goals, belief)

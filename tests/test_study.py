@@ -7,6 +7,7 @@ import pytest
 
 from lsa import study
 from lsa.data import logs
+from lsa.sim.stick import apply_dead_zone
 from lsa.study import joystick as js
 
 
@@ -69,10 +70,10 @@ def test_bad_answers_and_ratings_name_the_value(tmp_path):
 
 
 def test_dead_zone_is_radial_and_rescaled():
-    assert np.all(js.apply_dead_zone([0.06, 0.06]) == 0)  # |v| = 0.085 < 0.1
-    np.testing.assert_allclose(js.apply_dead_zone([1.0, 0.0]), [1.0, 0.0])
-    np.testing.assert_allclose(js.apply_dead_zone([0.55, 0.0]), [0.5, 0.0])  # (0.55 - 0.1) / 0.9
-    np.testing.assert_allclose(np.linalg.norm(js.apply_dead_zone([3.0, 4.0])), 1.0)
+    assert np.all(apply_dead_zone([0.06, 0.06], 0.1) == 0)  # |v| = 0.085 < 0.1
+    np.testing.assert_allclose(apply_dead_zone([1.0, 0.0], 0.1), [1.0, 0.0])
+    np.testing.assert_allclose(apply_dead_zone([0.55, 0.0], 0.1), [0.5, 0.0])  # (0.55 - 0.1) / 0.9
+    np.testing.assert_allclose(np.linalg.norm(apply_dead_zone([3.0, 4.0], 0.1)), 1.0)
 
 
 def test_scripted_and_replay_joysticks_map_to_velocities():

@@ -247,7 +247,7 @@ PAPER_2D = StudyPreset.of(
                  "30 Hz; with s + dt·a (Eq. 5) that evidence rate is 0.1 × 30 = 3 /px"),
     lambda_e=(0.01, "chosen: effort of a full-speed push costs 30 % of its 30 Hz progress, so the model prefers "
                     "pushing toward a goal to idling (the authors' 1.0 made them equally likely)"),
-    normaliser=("actions", "paper Eq. 4: Z sums over the user's actions"),
+    normaliser=("actions", "paper §III-B, Eq. 4: Z sums over the user's actions"),
     reward_horizon=(None, "chosen: the paper's Δt of Eq. 5 is the control period, so inference does not depend on "
                           "the loop rate (10/30/60 Hz agree)"),
     legibility_horizon=(None, "chosen: the belief's horizon (Eq. 7 uses Eq. 4 as it stands)"),
@@ -257,8 +257,8 @@ PAPER_2D = StudyPreset.of(
     dead_zone=(0.1, "chosen: 0.1 of full deflection, radial, the magnitude rescaled above it so the output spans "
                     "0..1 smoothly (the authors' code zeroed both axes unless one passed 0.1, not rescaled)"),
     stick_mapping=("radial", "chosen: see dead_zone"),
-    wait_for_input=(False, "paper Eq. 10: with the stick released the robot acts alone, from the first frame"),
-    update_order=("act-then-update", "paper Eqs. 1-3: a_R^t = π_R(s^t, b^t), then b^{t+1} from a_H^t"),
+    wait_for_input=(False, "paper §III-E, Eq. 10: with the stick released the robot acts alone, from the first frame"),
+    update_order=("act-then-update", "paper §III-A, Eqs. 1-3: a_R^t = π_R(s^t, b^t), then b^{t+1} from a_H^t"),
     belief_floor=(1e-6, "chosen: a goal never drops below 1e-6, so ~14 nats of contrary evidence (a few seconds "
                         "of pushing at it) bring it back; Eq. 2 alone would lose it to underflow"),
     floor_kind=("mix", "chosen: the posterior is mixed with a uniform share, so the result is a distribution"),
@@ -299,15 +299,15 @@ PAPER_CR5 = StudyPreset.of(
     d_max_frac=(0.8, "paper §V-A: identical to §IV-A"),
     beta_r=(3000.0, "chosen: 3000 /m keeps beta_r·vmax = 150 /s, the 2D evidence rate"),
     lambda_e=(0.01, "chosen: as in 2D (seconds carry over between units)"),
-    normaliser=("actions", "paper Eq. 4: Z sums over the user's actions"),
+    normaliser=("actions", "paper §III-B, Eq. 4: Z sums over the user's actions"),
     reward_horizon=(None, "chosen: the control period, as in 2D (loop-rate independent inference)"),
     legibility_horizon=(None, "chosen: the belief's horizon (Eq. 7 uses Eq. 4 as it stands)"),
     q_horizon=(None, "chosen: the control period"),
     eps=(0.001, "chosen: 2 % of vmax, as in 2D"),
     dead_zone=(0.1, "chosen: 0.1 radial, as in 2D (the authors' CR5 code zeroed each axis below 0.15)"),
     stick_mapping=("radial", "chosen: as in 2D"),
-    wait_for_input=(False, "paper Eq. 10: with the stick released the robot acts alone"),
-    update_order=("act-then-update", "paper Eqs. 1-3: a_R^t = π_R(s^t, b^t), then b^{t+1} from a_H^t"),
+    wait_for_input=(False, "paper §III-E, Eq. 10: with the stick released the robot acts alone"),
+    update_order=("act-then-update", "paper §III-A, Eqs. 1-3: a_R^t = π_R(s^t, b^t), then b^{t+1} from a_H^t"),
     belief_floor=(1e-6, "chosen: as in 2D, a goal never drops below 1e-6"),
     floor_kind=("mix", "chosen: as in 2D"),
     candidates=("cone", "paper §III-D: candidates sampled uniformly in a cone around the goal direction"),

@@ -18,32 +18,24 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from lsa.core.presets import PAPER_2D
+from lsa.sim.stick import apply_dead_zone
 
 DEAD_ZONE = PAPER_2D.dead_zone  # the joysticks' default; a session passes its preset's
-
-
-def apply_dead_zone(stick, dead_zone: float = DEAD_ZONE) -> np.ndarray:
-    """Radial dead zone with rescaling; magnitudes above 1 are clipped to 1."""
-    stick = np.asarray(stick, dtype=float)
-    mag = float(np.linalg.norm(stick))
-    if mag <= dead_zone:
-        return np.zeros_like(stick)
-    return stick / mag * min(1.0, (mag - dead_zone) / (1.0 - dead_zone))
 
 
 class Joystick:
     """Base: subclasses implement ``raw(trial)``, the deflection before the dead zone."""
 
-    def __init__(self, dim: int = 2, dead_zone: float = DEAD_ZONE):
+    def __init__(self, dim: int = 2, dead_zone: float = DEAD_ZONE, mapping: str = "radial"):
         if not 0.0 <= dead_zone < 1.0:
             raise ValueError(f"dead_zone must be in [0, 1), got {dead_zone!r}")
-        self.dim, self.dead_zone = dim, dead_zone
+        self.dim, self.dead_zone, self.mapping = dim, dead_zone, mapping
 
     def raw(self, trial=None) -> np.ndarray:
         raise NotImplementedError
 
     def read(self, trial=None) -> np.ndarray:
-        return apply_dead_zone(self.raw(trial), self.dead_zone)
+        return apply_dead_zone(self.raw(trial), self.dead_zone, self.mapping)
 
     def velocity(self, vmax: float, trial=None) -> np.ndarray:
         return vmax * self.read(trial)

@@ -25,9 +25,9 @@ from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
 from lsa.data import __version__
 from lsa.data.logs import LogError, TrialLogger, write_atomic
 from lsa.data.protocol import Participant, TrialSpec, cr5_protocol, plane_protocol
+from lsa.sim.stick import user_input
 from lsa.sim.trial import Trial
 from lsa.sim.worlds.base import World
-from lsa.study import joystick as js
 
 
 @dataclass(frozen=True)
@@ -222,12 +222,11 @@ class ScriptedParticipant(Participant):
 def run_session(session: StudySession, participant: Participant, max_trials: int | None = None) -> list[Path]:
     """Run the remaining trials synchronously with a stand-in participant."""
     written = []
-    vmax = session.design.preset.vmax
     while not session.finished and (max_trials is None or len(written) < max_trials):
         trial = session.begin_trial()
         participant.begin(session, trial)
-        # the stand-in pushes the stick; the joystick's dead zone applies as for a person
-        while (event := session.tick(vmax * js.apply_dead_zone(participant.stick(trial), session.design.preset.dead_zone))) != "ended":
+        # the stand-in pushes the stick; the preset's dead zone applies as for a person
+        while (event := session.tick(user_input(participant.stick(trial), session.design.preset))) != "ended":
             if event == "pause":
                 session.answer(*participant.answer(trial))
         if session.spec.rate:
