@@ -133,3 +133,27 @@ def test_a_batched_cohort_is_deterministic_and_labelled_synthetic():
 def test_the_full_study_feeds_the_paper_statistics():
     table = analysis.plane_report(simulate_plane_study(participants=6).trials)
     assert {"understanding_rate", "prediction_accuracy", "control_effort", "intuitiveness"} <= set(table.measure)
+
+
+def test_compiled_kernels_name_the_specification_they_mirror():
+    import importlib
+    import re
+
+    from lsa.sim import batch
+
+    for kernel in (batch._reward, batch._log_z, batch._posterior, batch._step):
+        name = re.search(r"Mirrors ``([\w.]+)``", kernel.__doc__).group(1)
+        module, _, attr = name.rpartition(".")
+        try:
+            target = importlib.import_module(module)
+        except ModuleNotFoundError:  # a method: module.Class.method
+            module, _, cls = module.rpartition(".")
+            target = getattr(importlib.import_module(module), cls)
+        assert callable(getattr(target, attr)), name
+
+
+@pytest.mark.parametrize("option, value", [("normaliser", "none"), ("update_order", "update-then-act"),
+                                           ("floor_kind", "additive"), ("wait_for_input", True)])
+def test_the_engine_refuses_an_option_it_does_not_follow(option, value):
+    with pytest.raises(ValueError, match=f"does not follow {option}="):
+        BatchSharedAutonomy(P.replace(**{option: value}), [0.0])

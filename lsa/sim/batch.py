@@ -58,8 +58,14 @@ FAR = 1e12  # length standing for d = ∞ (w = 1/d = 0) in the table
 TINY = float(np.finfo(float).tiny)
 NO_GOAL = -1
 
-# Scalars of one system (Eqs. 4, 5, 8, 10-13 and the Eq. 2 floor), in one tuple for the kernels.
-System = namedtuple("System", "beta_r lambda_e dt q_unit beta_base beta_min b_thresh d_min d_max eps floor")
+# Scalars of one system (Eqs. 4, 5, 8, 10-13 and the Eq. 2 floor), in one tuple for the kernels: dt is the
+# control period, h_reward Eq. 5's Δt in the belief, h_judge and beta_judge Eq. 7's, h_q Eq. 9's look-ahead.
+System = namedtuple("System", "beta_r lambda_e dt q_unit beta_base beta_min b_thresh d_min d_max eps floor "
+                              "h_reward h_judge beta_judge h_q")
+# What the engine follows of a preset's options; any other value is refused by name.
+FOLLOWS = {"normaliser": ("actions",), "update_order": ("act-then-update",), "candidates": ("cone",),
+           "floor_kind": ("mix",), "stick_mapping": ("radial",), "wait_for_input": (False,)}
+SERIAL_BELOW = 64  # trials; a parallel launch costs more than it saves below this (measured: benchmarks/)
 # A normaliser: its table over w = 1/d (empty = exact everywhere), the table's step in w, and the
 # distance below which log Z is summed exactly.
 Normaliser = namedtuple("Normaliser", "beta_r table w_step d_exact")
@@ -143,8 +149,20 @@ def _normaliser(kind, beta_r, lambda_e, dt, actions: bytes, shape) -> Normaliser
 
 
 def system_scalars(preset: StudyPreset) -> System:
+    beta_judge = preset.beta_r * preset.h_reward / preset.h_legibility  # as UserModel.scaled
     return System(preset.beta_r, preset.lambda_e, preset.dt, preset.q_unit, preset.beta_base, preset.beta_min,
-                  preset.b_thresh, preset.d_min, preset.d_max, preset.eps, preset.belief_floor)
+                  preset.b_thresh, preset.d_min, preset.d_max, preset.eps, preset.belief_floor,
+                  preset.h_reward, preset.h_legibility, beta_judge, preset.h_q)
+
+
+def check_followed(preset: StudyPreset) -> None:
+    """Refuse, by name, any preset option the compiled engine does not follow."""
+    if preset.dim != 2:
+        raise ValueError(f"the batched engine is 2D; {preset.name!r} is {preset.dim}-D")
+    for option, followed in FOLLOWS.items():
+        if getattr(preset, option) not in followed:
+            raise ValueError(f"the batched engine does not follow {option}={getattr(preset, option)!r} of "
+                             f"{preset.name!r} (it follows {followed}); use the per-step SharedAutonomy")
 
 
 # -- compiled kernels: each mirrors the named kernel of the specification ---------------------
@@ -156,7 +174,7 @@ def _norm(x, y):
 
 @nb.njit(cache=True)
 def _reward(ax, ay, sx, sy, gx, gy, dt, lambda_e):
-    """Eq. 5, as ``UserModel.reward_kernel`` (the same stable form of the progress)."""
+    """Eq. 5. Mirrors ``lsa.core.model.UserModel.reward_kernel`` (the same stable form of the progress)."""
     rx, ry = gx - sx, gy - sy
     before = _norm(rx, ry)
     speed = _norm(ax, ay)
@@ -176,7 +194,8 @@ def _interpolate(table, x):
 
 @nb.njit(cache=True)
 def _log_z(sx, sy, gx, gy, actions, norm_, dt, lambda_e):
-    """Eq. 4's log Z(s, θ) as ``UserModel.log_normaliser_kernel``: tabulated far out, else a streaming logsumexp."""
+    """Eq. 4's log Z(s, θ). Mirrors ``lsa.core.model.UserModel.log_normaliser_kernel``: tabulated far out,
+    else a streaming logsumexp."""
     beta_r, table, w_step, d_exact = norm_
     d = _norm(gx - sx, gy - sy)
     if d >= d_exact:
@@ -193,7 +212,8 @@ def _log_z(sx, sy, gx, gy, actions, norm_, dt, lambda_e):
 
 @nb.njit(cache=True)
 def _posterior(b, log_lik, floor):
-    """Eq. 2 as ``model.update_belief_kernel``: b ∝ b·π_H in log space, then the floor; in place."""
+    """Eq. 2. Mirrors ``lsa.core.model.update_belief_kernel`` (floor kind "mix"): b ∝ b·π_H in log space,
+    then the floor; in place."""
     n = b.shape[0]
     m = -math.inf
     for g in range(n):
@@ -217,14 +237,21 @@ def _argmax(x):
 
 
 @nb.njit(cache=True)
-def _step(s, a_h, b, lam, goals, sys_, norm_, local, actions, out_a, out_a_r):
-    """One ``SharedAutonomy.step`` for one trial: act on b^t (Eqs. 3, 7-9, 11-13), fuse (Eq. 10),
-    then update b to b^{t+1} in place (Eq. 2). Writes a and a_R; returns θ*, β, L(a_R), d, updated."""
+def _step(s, a_h, b, lam, goals, sys_, norm_, judge_norm, local, actions, out_a, out_a_r):
+    """Mirrors ``lsa.core.assist.SharedAutonomy.step`` for one trial (the paper's order): act on b^t (Eqs. 3, 7-9, 11-13),
+    fuse (Eq. 10), then update b to b^{t+1} in place (Eq. 2). Writes a and a_R; returns θ*, β, L(a_R),
+    d, updated. ``norm_`` is the belief's normaliser, ``judge_norm`` that of Eq. 7's judge."""
     n_goals = goals.shape[0]
     sx, sy = s[0], s[1]
     log_z = np.empty(n_goals)
     for g in range(n_goals):
-        log_z[g] = _log_z(sx, sy, goals[g, 0], goals[g, 1], actions, norm_, sys_.dt, sys_.lambda_e)
+        log_z[g] = _log_z(sx, sy, goals[g, 0], goals[g, 1], actions, norm_, sys_.h_reward, sys_.lambda_e)
+    judge_log_z = log_z
+    if sys_.h_judge != sys_.h_reward:  # Eq. 7 over its own horizon (SharedAutonomy.from_preset's judge)
+        judge_log_z = np.empty(n_goals)
+        for g in range(n_goals):
+            judge_log_z[g] = _log_z(sx, sy, goals[g, 0], goals[g, 1], actions, judge_norm, sys_.h_judge,
+                                    sys_.lambda_e)
     target = _argmax(b)
     tx, ty = goals[target, 0], goals[target, 1]
     dist = _norm(tx - sx, ty - sy)
@@ -236,14 +263,14 @@ def _step(s, a_h, b, lam, goals, sys_, norm_, local, actions, out_a, out_a_r):
         cx = local[k, 0] * ux + local[k, 1] * -uy
         cy = local[k, 0] * uy + local[k, 1] * ux
         for g in range(n_goals):
-            log_prob[g] = sys_.beta_r * _reward(cx, cy, sx, sy, goals[g, 0], goals[g, 1], sys_.dt,
-                                                sys_.lambda_e) - log_z[g]
+            log_prob[g] = sys_.beta_judge * _reward(cx, cy, sx, sy, goals[g, 0], goals[g, 1], sys_.h_judge,
+                                                    sys_.lambda_e) - judge_log_z[g]
         rival = -math.inf
         for g in range(n_goals):
             if g != target:
                 rival = max(rival, log_prob[g])
         leg = log_prob[target] - rival  # Eq. 7
-        q = -_norm(tx - (sx + sys_.dt * cx), ty - (sy + sys_.dt * cy))  # Eq. 9
+        q = -_norm(tx - (sx + sys_.h_q * cx), ty - (sy + sys_.h_q * cy))  # Eq. 9
         score = lam * leg + q / sys_.q_unit  # Eq. 8
         if score > best_score:
             best_score, best_leg, out_a_r[0], out_a_r[1] = score, leg, cx, cy
@@ -255,18 +282,22 @@ def _step(s, a_h, b, lam, goals, sys_, norm_, local, actions, out_a, out_a_r):
         out_a[i] = beta * a_h[i] + (1.0 - beta) * out_a_r[i] if updated else out_a_r[i]
     if updated:
         for g in range(n_goals):
-            log_prob[g] = sys_.beta_r * _reward(a_h[0], a_h[1], sx, sy, goals[g, 0], goals[g, 1], sys_.dt,
+            log_prob[g] = sys_.beta_r * _reward(a_h[0], a_h[1], sx, sy, goals[g, 0], goals[g, 1], sys_.h_reward,
                                                 sys_.lambda_e) - log_z[g]
         _posterior(b, log_prob, sys_.floor)
     return target, beta, best_leg, dist, updated
 
 
-@nb.njit(cache=True, parallel=True)
-def _step_all(states, a_h, beliefs, lams, goals, sys_, norm_, local, actions,
+def _step_all(states, a_h, beliefs, lams, goals, sys_, norm_, judge_norm, local, actions,
               out_a, out_a_r, out_target, out_beta, out_leg, out_dist, out_updated):
     for i in nb.prange(states.shape[0]):
         out_target[i], out_beta[i], out_leg[i], out_dist[i], out_updated[i] = _step(
-            states[i], a_h[i], beliefs[i], lams[i], goals, sys_, norm_, local, actions, out_a[i], out_a_r[i])
+            states[i], a_h[i], beliefs[i], lams[i], goals, sys_, norm_, judge_norm, local, actions, out_a[i],
+            out_a_r[i])
+
+
+# Over all cores, and on one thread: for a few trials the parallel launch costs more than the steps.
+_STEP_ALL = {True: nb.njit(cache=True, parallel=True)(_step_all), False: nb.njit(cache=True)(_step_all)}
 
 
 @dataclass(frozen=True)
@@ -306,8 +337,7 @@ class BatchSharedAutonomy:
     """
 
     def __init__(self, preset: StudyPreset, lams, *, normaliser: str = "table"):
-        if preset.dim != 2:
-            raise ValueError(f"the batched engine is 2D; {preset.name!r} is {preset.dim}-D")
+        check_followed(preset)
         self.preset = preset
         self.lams = checks.finite_array("lams", np.atleast_1d(np.asarray(lams, dtype=float)), ndim=1)
         if np.any(self.lams < 0):
@@ -316,6 +346,7 @@ class BatchSharedAutonomy:
         spec = SharedAutonomy.from_preset(preset, lam=0.0)
         self.goals, self.model = spec.goals, spec.model
         self.normaliser = make_normaliser(self.model, normaliser)
+        self.judge_normaliser = make_normaliser(spec.policy.model, normaliser)
         self.system = system_scalars(preset)
         self.local = spec.policy.local_candidates
         self.reset()
@@ -345,8 +376,8 @@ class BatchSharedAutonomy:
         n = self.n
         out = dict(action=np.empty((n, 2)), a_r=np.empty((n, 2)), theta_star=np.empty(n, np.int64),
                    beta=np.empty(n), legibility=np.empty(n), distance=np.empty(n), updated=np.empty(n, np.bool_))
-        _step_all(np.ascontiguousarray(states), np.ascontiguousarray(a_h), self.belief, self.lams, self.goals,
-                  self.system, self.normaliser, self.local, self.model.actions, out["action"], out["a_r"],
+        _STEP_ALL[n >= SERIAL_BELOW](np.ascontiguousarray(states), np.ascontiguousarray(a_h), self.belief, self.lams, self.goals,
+                  self.system, self.normaliser, self.judge_normaliser, self.local, self.model.actions, out["action"], out["a_r"],
                   out["theta_star"], out["beta"], out["legibility"], out["distance"], out["updated"])
         return BatchStep(belief=before, **out)
 
@@ -369,7 +400,7 @@ def _unit(x, y):
 
 
 @nb.njit(cache=True)
-def _trial(own, lam, pause, release_conf, correct_conf, noise, start, goals, sys_, norm_, obs_norm, local,
+def _trial(own, lam, pause, release_conf, correct_conf, noise, start, goals, sys_, norm_, judge_norm, obs_norm, local,
            actions, person, arena, frames, summary, counts):
     """One §IV-A trial with a simulated participant, as ``run_session`` steps it with
     ``SimulatedParticipant`` in ``KinematicWorld``. Fills ``summary`` (frames, duration,
@@ -448,7 +479,7 @@ def _trial(own, lam, pause, release_conf, correct_conf, noise, start, goals, sys
         counts[1] += mode == CORRECT
         counts[2] += mode != RELEASE
         # the robot's step (SharedAutonomy.step), then the world
-        target, beta, leg, _, _ = _step(s, a_h, b, lam, goals, sys_, norm_, local, actions, a, a_r)
+        target, beta, leg, _, _ = _step(s, a_h, b, lam, goals, sys_, norm_, judge_norm, local, actions, a, a_r)
         if record:
             row[6], row[7], row[8], row[9] = a_r[0], a_r[1], a[0], a[1]
             row[10 + n_goals], row[11 + n_goals], row[12 + n_goals] = target, beta, leg
@@ -472,11 +503,11 @@ def _trial(own, lam, pause, release_conf, correct_conf, noise, start, goals, sys
             return
 
 
-def _trials(owns, lams, pauses, release_conf, correct_conf, noise, start, goals, sys_, norm_, obs_norm, local,
+def _trials(owns, lams, pauses, release_conf, correct_conf, noise, start, goals, sys_, norm_, judge_norm, obs_norm, local,
             actions, person, arena, frames, summary, counts):
     for i in nb.prange(owns.shape[0]):
         _trial(owns[i], lams[i], pauses[i], release_conf[i], correct_conf[i], noise[i], start, goals, sys_, norm_,
-               obs_norm, local, actions, person, arena, frames[i], summary[i], counts[i])
+               judge_norm, obs_norm, local, actions, person, arena, frames[i], summary[i], counts[i])
 
 
 # Trials over all cores; and on one thread, for callers that parallelise themselves (lsa.sim.sweep's
@@ -534,8 +565,7 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
     >>> run.trials.groupby("lam").size().to_dict()
     {0.0: 10, 5.0: 10, 10.0: 10}
     """
-    if preset.dim != 2:
-        raise ValueError(f"the batched engine is 2D; {preset.name!r} is {preset.dim}-D")
+    check_followed(preset)
     if int(participants) < 1:
         raise ValueError(f"participants must be >= 1, got {participants!r}")
     unknown = set(phases) - {1, 2}
@@ -568,7 +598,7 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
     _TRIALS[bool(parallel)](np.array([sp.goal for sp in specs]), system.lams, np.array([sp.pause for sp in specs]),
             np.array([p.release_confidence for _, p, _ in people]),
             np.array([p.correct_confidence for _, p, _ in people]), noise, preset.start_array(), system.goals,
-            system.system, system.normaliser, obs_norm, system.local, system.model.actions, person_scalars, arena,
+            system.system, system.normaliser, system.judge_normaliser, obs_norm, system.local, system.model.actions, person_scalars, arena,
             frame_store, summary, counts)
     rows = [_record(pid, person, session_seed, spec, summary[i], counts[i])
             for i, ((pid, person, session_seed), spec) in enumerate(zip(people, specs, strict=True))]
