@@ -80,7 +80,7 @@ class SharedAutonomy:
         self.belief = np.full(n, 1.0 / n) if belief is None else checks.distribution("belief", belief, n)
 
     def step(self, s, a_h) -> StepRecord:
-        """One step of Eq. 1: act, fuse with a_H^t and update the belief, in ``update_order``."""
+        """Eq. 1: one step; act, fuse with a_H^t and update the belief, in ``update_order``."""
         s = checks.finite_array("s", s, dim=self.policy.dim, ndim=1)
         a_h = checks.finite_array("a_h", a_h, dim=self.policy.dim, ndim=1)
         log_z = self.model.log_normaliser_kernel(s, self.goals)  # shared by Eqs. 7 and 2 at this state

@@ -199,7 +199,7 @@ class LegiblePolicy:
         return self.evaluate_kernel(s, goals, b, self.model.log_normaliser_kernel(s, goals))
 
     def act(self, s, goals, belief) -> np.ndarray:
-        """The best candidate a_R* of Eq. 8."""
+        """Eq. 8: a_R* = argmax over the candidates of λ L + Q / q_unit."""
         return self.evaluate(s, goals, belief).action
 
     def candidates_kernel(self, s, goal):

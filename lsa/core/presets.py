@@ -11,7 +11,13 @@ Four presets:
 
 * ``PAPER_2D``, ``PAPER_CR5``: the paper's equations, with the paper's values, and
   choices where it is silent. λ keeps the meaning it had in the authors'
-  experiments (see ``q_horizon`` and ``legibility_horizon``).
+  experiments: Eq. 9 looks ahead as far as their code did (``q_horizon``), and
+  Eq. 7 judges a candidate over their one-second move (``legibility_horizon``),
+  while the belief (Eq. 2) keeps Eq. 5 over one control period, so inference
+  stays loop-rate independent. On scripted users (push straight, or release at
+  50 %, to each goal, λ 5 and 10) the kit's paths then match ``AUTHORS_2D``'s:
+  duration ratios within 0.031 of theirs, the largest distance from the line within 14 %
+  (notebook 09).
 * ``AUTHORS_2D``, ``AUTHORS_CR5``: the authors' published code, option for option
   (``../shared/reference/authors-code.md``, "The two loops exactly"), in their
   units (px; mm). ``lsa.replay`` feeds the published CR5 frames through them.
@@ -250,8 +256,13 @@ PAPER_2D = StudyPreset.of(
     normaliser=("actions", "paper §III-B, Eq. 4: Z sums over the user's actions"),
     reward_horizon=(None, "chosen: the paper's Δt of Eq. 5 is the control period, so inference does not depend on "
                           "the loop rate (10/30/60 Hz agree)"),
-    legibility_horizon=(None, "chosen: the belief's horizon (Eq. 7 uses Eq. 4 as it stands)"),
-    q_horizon=(None, "chosen: the control period"),
+    legibility_horizon=(1.0, "chosen: Eq. 7 judges a candidate over a one-second move, as the authors' code did "
+                             "(velocity as displacement), with β_r scaled by dt/1 s so a short move carries the same "
+                             "evidence; near the goals such a move overshoots both and L saturates, as theirs did "
+                             "(with the 1/30 s horizon L kept growing and pinned the choice to the cone's edge)"),
+    q_horizon=(0.1, "chosen: the authors' 0.1 s look-ahead (the paper does not fix Eq. 9's Δt): Q then spreads "
+                    "2.3 px across the cone, as in their experiments, so λ = 5 and 10 weigh L against Q as they "
+                    "did (over one 1/30 s period λ acted ~3× as strongly; notebook 09 measures it)"),
     eps=(1.0, "chosen: 2 % of vmax; the joystick's dead zone already zeroes stick noise, so ε only separates a "
               "released stick from a deliberate push"),
     dead_zone=(0.1, "chosen: 0.1 of full deflection, radial, the magnitude rescaled above it so the output spans "
@@ -301,8 +312,8 @@ PAPER_CR5 = StudyPreset.of(
     lambda_e=(0.01, "chosen: as in 2D (seconds carry over between units)"),
     normaliser=("actions", "paper §III-B, Eq. 4: Z sums over the user's actions"),
     reward_horizon=(None, "chosen: the control period, as in 2D (loop-rate independent inference)"),
-    legibility_horizon=(None, "chosen: the belief's horizon (Eq. 7 uses Eq. 4 as it stands)"),
-    q_horizon=(None, "chosen: the control period"),
+    legibility_horizon=(1.0, "chosen: a one-second move, as in 2D and the authors' code, β_r scaled by dt/1 s"),
+    q_horizon=(0.05, "chosen: the authors' CR5 look-ahead of 0.05 s, so λ = 1 weighs L against Q as on their arm"),
     eps=(0.001, "chosen: 2 % of vmax, as in 2D"),
     dead_zone=(0.1, "chosen: 0.1 radial, as in 2D (the authors' CR5 code zeroed each axis below 0.15)"),
     stick_mapping=("radial", "chosen: as in 2D"),

@@ -600,14 +600,14 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
             np.array([p.correct_confidence for _, p, _ in people]), noise, preset.start_array(), system.goals,
             system.system, system.normaliser, system.judge_normaliser, obs_norm, system.local, system.model.actions, person_scalars, arena,
             frame_store, summary, counts)
-    rows = [_record(pid, person, session_seed, spec, summary[i], counts[i])
+    rows = [_record(pid, person, session_seed, spec, summary[i], counts[i], preset.length_unit)
             for i, ((pid, person, session_seed), spec) in enumerate(zip(people, specs, strict=True))]
     trials = coerce_trials(pd.DataFrame(rows)[list(TRIAL_FIELDS)],
                            [f"batched {r['participant']} trial {r['trial']}" for r in rows])
     return CohortRun(trials, _frame_table(frame_store, summary, columns, rows) if frames else None)
 
 
-def _record(pid, person, session_seed, spec, summary, counts) -> dict:
+def _record(pid, person, session_seed, spec, summary, counts, length_unit) -> dict:
     frames, duration, effort, reached, at_pause, understood, inferred = summary
     ratings = {"intuitiveness": None, "collaboration": None}
     if spec.rate:  # in trial order per participant, from the participant's own stream, as in run_session
@@ -619,7 +619,7 @@ def _record(pid, person, session_seed, spec, summary, counts) -> dict:
             "duration": duration, "control_effort": effort,
             "understood": bool(understood) if asked else None,
             "inferred_goal_answer": int(inferred) if asked else None,
-            "robot_goal_at_pause": int(at_pause) if asked else None, **ratings, "length_unit": "px",
+            "robot_goal_at_pause": int(at_pause) if asked else None, **ratings, "length_unit": length_unit,
             "seed": session_seed * 1000 + spec.trial, "synthetic": True, "source": SOURCE}
 
 

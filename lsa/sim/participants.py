@@ -79,8 +79,8 @@ def stick_noise(seed: int, trial: int, preset) -> np.ndarray:
 class SimulatedParticipant(Participant):
     """A seeded simulated participant (see the module doc). SYNTHETIC outputs only.
 
-    ``length_scale`` converts the 2D-calibrated observer rationality to another
-    preset's unit (the CR5 preset divides by its px-to-m scale, as the presets do).
+    The preset's ``length_scale`` converts the 2D-calibrated observer rationality
+    to its unit (``q_unit``, one 2D px in that unit), as the presets do.
     """
 
     synthetic = True
@@ -97,8 +97,8 @@ class SimulatedParticipant(Participant):
     # -- per trial -------------------------------------------------------------------
     def observer_model(self, preset) -> UserModel:
         """The Eq. 4 model the participant reads the robot's motion with."""
-        scale = preset.vmax / 50.0  # length units per px of the 2D study (speeds are matched)
-        return UserModel(beta_r=self.params.observer_beta_r / scale, lambda_e=preset.lambda_e, dt=preset.dt,
+        # observer_beta_r is per px of the 2D study; q_unit is that px in the preset's unit
+        return UserModel(beta_r=self.params.observer_beta_r / preset.q_unit, lambda_e=preset.lambda_e, dt=preset.dt,
                          actions=action_grid(preset.vmax, preset.dim, preset.n_directions, preset.n_speeds))
 
     def delay_frames(self, preset) -> int:

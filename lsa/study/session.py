@@ -183,7 +183,7 @@ class StudySession:
             raise RuntimeError("rate the trial first")
         summary = trial.summary()
         record = {"phase": spec.phase, "trial": spec.trial, "lam": spec.lam, "true_goal": spec.goal,
-                  **summary, **self.answers, **self.ratings, "length_unit": _unit(self.design),
+                  **summary, **self.answers, **self.ratings, "length_unit": self.design.preset.length_unit,
                   "seed": trial.seed, "synthetic": self.synthetic, "source": self.source}
         frames = trial.frames()
         for name, values in (extra_columns or {}).items():
@@ -194,10 +194,6 @@ class StudySession:
         self.position += 1
         self.trial = None
         return path
-
-
-def _unit(design: StudyDesign) -> str:
-    return "px" if design.preset.dim == 2 else "m"
 
 
 class ScriptedParticipant(Participant):
