@@ -33,7 +33,7 @@ lint: $(STAMP) ## ruff over lsa, tests, benchmarks and notebooks
 	$(VENV)/bin/ruff check lsa tests benchmarks notebooks
 
 test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval
-	$(PY) -m pytest -q -p no:cacheprovider tests
+	$(PY) -m pytest -q -p no:cacheprovider --doctest-modules lsa tests
 	LSA_FAST=1 LSA_HEADLESS=1 LSA_OUT=$$(mktemp -d) $(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env notebooks
 
 notebooks: $(STAMP) ## re-execute notebooks (fast mode) and store the key-number outputs nbval checks

@@ -1,26 +1,12 @@
 """lsa: Legible Shared Autonomy, a reproducible analysis and teaching kit.
 
-Where each equation of the paper lives:
+Where each equation of the paper lives: ``lsa.core.equations.equation_table()``
+(read from the docstrings; the README prints the same table).
 
-=========  ==========================================  ==================
-Eq.        what                                        where
-=========  ==========================================  ==================
-1          one shared-autonomy step                    ``SharedAutonomy.step``
-2          Bayesian belief update                      ``update_belief``
-4          Boltzmann user model                        ``UserModel.log_prob``
-5          progress-minus-effort reward                ``UserModel.reward``
-7          action-level legibility                     ``legibility``
-8          legible robot action                        ``LegiblePolicy.act``
-9          task value                                  ``task_value``
-10         authority blend                             ``Authority.blend``
-11-13      adaptive authority β(b, d)                  ``Authority.beta``
-14         control effort                              ``lsa.stats.analysis.control_effort``
-=========  ==========================================  ==================
-
-The core (``model``, ``legibility``, ``authority``, ``assist``, ``presets``) is
-pure numpy; worlds, widgets, logs, statistics and figures live around it.
-``lsa.sim.batch`` compiles Eq. 1 for many 2D trials at once (what-if studies and
-sweeps) and is tested against the functions above, which stay the specification.
+The core (``lsa.core``) is pure numpy, the specification; ``lsa.data``,
+``lsa.stats``, ``lsa.sim`` and ``lsa.study`` sit around it in that order, each
+importing only the layers below it. ``lsa.sim.batch`` compiles Eq. 1 for many
+2D trials at once and is tested against the core.
 """
 
 from lsa.core.assist import SharedAutonomy, StepRecord

@@ -24,8 +24,8 @@ from lsa.study import cohorts
 
 BUILD = paths.ROOT / "build" / "notebooks"
 # What each notebook reads that may be absent, and how to get it.
-NEEDS = {"06-cr5-analysis.ipynb": ("the authors' published CR5 logs", paperdata.default_data_dir,
-                                   "make fetch-paper-data")}
+NEEDS = {name: ("the authors' published CR5 logs", paperdata.default_data_dir, "make fetch-paper-data")
+         for name in ("06-cr5-analysis.ipynb", "09-paper-and-code.ipynb")}
 
 
 def run_notebook(path: Path) -> float:
@@ -55,6 +55,23 @@ def cr5_summary(tests: pd.DataFrame) -> list[str]:
                   f"ρ = {reported.CR5_CORRELATION['spearman']:.3f}; kit r = {cor['pearson']:.3f}, "
                   f"ρ = {cor['spearman']:.3f}.", ""]
     return lines
+
+
+def replay_summary() -> list[str]:
+    """The published frames through AUTHORS_CR5 and PAPER_CR5 (tables written by notebook 09)."""
+    lines = []
+    for preset in ("authors_cr5", "paper_cr5"):
+        path = paths.tables_dir() / f"cr5_replay_{preset}.csv"
+        if path.exists():
+            table = pd.read_csv(path)
+            worst = table[["belief_err", "beta_err", "a_r_err", "action_err"]].max()
+            lines.append(f"| {preset} | {len(table)} | {int(table.frames.sum())} | {worst.belief_err:.3g} | "
+                         f"{worst.beta_err:.3g} | {worst.a_r_err:.3g} | {worst.action_err:.3g} |")
+    if not lines:
+        return []
+    return ["## The published CR5 frames replayed through a preset (notebook 09)", "",
+            "| preset | trials | frames | belief | β | robot action (mm/s) | combined action (mm/s) |",
+            "|---|---|---|---|---|---|---|", *lines, ""]
 
 
 def synthetic_summary(name: str, title: str) -> list[str]:
@@ -92,6 +109,8 @@ def main() -> int:
     cr5 = paths.tables_dir() / "cr5_tests.csv"
     if cr5.exists() and not any(m.startswith("06-") for m in missing):
         summary += cr5_summary(pd.read_csv(cr5))
+    if not any(m.startswith("09-") for m in missing):
+        summary += replay_summary()
     summary += synthetic_summary("plane", "2D study (§IV-B)")
     summary += synthetic_summary("cr5", "CR5 study (§V-B)")
     if missing:

@@ -113,3 +113,13 @@ def test_state_exactly_on_a_goal_gives_finite_results(preset):
         rec = sa.step(goal, a_h)
         assert np.all(np.isfinite(rec.action)) and np.isfinite(rec.legibility)
         assert np.all(np.isfinite(sa.belief))
+
+
+@pytest.mark.parametrize("axis", [[2.0, 0.0], [0.0, -3.0, 4.0]])
+def test_cone_directions_are_unit_vectors_around_any_axis(axis):
+    dirs = lsa.cone_directions(axis, np.pi / 6, 7)
+    np.testing.assert_allclose(np.linalg.norm(dirs, axis=1), 1.0)
+    unit_axis = np.asarray(axis) / np.linalg.norm(axis)
+    assert np.all(dirs @ unit_axis >= np.cos(np.pi / 6) - 1e-12)
+    with pytest.raises(ValueError, match="non-zero"):
+        lsa.cone_directions(np.zeros(len(axis)), np.pi / 6, 7)
