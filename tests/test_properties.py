@@ -100,3 +100,30 @@ def test_a_one_second_push_gives_the_same_belief_at_10_30_60_hz():
     assert beliefs[30] > 0.6, "a 1 s push should move the belief noticeably"
     for hz in (10, 60):
         assert abs(beliefs[hz] - beliefs[30]) / beliefs[30] < 0.01, beliefs
+
+
+huge = st.floats(-1e300, 1e300, allow_nan=False, allow_infinity=False)
+
+
+@given(a=st.tuples(huge, huge), s=st.tuples(huge, huge), kind=st.sampled_from(["mix", "additive"]))
+def test_the_belief_is_a_finite_distribution_for_any_finite_input(a, s, kind):
+    """Up to 1e300: lengths are rescaled before squaring, so nothing overflows to inf or nan."""
+    goals = np.array([[650.0, 290.0], [680.0, 310.0]])
+    b = lsa.update_belief([0.5, 0.5], _model(), np.array(a), np.array(s), goals, floor=1e-6, floor_kind=kind)
+    assert np.all(np.isfinite(b)) and np.all(b >= 0) and abs(b.sum() - 1) < 1e-9, b
+
+
+@given(a=st.tuples(huge, huge), s=st.tuples(huge, huge))
+def test_a_system_never_stays_nan(a, s):
+    """One step at any finite input, then an ordinary one: every output finite, the belief a distribution."""
+    system = lsa.SharedAutonomy.from_preset(lsa.PAPER_2D, lam=5.0)
+    for state, push in ((np.array(s), np.array(a)), (np.array([100.0, 300.0]), np.array([50.0, 0.0]))):
+        rec = system.step(state, push)
+        assert np.all(np.isfinite(rec.action)) and np.all(np.isfinite(rec.a_r)) and np.isfinite(rec.beta)
+        assert np.all(np.isfinite(system.belief)) and abs(system.belief.sum() - 1) < 1e-9
+
+
+def test_norm_has_the_plain_formula_bits_and_survives_1e300():
+    x = np.random.default_rng(3).normal(0, 500, (1000, 3))
+    assert np.array_equal(lsa.core.model.norm(x), np.sqrt(np.einsum("...d,...d->...", x, x)))
+    assert lsa.core.model.norm(np.array([3e300, 4e300])) == 5e300

@@ -201,10 +201,15 @@ def update_belief(belief, model: UserModel, a_h, s, goals, floor: float = 1e-6, 
 
 def update_belief_kernel(belief: np.ndarray, log_likelihood: np.ndarray, floor: float,
                          floor_kind: str = "mix") -> np.ndarray:
-    """Kernel of Eq. 2 on checked inputs: normalise b·π_H in log space, then floor."""
+    """Kernel of Eq. 2 on checked inputs: normalise b·π_H in log space, then floor.
+
+    The posterior is exp(log b + log π − max), divided by its sum: exact to rounding even
+    when the log-likelihoods are of order 1e300, where subtracting a log-sum would not be.
+    """
     with np.errstate(divide="ignore"):
         log_post = np.log(belief + floor if floor_kind == "additive" else belief) + log_likelihood
-    log_post -= _logsumexp(log_post, axis=-1)[..., None]
+    weights = np.exp(log_post - np.max(log_post, axis=-1, keepdims=True))
+    post = weights / np.sum(weights, axis=-1, keepdims=True)
     if floor_kind == "additive":
-        return np.exp(log_post)
-    return (1.0 - belief.shape[-1] * floor) * np.exp(log_post) + floor
+        return post
+    return (1.0 - belief.shape[-1] * floor) * post + floor

@@ -212,8 +212,8 @@ def _log_z(sx, sy, gx, gy, actions, norm_, dt, lambda_e):
 
 @nb.njit(cache=True)
 def _posterior(b, log_lik, floor):
-    """Eq. 2. Mirrors ``lsa.core.model.update_belief_kernel`` (floor kind "mix"): b ∝ b·π_H in log space,
-    then the floor; in place."""
+    """Eq. 2. Mirrors ``lsa.core.model.update_belief_kernel`` (floor kind "mix"): b·π_H in log space,
+    exponentiated against its largest term and divided by the sum, then the floor; in place."""
     n = b.shape[0]
     m = -math.inf
     for g in range(n):
@@ -221,10 +221,10 @@ def _posterior(b, log_lik, floor):
         m = max(m, log_lik[g])
     acc = 0.0
     for g in range(n):
-        acc += math.exp(log_lik[g] - m)
-    lse = m + math.log(acc)
+        log_lik[g] = math.exp(log_lik[g] - m)
+        acc += log_lik[g]
     for g in range(n):
-        b[g] = (1.0 - n * floor) * math.exp(log_lik[g] - lse) + floor
+        b[g] = (1.0 - n * floor) * (log_lik[g] / acc) + floor
 
 
 @nb.njit(cache=True)
