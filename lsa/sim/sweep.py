@@ -82,13 +82,24 @@ def sweep(grid: Mapping[str, Iterable], seeds: Iterable[int] = (2026,), *, parti
     tasks = [(point, seed) for point in points for seed in seeds]
     settings = {"participants": participants, "per_condition": per_condition, "phases": tuple(phases),
                 "preset": preset}
-    with _executor(address, workers) as pool:
-        futures = {pool.submit(cohort_measures, point, seed, **settings): i for i, (point, seed) in enumerate(tasks)}
-        results: list = [None] * len(tasks)
-        for future in tqdm(cf.as_completed(futures), total=len(tasks), desc="synthetic cohorts",
-                           unit="cohort", disable=not progress):
-            results[futures[future]] = future.result()
+    results = run_tasks(cohort_measures, [((point, seed), settings) for point, seed in tasks], address=address,
+                        workers=workers, progress=progress, desc="synthetic cohorts")
     return pd.concat(results, ignore_index=True)
+
+
+def run_tasks(function, tasks: list[tuple[tuple, dict]], *, address: str | None = None, workers: int | None = None,
+              progress: bool = True, desc: str = "tasks") -> list:
+    """``function(*args, **kwargs)`` for each ``(args, kwargs)`` of ``tasks``, results in task order.
+
+    Locally in spawned worker processes (``workers``, default every core), or on the Dask
+    scheduler at ``address``; ``function`` and its arguments must pickle.
+    """
+    with _executor(address, workers) as pool:
+        futures = {pool.submit(function, *args, **kwargs): i for i, (args, kwargs) in enumerate(tasks)}
+        results: list = [None] * len(tasks)
+        for future in tqdm(cf.as_completed(futures), total=len(tasks), desc=desc, disable=not progress):
+            results[futures[future]] = future.result()
+    return results
 
 
 def cohort_measures(point: dict, seed: int, *, participants: int, per_condition: int, phases: tuple,
