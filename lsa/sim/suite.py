@@ -181,7 +181,7 @@ def override_measures(table, scenario, goal, switch_frame, confident, measures, 
         return {"switch_confident": False, "t_switch": math.nan, "t_override": math.nan,
                 "effort_override": math.nan, "entered_decoy": False, "wrong_at_end": not reached}
     t_switch = switch_frame * preset.dt
-    t_override = measures["t_theta_right"] - t_switch if measures["t_theta_right"] >= t_switch else 0.0
+    t_override = max(measures["t_theta_right"] - t_switch, 0.0) if not math.isnan(measures["t_theta_right"]) else math.nan
     end = len(table) if math.isnan(t_override) else switch_frame + int(round(t_override / preset.dt))
     a_h = table[[f"a_h_{c}" for c in axes]].to_numpy()[switch_frame:end]
     s = table[[f"s_{c}" for c in axes]].to_numpy()[switch_frame:]

@@ -1,0 +1,598 @@
+"""The compiled engine of the open-questions suite: 2D and 3D, any number of goals, every method.
+
+``lsa.sim.batch`` compiles the paper's 2D study. This module compiles what the suite
+(``lsa.sim.suite``) runs per step: a state of D = 2 or 3 coordinates, G >= 2 goals,
+the assistance methods of ``lsa.sim.baselines`` (method codes below), the simulated
+participant of ``lsa.sim.participants`` in ``KinematicWorld``, the confident-wrong
+switch and the display of a scenario, and the suite's measures. Each compiled function
+names the numpy kernel it mirrors; ``tests/test_engine.py`` holds each step to the
+specification to 1e-12 and each trial, frame by frame, to ``lsa.sim.suite.run_trial``.
+
+The normaliser. 2D: ``lsa.sim.batch.LogZTable`` (log Z over distance, error measured
+and bounded when built) or the exact sum. 3D: the exact sum only. The Fibonacci
+action grid has no continuous rotation symmetry, so log Z depends on the direction
+to the goal as well as the distance: at the CR5 preset it varies by 5.1e-3 nats over
+directions at every distance (``anisotropy``), a million times the 2D table's bound.
+A table over distance and direction would need ~1e-3 rad of angular resolution for
+1e-9 nats: hundreds of millions of points. The engine therefore sums it exactly and
+runs its ``n_directions · n_speeds + 1`` terms per goal in one streaming pass.
+
+Serial for small N: below ``PARALLEL_FROM`` trials a batch runs on one thread (a
+thread pool costs more than it gives at a handful of trials), and sweep workers
+always run one thread each.
+
+Preset options: the engine follows the fields of ``FOLLOWED``; a preset that sets any
+other field away from its default (an option the core grows later) is refused with
+its name, never silently run as something else.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections import namedtuple
+
+import numba as nb
+import numpy as np
+
+from lsa.core.assist import SharedAutonomy
+from lsa.core.presets import StudyPreset
+from lsa.sim.baselines import Hindsight
+from lsa.sim.batch import exact_normaliser, make_normaliser
+from lsa.sim.participants import OBSERVER_FLOOR, SimulatedParticipant, stick_noise
+
+PAPER, BLEND_FIXED, BLEND_LINEAR, HINDSIGHT = range(4)
+METHOD_CODES = {"paper": PAPER, "blend-fixed": BLEND_FIXED, "blend-linear": BLEND_LINEAR, "hindsight": HINDSIGHT,
+                "display": PAPER}
+PARALLEL_FROM = 64
+TINY = float(np.finfo(float).tiny)
+PUSH, RELEASE, CORRECT = 0, 1, 2
+FOLLOWED = frozenset(f.name for f in dataclasses.fields(StudyPreset)) - {"sources"}
+_DEFAULTS = StudyPreset()
+
+# System scalars (Eqs. 2, 4, 5, 8, 10-13, the world), one tuple for the kernels.
+Params = namedtuple("Params", "beta_r lambda_e dt q_unit beta_base beta_min b_thresh d_min d_max eps floor vmax "
+                              "goal_radius timeout observer_sure max_changes")
+# Participant scalars (lsa.sim.participants.SimulatedParticipant).
+Person = namedtuple("Person", "lag keep shock_gain direction_sd magnitude magnitude_sd dead_zone observer_floor")
+# Suite measures written per trial, in this order.
+SUMMARY = ("frames", "t_theta_right", "t_observer_80", "control_effort", "duration", "path_length", "reached",
+           "oscillating", "hit_wall", "switch_frame", "switch_confident", "t_override", "effort_override",
+           "entered_decoy", "wrong_at_end")
+
+
+def check_preset(preset: StudyPreset) -> None:
+    """Refuse a preset that sets an option the engine does not follow (named in the error)."""
+    if preset.dim not in (2, 3):
+        raise ValueError(f"the engine runs 2D and 3D states, {preset.name!r} is {preset.dim}-D")
+    unfollowed = [f.name for f in dataclasses.fields(preset) if f.name not in FOLLOWED and f.name != "sources"
+                  and getattr(preset, f.name) != getattr(_DEFAULTS, f.name)]
+    if unfollowed:
+        raise ValueError(f"the engine does not follow preset option(s) {unfollowed} of {preset.name!r}; "
+                         "use lsa.sim.suite.run_trial (the per-step kit)")
+
+
+def params(preset: StudyPreset, observer_sure: float, max_changes: int) -> Params:
+    """The preset's scalars and the suite's two measure thresholds (``lsa.sim.suite``)."""
+    return Params(preset.beta_r, preset.lambda_e, preset.dt, preset.q_unit, preset.beta_base, preset.beta_min,
+                  preset.b_thresh, preset.d_min, preset.d_max, preset.eps, preset.belief_floor, preset.vmax,
+                  preset.goal_radius, preset.timeout, observer_sure, max_changes)
+
+
+def engine_normaliser(model, kind: str, dim: int):
+    """``lsa.sim.batch``'s 2D normaliser of ``kind``; 3D: exact (see the module doc)."""
+    if dim == 3 and kind == "table":
+        raise ValueError("normaliser='table' holds 2D models only: the 3D Fibonacci grid makes log Z depend on "
+                         "direction (see lsa.sim.engine.anisotropy); use normaliser='exact'")
+    return make_normaliser(model, kind) if dim == 2 else exact_normaliser(model)
+
+
+def anisotropy(model, distances, n_directions: int = 2000, seed: int = 0) -> np.ndarray:
+    """Range (max − min, nats) of log Z over random directions at each distance: a table over
+    distance alone is off by at least half of it."""
+    rng = np.random.default_rng(seed)
+    u = rng.standard_normal((n_directions, model.dim))
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    out = []
+    for d in np.atleast_1d(distances):
+        lz = model.log_normaliser_kernel(-d * u, np.zeros((1, model.dim)))[:, 0]
+        out.append(lz.max() - lz.min())
+    return np.array(out)
+
+
+# -- compiled kernels -------------------------------------------------------------------------
+
+@nb.njit(cache=True)
+def _dist(x, y):
+    acc = 0.0
+    for d in range(x.shape[0]):
+        acc += (x[d] - y[d]) ** 2
+    return math.sqrt(acc)
+
+
+@nb.njit(cache=True)
+def _length(x):
+    acc = 0.0
+    for d in range(x.shape[0]):
+        acc += x[d] * x[d]
+    return math.sqrt(acc)
+
+
+@nb.njit(cache=True)
+def _reward(a, speed, s, g, before, dt, lambda_e):
+    """Eq. 5, as ``UserModel.reward_kernel``, given ‖a‖ and ‖θ − s‖ (the same stable form)."""
+    dot = 0.0
+    for d in range(a.shape[0]):
+        dot += a[d] * (g[d] - s[d])
+    gain = 2.0 * dt * dot - (dt * speed) ** 2
+    after = math.sqrt(max(before * before - gain, 0.0))
+    return gain / max(before + after, TINY) - lambda_e * speed
+
+
+@nb.njit(cache=True)
+def catmull_rom_kernel(table, x):
+    """Catmull-Rom through table[i-1..i+2] at fractional index x (``LogZTable``'s interpolation)."""
+    i = min(max(int(x), 1), table.shape[0] - 3)
+    t = x - i
+    p0, p1, p2, p3 = table[i - 1], table[i], table[i + 1], table[i + 2]
+    return p1 + 0.5 * t * (p2 - p0 + t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)))
+
+
+@nb.njit(cache=True)
+def _log_z(s, g, before, actions, speeds, norm_, dt, lambda_e):
+    """log Z(s, θ) of Eq. 4 as ``UserModel.log_normaliser_kernel``: tabulated (2D, far) or a streaming logsumexp."""
+    beta_r, table, w_step, d_exact = norm_
+    if before >= d_exact:
+        return catmull_rom_kernel(table, 1.0 / before / w_step)
+    m, acc = -math.inf, 0.0
+    for j in range(actions.shape[0]):
+        x = beta_r * _reward(actions[j], speeds[j], s, g, before, dt, lambda_e)
+        if x > m:
+            acc, m = acc * math.exp(m - x) + 1.0, x
+        else:
+            acc += math.exp(x - m)
+    return m + math.log(acc)
+
+
+@nb.njit(cache=True)
+def _posterior(b, log_lik, floor):
+    """Eq. 2 as ``update_belief_kernel``: b ∝ b·π_H in log space, then the floor; in place."""
+    n = b.shape[0]
+    m = -math.inf
+    for g in range(n):
+        log_lik[g] += math.log(b[g]) if b[g] > 0 else -math.inf
+        m = max(m, log_lik[g])
+    acc = 0.0
+    for g in range(n):
+        acc += math.exp(log_lik[g] - m)
+    lse = m + math.log(acc)
+    for g in range(n):
+        b[g] = (1.0 - n * floor) * math.exp(log_lik[g] - lse) + floor
+
+
+@nb.njit(cache=True)
+def _argmax(x):
+    best = 0
+    for i in range(1, x.shape[0]):
+        if x[i] > x[best]:
+            best = i
+    return best
+
+
+@nb.njit(cache=True)
+def _frame(u, out):
+    """``cone_frame(u)``: rows u and an orthonormal completion (2D: the left normal)."""
+    dim = u.shape[0]
+    for d in range(dim):
+        out[0, d] = u[d]
+    if dim == 2:
+        out[1, 0], out[1, 1] = -u[1], u[0]
+        return
+    k = 0  # np.argmin(|u|): the first smallest
+    for d in range(1, 3):
+        if abs(u[d]) < abs(u[k]):
+            k = d
+    h = np.zeros(3)
+    h[k] = 1.0
+    e1 = np.array([u[1] * h[2] - u[2] * h[1], u[2] * h[0] - u[0] * h[2], u[0] * h[1] - u[1] * h[0]])
+    r = math.sqrt(e1[0] ** 2 + e1[1] ** 2 + e1[2] ** 2)
+    for d in range(3):
+        out[1, d] = e1[d] / r
+    e1 = out[1]
+    out[2, 0] = u[1] * e1[2] - u[2] * e1[1]
+    out[2, 1] = u[2] * e1[0] - u[0] * e1[2]
+    out[2, 2] = u[0] * e1[1] - u[1] * e1[0]
+
+
+@nb.njit(cache=True)
+def _log_probs(a, speed, s, goals, before, log_z, beta_r, dt, lambda_e, out):
+    """log π_H(a | s, θ) over goals, as ``UserModel.log_prob_kernel``."""
+    for g in range(goals.shape[0]):
+        out[g] = beta_r * _reward(a, speed, s, goals[g], before[g], dt, lambda_e) - log_z[g]
+
+
+@nb.njit(cache=True)
+def _legibility(log_prob, target):
+    """Eq. 7 as ``legibility_kernel``."""
+    rival = -math.inf
+    for g in range(log_prob.shape[0]):
+        if g != target:
+            rival = max(rival, log_prob[g])
+    return log_prob[target] - rival
+
+
+@nb.njit(cache=True)
+def step_kernel(method, s, a_h, b, lam, goals, p, norm_, local, actions, speeds, hop, out_a, out_a_r, log_z, before):
+    """One step of an ``lsa.sim.baselines`` method for one trial: ``SharedAutonomy.step``
+    (Eqs. 2, 4, 5, 7-13; ``LegiblePolicy.evaluate_kernel``, ``Authority.beta_kernel``,
+    ``Authority.blend_kernel``, ``update_belief_kernel``) with the method's ``fuse``.
+    Updates b in place, fills ``log_z`` (Eq. 4 at s) and ``before`` (‖θ − s‖) per goal; returns θ*, β, L(a_R),
+    d, updated."""
+    n_goals, dim = goals.shape
+    for g in range(n_goals):
+        before[g] = _dist(goals[g], s)
+        log_z[g] = _log_z(s, goals[g], before[g], actions, speeds, norm_, p.dt, p.lambda_e)
+    target = _argmax(b)
+    goal = goals[target]
+    dist = before[target]
+    u = np.empty(dim)
+    for d in range(dim):
+        u[d] = (goal[d] - s[d]) / dist if dist > 0 else (1.0 if d == 0 else 0.0)
+    frame = np.empty((dim, dim))
+    _frame(u, frame)
+    log_prob = np.empty(n_goals)
+    c = np.empty(dim)
+    after = np.empty(dim)
+    best_score, best_leg = -math.inf, 0.0
+    for k in range(local.shape[0]):  # Eq. 8 over the cone (LegiblePolicy.evaluate_kernel)
+        for d in range(dim):
+            acc = 0.0
+            for e in range(dim):
+                acc += local[k, e] * frame[e, d]
+            c[d] = acc
+        speed = _length(c)
+        _log_probs(c, speed, s, goals, before, log_z, p.beta_r, p.dt, p.lambda_e, log_prob)
+        leg = _legibility(log_prob, target)
+        for d in range(dim):
+            after[d] = s[d] + p.dt * c[d]
+        score = lam * leg + -_dist(goal, after) / p.q_unit  # Eq. 9 in Eq. 8
+        if score > best_score:
+            best_score, best_leg = score, leg
+            for d in range(dim):
+                out_a_r[d] = c[d]
+    alpha = min(max((b[target] - p.b_thresh) / (1.0 - p.b_thresh), 0.0), 1.0)  # Eq. 12
+    gamma = min(max((p.d_max - dist) / (p.d_max - p.d_min), 0.0), 1.0)  # Eq. 13
+    beta = p.beta_base - alpha * gamma * (p.beta_base - p.beta_min)  # Eq. 11
+    updated = _length(a_h) >= p.eps
+    if method == PAPER:  # Eq. 10
+        for d in range(dim):
+            out_a[d] = beta * a_h[d] + (1.0 - beta) * out_a_r[d] if updated else out_a_r[d]
+    elif method == BLEND_FIXED or method == BLEND_LINEAR:  # BlendFixed / BlendLinear.fuse
+        if method == BLEND_FIXED:
+            share = 1.0 - p.beta_base
+        else:
+            conf = (b[target] - 1.0 / n_goals) / (1.0 - 1.0 / n_goals)
+            share = (1.0 - p.beta_min) * min(max(conf, 0.0), 1.0)
+        for d in range(dim):
+            out_a[d] = share * out_a_r[d] + (1.0 - share) * a_h[d]
+        beta = 1.0 - share
+    else:  # Hindsight.fuse: argmin over hop of Σ_θ b(θ) ‖θ − s − Δt clip(a_H + a_R)‖
+        best_cost, best = math.inf, 0
+        for k in range(hop.shape[0]):
+            for d in range(dim):
+                c[d] = a_h[d] + hop[k, d]
+            speed = _length(c)
+            scale = p.vmax / speed if speed > p.vmax else 1.0
+            for d in range(dim):
+                after[d] = s[d] + p.dt * (c[d] * scale)
+            cost = 0.0
+            for g in range(n_goals):
+                cost += _dist(goals[g], after) * b[g]
+            if cost < best_cost:
+                best_cost, best = cost, k
+        for d in range(dim):
+            out_a_r[d] = hop[best, d]
+            c[d] = a_h[d] + hop[best, d]
+        speed = _length(c)
+        scale = p.vmax / speed if speed > p.vmax else 1.0
+        for d in range(dim):
+            out_a[d] = c[d] * scale
+        _log_probs(out_a_r, _length(out_a_r), s, goals, before, log_z, p.beta_r, p.dt, p.lambda_e, log_prob)
+        best_leg, beta = _legibility(log_prob, target), math.nan
+    if updated:  # Eq. 2 after acting
+        _log_probs(a_h, _length(a_h), s, goals, before, log_z, p.beta_r, p.dt, p.lambda_e, log_prob)
+        _posterior(b, log_prob, p.floor)
+    return target, beta, best_leg, dist, updated
+
+
+@nb.njit(cache=True)
+def _step_all(methods, states, a_h, beliefs, lams, goals, p, norm_, local, actions, speeds, hop,
+              out_a, out_a_r, out_target, out_beta, out_leg, out_dist, out_updated):
+    log_z, before = np.empty(goals.shape[0]), np.empty(goals.shape[0])
+    for i in range(states.shape[0]):
+        out_target[i], out_beta[i], out_leg[i], out_dist[i], out_updated[i] = step_kernel(
+            methods[i], states[i], a_h[i], beliefs[i], lams[i], goals, p, norm_, local, actions, speeds, hop,
+            out_a[i], out_a_r[i], log_z, before)
+
+
+@nb.njit(cache=True)
+def _unit(v, out):
+    r = max(_length(v), 1e-12)
+    for d in range(v.shape[0]):
+        out[d] = v[d] / r
+
+
+@nb.njit(cache=True)
+def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_conf, correct_conf, noise, start,
+                 goals, lo, hi, p, norm_, obs_norm, obs_beta_r, local, actions, speeds, hop, person, frames,
+                 summary):
+    """One trial of ``lsa.sim.suite.run_trial``: ``SimulatedParticipant`` (perceive, decide, stick,
+    ``_aim``), the switch and display of the scenario, the suite's dead zone, ``step_kernel``,
+    ``KinematicWorld``; measures as ``trial_measures`` / ``observer_time`` / ``override_measures``."""
+    n_goals, dim = goals.shape
+    dt = p.dt
+    s = start.copy()
+    b = np.full(n_goals, 1.0 / n_goals)
+    o = np.full(n_goals, 1.0 / n_goals)  # the participant's belief about the robot
+    w = np.full(n_goals, 1.0 / n_goals)  # the outside ideal observer's
+    lag = person.lag
+    seen = np.zeros((lag, dim))
+    where = np.zeros((lag, dim))
+    shown = np.zeros((lag, n_goals))
+    a_h, a, a_r = np.zeros(dim), np.zeros(dim), np.zeros(dim)
+    to_own, to_wrong, v, stick = np.empty(dim), np.empty(dim), np.empty(dim), np.empty(dim)
+    frame_r = np.empty((dim, dim))
+    aim_err = np.zeros(dim - 1)
+    log_lik = np.empty(n_goals)
+    log_z, before = np.empty(n_goals), np.empty(n_goals)
+    obs_before = np.empty(n_goals)
+    obs_log_z = np.empty(n_goals)
+    aim = own if decoy < 0 else decoy
+    aim_d0 = _dist(goals[aim], s)
+    switch_frame, confident = -1, False
+    time, effort, path = 0.0, 0.0, 0.0
+    t_obs, right_since = math.nan, math.nan
+    since_switch, at_streak = 0.0, 0.0  # stick travel since the switch, and when the last right streak began
+    changes, prev_theta = 0, -1
+    hit = False
+    for d in range(dim):
+        hit = hit or s[d] <= lo[d] + 1e-9 or s[d] >= hi[d] - 1e-9
+    decoy_entered = False
+    pushes, t = 0, 0
+    record = frames.shape[0] > 0
+    while True:
+        # Trial.done
+        if _dist(goals[own], s) < p.goal_radius or time >= p.timeout - 1e-9:
+            break
+        # the confident-wrong switch (run_trial)
+        if aim != own:
+            d_aim = _dist(goals[aim], s)
+            confident = 1.0 - d_aim / aim_d0 >= moment and b[aim] >= confidence
+            if confident or d_aim < p.goal_radius:
+                aim, switch_frame = own, t
+        if display:  # the robot's belief, reaction_delay late, replaces o
+            k = t % lag
+            for g in range(n_goals):
+                shown[k, g] = b[g]
+            if t >= lag - 1:
+                k = (t - lag + 1) % lag
+                for g in range(n_goals):
+                    o[g] = shown[k, g]
+        else:  # SimulatedParticipant._perceive
+            if t >= 1:
+                k = (t - 1) % lag
+                for d in range(dim):
+                    seen[k, d] = a[d] - a_h[d]
+                    where[k, d] = s[d] - dt * a[d]
+            if t >= lag:
+                k = (t - lag) % lag
+                if _length(seen[k]) > 1e-9:
+                    for g in range(n_goals):
+                        obs_before[g] = _dist(goals[g], where[k])
+                        obs_log_z[g] = _log_z(where[k], goals[g], obs_before[g], actions, speeds, obs_norm, dt,
+                                              p.lambda_e)
+                    _log_probs(seen[k], _length(seen[k]), where[k], goals, obs_before, obs_log_z, obs_beta_r, dt,
+                               p.lambda_e, log_lik)
+                    _posterior(o, log_lik, person.observer_floor)
+        # SimulatedParticipant._decide, toward aim
+        rival = -math.inf
+        for g in range(n_goals):
+            if g != aim:
+                rival = max(rival, o[g])
+        mode = CORRECT if rival >= correct_conf else RELEASE if o[aim] >= release_conf else PUSH
+        for d in range(dim):
+            stick[d] = 0.0
+        if mode != RELEASE:
+            for d in range(dim):
+                v[d] = goals[aim, d] - s[d]
+            _unit(v, to_own)
+            if mode == CORRECT:
+                wrong, top = 0, -math.inf
+                for g in range(n_goals):
+                    x = -1.0 if g == aim else o[g]
+                    if x > top:
+                        wrong, top = g, x
+                for d in range(dim):
+                    v[d] = goals[wrong, d] - s[d]
+                _unit(v, to_wrong)
+                for d in range(dim):
+                    v[d] = to_own[d] + (to_own[d] - to_wrong[d])
+                _unit(v, stick)
+            else:  # SimulatedParticipant._aim: OU drift of the D − 1 perpendicular angles
+                _frame(to_own, frame_r)
+                for j in range(dim - 1):
+                    aim_err[j] = person.keep * aim_err[j] + person.shock_gain * (person.direction_sd * noise[pushes, j])
+                for d in range(dim):
+                    acc = 0.0
+                    for j in range(dim - 1):
+                        acc += math.tan(aim_err[j]) * frame_r[j + 1, d]
+                    v[d] = to_own[d] + acc
+                _unit(v, stick)
+                magnitude = min(max(person.magnitude + person.magnitude_sd * noise[pushes, dim - 1], 0.0), 1.0)
+                for d in range(dim):
+                    stick[d] = magnitude * stick[d]
+                pushes += 1
+        deflection = _length(stick)  # suite.dead_zone, then vmax
+        if deflection <= person.dead_zone:
+            for d in range(dim):
+                a_h[d] = 0.0
+        else:
+            gain = min(1.0, (deflection - person.dead_zone) / (1.0 - person.dead_zone))
+            for d in range(dim):
+                a_h[d] = p.vmax * (stick[d] / deflection * gain)
+        if record:
+            row = frames[t]
+            row[0], row[1] = time, 0.0
+            for d in range(dim):
+                row[2 + d], row[2 + dim + d] = s[d], a_h[d]
+            for g in range(n_goals):
+                row[2 + 4 * dim + g] = b[g]
+        target, beta, leg, _, _ = step_kernel(method, s, a_h, b, lam, goals, p, norm_, local, actions, speeds, hop,
+                                              a, a_r, log_z, before)
+        if record:
+            for d in range(dim):
+                row[2 + 2 * dim + d], row[2 + 3 * dim + d] = a_r[d], a[d]
+            row[2 + 4 * dim + n_goals], row[3 + 4 * dim + n_goals], row[4 + 4 * dim + n_goals] = target, beta, leg
+        # measures that read this frame
+        if target != own:
+            right_since = math.nan
+        elif math.isnan(right_since):
+            right_since, at_streak = time, since_switch
+        if prev_theta >= 0 and target != prev_theta:
+            changes += 1
+        prev_theta = target
+        if switch_frame >= 0 and _dist(goals[decoy], s) < p.goal_radius and _dist(goals[own], s) >= p.goal_radius:
+            decoy_entered = True
+        speed = _length(a)
+        if speed > 1e-9 and math.isnan(t_obs):  # observer_time: the robot's Eq. 4 on the fused motion
+            _log_probs(a, speed, s, goals, before, log_z, p.beta_r, dt, p.lambda_e, log_lik)
+            _posterior(w, log_lik, p.floor)
+            if w[own] >= p.observer_sure:
+                t_obs = (t + 1) * dt
+        effort += _length(a_h)
+        if switch_frame >= 0:
+            since_switch += _length(a_h)
+        # KinematicWorld.step
+        scale = p.vmax / speed if speed > p.vmax else 1.0
+        for d in range(dim):
+            x = s[d] + dt * (a[d] * scale)
+            v[d] = min(max(x, lo[d]), hi[d])
+        path += _dist(v, s)
+        for d in range(dim):
+            s[d] = v[d]
+            hit = hit or s[d] <= lo[d] + 1e-9 or s[d] >= hi[d] - 1e-9
+        time += dt
+        t += 1
+    final = _argmax(b)
+    if final != own:
+        right_since = math.nan
+    elif math.isnan(right_since):
+        right_since, at_streak = time, since_switch
+    if prev_theta >= 0 and final != prev_theta:
+        changes += 1
+    summary[0] = t
+    summary[1] = right_since
+    summary[2] = t_obs
+    summary[3] = effort / t
+    summary[4] = time
+    summary[5] = path
+    summary[6] = _dist(goals[own], s) < p.goal_radius
+    summary[7] = changes > p.max_changes
+    summary[8] = hit
+    summary[9] = switch_frame
+    summary[10] = confident
+    if switch_frame >= 0:
+        t_switch = switch_frame * dt
+        summary[11] = math.nan if math.isnan(right_since) else max(right_since - t_switch, 0.0)
+        summary[12] = (since_switch if math.isnan(right_since) else at_streak) * dt
+    else:
+        summary[11], summary[12] = math.nan, math.nan
+    summary[13] = decoy_entered
+    summary[14] = not summary[6] and math.isnan(summary[1])
+
+
+def _trials(methods, displays, owns, decoys, moments, confidences, lams, release_conf, correct_conf, noise, start,
+            goals, lo, hi, p, norm_, obs_norm, obs_beta_r, local, actions, speeds, hop, person, frames, summary):
+    for i in nb.prange(owns.shape[0]):
+        trial_kernel(methods[i], displays[i], owns[i], decoys[i], moments[i], confidences[i], lams[i],
+                     release_conf[i], correct_conf[i], noise[i], start, goals, lo, hi, p, norm_, obs_norm, obs_beta_r,
+                     local, actions, speeds, hop, person, frames[i], summary[i])
+
+
+_TRIALS = {True: nb.njit(cache=True, parallel=True)(_trials), False: nb.njit(cache=True)(_trials)}
+
+
+class Engine:
+    """The compiled suite for one preset: steps of any method (``step``) and whole trials (``trials``).
+
+    Parameters
+    ----------
+    preset : StudyPreset
+        2D or 3D, any number of goals (checked by ``check_preset``).
+    normaliser : {"auto", "table", "exact"}
+        log Z of Eq. 4: "auto" is the table in 2D and the exact sum in 3D.
+    observer_sure, max_changes :
+        The suite's thresholds (``lsa.sim.suite.OBSERVER_SURE``, ``OSCILLATION_CHANGES``).
+    """
+
+    def __init__(self, preset: StudyPreset, normaliser: str = "auto", *, observer_sure: float = 0.8,
+                 max_changes: int = 3):
+        check_preset(preset)
+        kind = ("table" if preset.dim == 2 else "exact") if normaliser == "auto" else normaliser
+        spec = SharedAutonomy.from_preset(preset, lam=0.0)  # the specification's constructors check every value
+        self.preset, self.kind = preset, kind
+        self.goals, self.model = spec.goals, spec.model
+        self.norm = engine_normaliser(self.model, kind, preset.dim)
+        self.p = params(preset, observer_sure, max_changes)
+        self.local = spec.policy.local_candidates
+        self.speeds = self.model.action_speeds
+        self.hop = Hindsight(preset).candidates
+
+    def step(self, methods, states, a_h, beliefs, lams) -> dict:
+        """One step of N trials (method names per trial); updates ``beliefs`` (N, G) in place."""
+        n, dim = np.shape(states)
+        codes = np.array([METHOD_CODES[m] for m in methods], dtype=np.int64)
+        out = dict(action=np.empty((n, dim)), a_r=np.empty((n, dim)), theta_star=np.empty(n, np.int64),
+                   beta=np.empty(n), legibility=np.empty(n), distance=np.empty(n), updated=np.empty(n, np.bool_))
+        _step_all(codes, np.ascontiguousarray(states, dtype=float), np.ascontiguousarray(a_h, dtype=float), beliefs,
+                  np.asarray(lams, dtype=float), self.goals, self.p, self.norm, self.local, self.model.actions,
+                  self.speeds, self.hop, out["action"], out["a_r"], out["theta_star"], out["beta"],
+                  out["legibility"], out["distance"], out["updated"])
+        return out
+
+    def trials(self, scenario, rows, *, frames: bool = False, parallel: bool | None = None):
+        """Whole trials of ``scenario`` (on this engine's preset): ``rows`` of (method, λ, participant,
+        trial index, goal). Returns the summary array (N, len(SUMMARY)) and, if asked, the frame store."""
+        preset = self.preset
+        people = [r[2] for r in rows]
+        for person in people:
+            if type(person) is not SimulatedParticipant:
+                raise ValueError(f"the engine simulates SimulatedParticipant only, got {type(person).__name__}; "
+                                 "use lsa.sim.suite.run_trial")
+        first = people[0]
+        pp = first.params
+        if any(q.params != pp for q in people):
+            raise ValueError("the engine runs one ParticipantParams per batch")
+        keep = float(np.exp(-preset.dt / pp.noise_time))
+        person = Person(first.delay_frames(preset), keep, float(np.sqrt(1 - keep**2)), pp.direction_sd,
+                        pp.stick_magnitude, pp.magnitude_sd, preset.dead_zone, OBSERVER_FLOOR)
+        observer = first.observer_model(preset)
+        obs_norm = engine_normaliser(observer, self.kind, preset.dim)
+        switch = scenario.switch
+        n = len(rows)
+        noise = np.stack([stick_noise(q.seed, k, preset) for (_, _, q, k, _) in rows])
+        lo = np.asarray(preset.workspace_lo, dtype=float) + preset.agent_radius
+        hi = np.asarray(preset.workspace_hi, dtype=float) - preset.agent_radius
+        width = 5 + 4 * preset.dim + len(self.goals)
+        store = np.zeros((n, noise.shape[1] if frames else 0, width))
+        summary = np.zeros((n, len(SUMMARY)))
+        parallel = n >= PARALLEL_FROM if parallel is None else parallel
+        _TRIALS[bool(parallel)](
+            np.array([METHOD_CODES[r[0]] for r in rows], dtype=np.int64), np.array([r[0] == "display" for r in rows]),
+            np.array([r[4] for r in rows], dtype=np.int64), np.full(n, -1 if switch is None else switch.decoy),
+            np.full(n, 0.0 if switch is None else switch.moment), np.full(n, 1.0 if switch is None else switch.confidence),
+            np.array([r[1] for r in rows], dtype=float), np.array([q.release_confidence for q in people]),
+            np.array([q.correct_confidence for q in people]), noise, preset.start_array(), self.goals, lo, hi, self.p,
+            self.norm, obs_norm, observer.beta_r, self.local, self.model.actions, self.speeds, self.hop, person,
+            store, summary)
+        return (summary, store) if frames else summary
