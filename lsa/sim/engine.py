@@ -48,7 +48,6 @@ PARALLEL_FROM = 64
 TINY = float(np.finfo(float).tiny)
 PUSH, RELEASE, CORRECT = 0, 1, 2
 FOLLOWED = frozenset(f.name for f in dataclasses.fields(StudyPreset)) - {"sources"}
-_DEFAULTS = StudyPreset()
 
 # System scalars (Eqs. 2, 4, 5, 8, 10-13, the world), one tuple for the kernels.
 Params = namedtuple("Params", "beta_r lambda_e dt q_unit beta_base beta_min b_thresh d_min d_max eps floor vmax "
@@ -66,7 +65,7 @@ def check_preset(preset: StudyPreset) -> None:
     if preset.dim not in (2, 3):
         raise ValueError(f"the engine runs 2D and 3D states, {preset.name!r} is {preset.dim}-D")
     unfollowed = [f.name for f in dataclasses.fields(preset) if f.name not in FOLLOWED and f.name != "sources"
-                  and getattr(preset, f.name) != getattr(_DEFAULTS, f.name)]
+                  and getattr(preset, f.name) != f.default]
     if unfollowed:
         raise ValueError(f"the engine does not follow preset option(s) {unfollowed} of {preset.name!r}; "
                          "use lsa.sim.suite.run_trial (the per-step kit)")

@@ -45,6 +45,7 @@ from lsa.core.measures import control_effort
 from lsa.core.model import UserModel, action_grid, norm, update_belief_kernel
 from lsa.data.protocol import Participant
 from lsa.sim import baselines, scenarios
+from lsa.sim.engine import SUMMARY, Engine, check_preset
 from lsa.sim.participants import SimulatedParticipant
 from lsa.sim.scenarios import Scenario
 from lsa.sim.trial import Trial
@@ -179,7 +180,8 @@ def override_measures(table, scenario, goal, switch_frame, confident, measures, 
     axes = "xyz"[: preset.dim]
     if switch_frame is None:  # timed out before switching: the override never began
         return {"switch_confident": False, "t_switch": math.nan, "t_override": math.nan,
-                "effort_override": math.nan, "entered_decoy": False, "wrong_at_end": not reached}
+                "effort_override": math.nan, "entered_decoy": False,
+                "wrong_at_end": bool(not reached and math.isnan(measures["t_theta_right"]))}
     t_switch = switch_frame * preset.dt
     t_override = max(measures["t_theta_right"] - t_switch, 0.0) if not math.isnan(measures["t_theta_right"]) else math.nan
     end = len(table) if math.isnan(t_override) else switch_frame + int(round(t_override / preset.dt))
@@ -200,22 +202,54 @@ def trial_goal(scenario: Scenario, seed: int, participant: int, trial: int) -> i
 
 
 def run_cell(scenario: Scenario, method: str, lam: float, *, participants: int, trials: int, seed: int,
-             participant: Callable[[int], Participant] = default_participant) -> pd.DataFrame:
-    """Every trial of one scenario × method × λ cell; one row per trial. SYNTHETIC."""
-    rows = []
-    for p in range(int(participants)):
-        person = participant(seed * 1000 + 500 + p)
-        for k in range(1, int(trials) + 1):
-            goal = trial_goal(scenario, seed, p, k)
-            system = baselines.make(method, scenario.preset, lam)
-            m = run_trial(scenario, system, person, trial=k, goal=goal)
-            rows.append({"scenario": scenario.name, "family": scenario.family, "method": method, "lam": float(lam),
-                         "participant": f"S{p + 1:02d}", "trial": k, "goal": goal, **m})
+             participant: Callable[[int], Participant] = default_participant, engine: bool | None = None,
+             parallel: bool = False) -> pd.DataFrame:
+    """Every trial of one scenario × method × λ cell; one row per trial. SYNTHETIC.
+
+    ``engine``: run on the compiled ``lsa.sim.engine`` (same numbers, tested), or the per-step
+    kit; None picks the engine whenever it follows the participant model and the preset.
+    """
+    people = [participant(seed * 1000 + 500 + p) for p in range(int(participants))]
+    specs = [(p, k, trial_goal(scenario, seed, p, k)) for p in range(len(people)) for k in range(1, int(trials) + 1)]
+    if engine is None:
+        engine = all(type(q) is SimulatedParticipant for q in people) and _engine_follows(scenario.preset)
+    if engine:
+        fast = Engine(scenario.preset, observer_sure=OBSERVER_SURE, max_changes=OSCILLATION_CHANGES)
+        summary = fast.trials(scenario, [(method, lam, people[p], k, g) for p, k, g in specs], parallel=parallel)
+        measures = [_engine_row(row, scenario) for row in summary]
+    else:
+        measures = [run_trial(scenario, baselines.make(method, scenario.preset, lam), people[p], trial=k, goal=g)
+                    for p, k, g in specs]
+    rows = [{"scenario": scenario.name, "family": scenario.family, "method": method, "lam": float(lam),
+             "participant": f"S{p + 1:02d}", "trial": k, "goal": g, **m} for (p, k, g), m in zip(specs, measures, strict=True)]
     table = pd.DataFrame(rows)
     for name in OVERRIDE_MEASURES:
         if name not in table:
             table[name] = np.nan
     return table.assign(data="synthetic")
+
+
+def _engine_follows(preset) -> bool:
+    try:
+        check_preset(preset)
+    except ValueError:
+        return False
+    return True
+
+
+def _engine_row(row: np.ndarray, scenario: Scenario) -> dict:
+    """An engine summary row as ``run_trial``'s measures."""
+    r = dict(zip(SUMMARY, row.tolist(), strict=True))
+    out = {m: r[m] for m in MEASURES}
+    for flag in ("reached", "oscillating", "hit_wall"):
+        out[flag] = bool(out[flag])
+    if scenario.switch is not None:
+        switched = r["switch_frame"] >= 0
+        out.update(switch_confident=bool(r["switch_confident"]) and switched,
+                   t_switch=r["switch_frame"] * scenario.preset.dt if switched else math.nan,
+                   t_override=r["t_override"], effort_override=r["effort_override"],
+                   entered_decoy=bool(r["entered_decoy"]), wrong_at_end=bool(r["wrong_at_end"]))
+    return out
 
 
 def cells(scenario_list: Iterable[Scenario], methods: Iterable[str], lams: Iterable[float]) -> list[tuple]:

@@ -1,0 +1,98 @@
+"""lsa.sim.engine against the numpy specification: each step to 1e-12, each suite trial frame by frame."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+import lsa
+from lsa.core.presets import StudyPreset
+from lsa.data.logs import frame_columns
+from lsa.sim import baselines, engine, scenarios, suite
+from lsa.sim.participants import SimulatedParticipant
+
+
+def _random_steps(scenario, n, seed):
+    preset = scenario.preset
+    rng = np.random.default_rng(seed)
+    g, dim = scenario.n_goals, preset.dim
+    states = rng.uniform(preset.workspace_lo, preset.workspace_hi, (n, dim))
+    near = slice(None, None, 3)  # a third within a few steps of a goal, where log Z is summed in 2D too
+    states[near] = preset.goals_array()[rng.integers(g, size=len(states[near]))] + rng.normal(
+        0, 0.04 * preset.vmax, (len(states[near]), dim))
+    a_h = rng.uniform(-preset.vmax, preset.vmax, (n, dim))
+    a_h[::7] = 0.0  # released sticks: no belief update
+    beliefs = np.maximum(rng.dirichlet(np.full(g, 0.5), n), 1e-6)
+    return states, a_h, beliefs / beliefs.sum(axis=1, keepdims=True), rng.choice([0.0, 1.0, 5.0, 10.0], n)
+
+
+@pytest.mark.parametrize("scenario, kind", [
+    (scenarios.many_goals(5, "paper", 2), "exact"), (scenarios.many_goals(20, "spread", 2), "table"),
+    (scenarios.clutter(4, 0, 3), "exact"), (scenarios.collinear(1.0, 3), "exact")])
+def test_each_step_of_every_method_matches_the_numpy_kit(scenario, kind):
+    states, a_h, beliefs, lams = _random_steps(scenario, 50, 1)
+    methods = [baselines.METHODS[i % len(baselines.METHODS)] for i in range(len(lams))]
+    after = beliefs.copy()
+    out = engine.Engine(scenario.preset, kind).step(methods, states, a_h, after, lams)
+    for i, method in enumerate(methods):
+        ref = baselines.make(method, scenario.preset, lams[i])
+        ref.reset(beliefs[i])
+        rec = ref.step(states[i], a_h[i])
+        assert (out["theta_star"][i], out["updated"][i]) == (rec.theta_star, rec.updated)
+        for got, want in ((out["action"][i], rec.action), (out["a_r"][i], rec.a_r), (after[i], ref.belief)):
+            np.testing.assert_allclose(got, want, rtol=0, atol=1e-12)
+        np.testing.assert_allclose([out["legibility"][i], out["distance"][i]], [rec.legibility, rec.distance],
+                                   rtol=1e-12, atol=1e-12)
+        if method != "hindsight":  # hindsight has no authority β (NaN in both)
+            assert abs(out["beta"][i] - rec.beta) < 1e-12
+
+
+@pytest.mark.parametrize("scenario", [scenarios.confident_wrong(0.4, 0.9, 2), scenarios.many_goals(3, "paper", 3)],
+                         ids=lambda s: s.name)
+def test_each_suite_trial_matches_run_trial_frame_by_frame(scenario):
+    preset = scenario.preset
+    rows = [(m, 5.0, SimulatedParticipant(seed=40 + i), i + 1, suite.trial_goal(scenario, 2, i, 1))
+            for i, m in enumerate(baselines.METHODS)]
+    summary, store = engine.Engine(preset, "exact").trials(scenario, rows, frames=True)
+    columns = frame_columns(preset.dim, scenario.n_goals)
+    for (method, lam, person, k, goal), got, frames in zip(rows, summary, store, strict=True):
+        ref = suite.run_trial(scenario, baselines.make(method, preset, lam), SimulatedParticipant(seed=person.seed),
+                              trial=k, goal=goal, frames=True)
+        table = ref["frames"]
+        assert int(got[0]) == len(table), method
+        np.testing.assert_allclose(frames[: len(table), : len(columns)], table[columns].to_numpy(), rtol=0, atol=1e-9)
+        measures = dict(zip(engine.SUMMARY, got, strict=True))
+        for name in suite.MEASURES + ("t_override", "effort_override", "entered_decoy", "wrong_at_end"):
+            if name in ref:
+                want = float(ref[name])
+                assert (math.isnan(want) and math.isnan(measures[name])) or abs(measures[name] - want) < 1e-9, name
+
+
+def test_options_it_does_not_follow_are_refused_by_name():
+    @dataclasses.dataclass(frozen=True)
+    class Later(StudyPreset):  # a preset with an option the core may grow
+        update_order: str = "act-then-update"
+
+    later = Later(**{f.name: getattr(lsa.PAPER_2D, f.name) for f in dataclasses.fields(StudyPreset) if f.name != "sources"})
+    engine.check_preset(later)  # at its default the engine is what the option means
+    with pytest.raises(ValueError, match=r"does not follow preset option\(s\) \['update_order'\]"):
+        engine.Engine(dataclasses.replace(later, update_order="update-then-act"))
+    with pytest.raises(ValueError, match="normaliser='table' holds 2D models only"):
+        engine.Engine(lsa.PAPER_CR5, "table")
+
+
+def test_other_participant_models_are_refused_by_name():
+    class Fitted(SimulatedParticipant):
+        pass
+
+    scenario = scenarios.collinear(1.0, 2)
+    with pytest.raises(ValueError, match="SimulatedParticipant only, got Fitted"):
+        engine.Engine(scenario.preset).trials(scenario, [("paper", 0.0, Fitted(seed=1), 1, 0)])
+
+
+def test_the_3d_normaliser_depends_on_direction_and_the_2d_one_does_not():
+    cr5 = baselines.make("paper", lsa.PAPER_CR5).model
+    plane = baselines.make("paper", lsa.PAPER_2D).model
+    assert np.all(engine.anisotropy(cr5, [0.02, 0.5]) > 1e-3)  # why 3D sums log Z exactly
+    assert np.all(engine.anisotropy(plane, [20.0, 500.0]) < 1e-12)
