@@ -304,14 +304,17 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, local, actions, speeds,
     return target, beta, best_leg, dist, updated
 
 
-@nb.njit(cache=True)
 def _step_all(methods, states, a_h, beliefs, lams, goals, p, norm_, local, actions, speeds, hop,
               out_a, out_a_r, out_target, out_beta, out_leg, out_dist, out_updated):
-    log_z, before = np.empty(goals.shape[0]), np.empty(goals.shape[0])
-    for i in range(states.shape[0]):
+    for i in nb.prange(states.shape[0]):
+        log_z, before = np.empty(goals.shape[0]), np.empty(goals.shape[0])
         out_target[i], out_beta[i], out_leg[i], out_dist[i], out_updated[i] = step_kernel(
             methods[i], states[i], a_h[i], beliefs[i], lams[i], goals, p, norm_, local, actions, speeds, hop,
             out_a[i], out_a_r[i], log_z, before)
+
+
+# N steps over all cores, or on one thread (small N; sweep workers).
+_STEPS = {True: nb.njit(cache=True, parallel=True)(_step_all), False: nb.njit(cache=True)(_step_all)}
 
 
 @nb.njit(cache=True)
@@ -547,13 +550,15 @@ class Engine:
         self.speeds = self.model.action_speeds
         self.hop = Hindsight(preset).candidates
 
-    def step(self, methods, states, a_h, beliefs, lams) -> dict:
-        """One step of N trials (method names per trial); updates ``beliefs`` (N, G) in place."""
+    def step(self, methods, states, a_h, beliefs, lams, *, parallel: bool | None = None) -> dict:
+        """One step of N trials (method names per trial); updates ``beliefs`` (N, G) in place.
+        ``parallel``: over all cores (default from ``PARALLEL_FROM`` trials on)."""
         n, dim = np.shape(states)
+        parallel = n >= PARALLEL_FROM if parallel is None else parallel
         codes = np.array([METHOD_CODES[m] for m in methods], dtype=np.int64)
         out = dict(action=np.empty((n, dim)), a_r=np.empty((n, dim)), theta_star=np.empty(n, np.int64),
                    beta=np.empty(n), legibility=np.empty(n), distance=np.empty(n), updated=np.empty(n, np.bool_))
-        _step_all(codes, np.ascontiguousarray(states, dtype=float), np.ascontiguousarray(a_h, dtype=float), beliefs,
+        _STEPS[bool(parallel)](codes, np.ascontiguousarray(states, dtype=float), np.ascontiguousarray(a_h, dtype=float), beliefs,
                   np.asarray(lams, dtype=float), self.goals, self.p, self.norm, self.local, self.model.actions,
                   self.speeds, self.hop, out["action"], out["a_r"], out["theta_star"], out["beta"],
                   out["legibility"], out["distance"], out["updated"])
