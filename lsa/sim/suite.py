@@ -43,6 +43,7 @@ import pandas as pd
 
 from lsa.core.measures import control_effort
 from lsa.core.model import UserModel, action_grid, norm, update_belief_kernel
+from lsa.data.logs import frame_columns
 from lsa.data.protocol import Participant
 from lsa.sim import baselines, scenarios
 from lsa.sim.engine import SUMMARY, Engine, check_preset
@@ -194,6 +195,15 @@ def override_measures(table, scenario, goal, switch_frame, confident, measures, 
             "effort_override": float(norm(a_h).sum() * preset.dt),
             "entered_decoy": bool(np.any(inside & outside_own)),
             "wrong_at_end": bool(not reached and math.isnan(measures["t_theta_right"]))}
+
+
+def engine_trial(scenario: Scenario, method: str, lam: float, person: Participant, *, trial: int, goal: int) -> dict:
+    """``run_trial`` with frames, on the compiled engine (the same numbers: ``tests/test_engine.py``)."""
+    fast = Engine(scenario.preset, observer_sure=OBSERVER_SURE, max_changes=OSCILLATION_CHANGES)
+    summary, store = fast.trials(scenario, [(method, lam, person, trial, goal)], frames=True, parallel=False)
+    columns = frame_columns(scenario.dim, scenario.n_goals)
+    frames = pd.DataFrame(store[0, : int(summary[0, 0]), : len(columns)], columns=columns)
+    return _engine_row(summary[0], scenario) | {"frames": frames.astype({"theta_star": int})}
 
 
 def trial_goal(scenario: Scenario, seed: int, participant: int, trial: int) -> int:
