@@ -280,7 +280,8 @@ def suite(scenario_list: Iterable[Scenario] | None = None, methods: Iterable[str
     """Run every cell; one row per trial, in grid order. SYNTHETIC (column ``data``).
 
     ``scenario_list`` defaults to one scenario per family (``scenarios.representative``);
-    ``address`` sends the cells to a Dask scheduler, else local processes (``workers``).
+    ``address`` sends the cells to a Dask scheduler, else local processes (``workers``; 0: in this
+    process, which saves the processes' start-up on small grids).
     """
     from lsa.sim.sweep import run_tasks
 

@@ -91,9 +91,12 @@ def run_tasks(function, tasks: list[tuple[tuple, dict]], *, address: str | None 
               progress: bool = True, desc: str = "tasks") -> list:
     """``function(*args, **kwargs)`` for each ``(args, kwargs)`` of ``tasks``, results in task order.
 
-    Locally in spawned worker processes (``workers``, default every core), or on the Dask
-    scheduler at ``address``; ``function`` and its arguments must pickle.
+    Locally in spawned worker processes (``workers``, default every core; 0 runs them here, one
+    by one, without starting processes), or on the Dask scheduler at ``address``; ``function``
+    and its arguments must pickle.
     """
+    if address is None and workers == 0:
+        return [function(*args, **kwargs) for args, kwargs in tqdm(tasks, desc=desc, disable=not progress)]
     with _executor(address, workers) as pool:
         futures = {pool.submit(function, *args, **kwargs): i for i, (args, kwargs) in enumerate(tasks)}
         results: list = [None] * len(tasks)
