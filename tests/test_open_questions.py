@@ -124,3 +124,17 @@ def test_the_suite_is_the_same_on_the_kit_the_engine_and_a_dask_cluster(small_gr
     pd.testing.assert_frame_equal(remote, local)
     summary = suite.summarise(local)
     assert len(summary) == 6 and (summary.n_trials == 4).all()
+
+
+def test_the_trial_viewer_reruns_and_redraws_on_every_change():
+    from lsa.study import openq
+
+    viewer = openq.TrialViewer({s.name: s for s in scenarios.representative(2)})
+    first = dict(viewer.last)
+    image = viewer.image.value
+    viewer.scenario.value = "wrong-m0.4-c0.9-2d"
+    assert "t_override" in viewer.last and viewer.last != first and viewer.image.value != image
+    viewer.method.value = "hindsight"
+    assert "λ unused" in viewer.status.value and "SYNTHETIC" in viewer.status.value
+    same = openq.representative_trial(scenarios.confident_wrong(0.4, 0.9, 2), "hindsight", viewer.lam.value)
+    assert viewer.last["duration"] == same["duration"]

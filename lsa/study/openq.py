@@ -59,11 +59,11 @@ def draw_trial(fig: Figure, scenario, method: str, lam: float, out: dict) -> Non
             bx.axvline(out[name], color=colour, ls=":", lw=1)
     bx.set_ylim(0, 1)
     bx.set_xlabel("time (s)")
-    bx.set_title(f"{method}, λ = {lam:g}: θ* right at {out['t_theta_right']:.1f} s (dotted); observer 80 % at "
-                 f"{out['t_observer_80']:.1f} s (grey)", loc="left", fontsize=8)
+    bx.set_title(f"{method}, λ = {lam:g}\nθ* right for good at {out['t_theta_right']:.1f} s (dotted), "
+                 f"observer 80 % at {out['t_observer_80']:.1f} s (grey)", loc="left", fontsize=8)
     bx.legend(loc="lower right", fontsize=7)
     fig.suptitle(figures.title("One representative trial", synthetic=True), fontsize=10)
-    fig.subplots_adjust(left=0.06, right=0.98, bottom=0.14, top=0.80, wspace=0.25)
+    fig.subplots_adjust(left=0.06, right=0.98, bottom=0.14, top=0.76, wspace=0.25)
 
 
 def _box(lo, hi):
