@@ -325,6 +325,17 @@ def _unit(v, out):
 
 
 @nb.njit(cache=True)
+def _theta_seen(theta, prev_theta, own, time, since_switch, right_since, at_streak, changes):
+    """θ* at ``time``: when it became right for good (NaN while wrong), the stick travel since the
+    switch at that moment, and the count of θ* changes."""
+    if theta != own:
+        right_since = math.nan
+    elif math.isnan(right_since):
+        right_since, at_streak = time, since_switch
+    return right_since, at_streak, changes + (prev_theta >= 0 and theta != prev_theta)
+
+
+@nb.njit(cache=True)
 def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_conf, correct_conf, noise, start,
                  goals, lo, hi, p, norm_, obs_norm, obs_beta_r, local, actions, speeds, hop, person, frames,
                  summary):
@@ -456,12 +467,8 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
                 row[2 + 2 * dim + d], row[2 + 3 * dim + d] = a_r[d], a[d]
             row[2 + 4 * dim + n_goals], row[3 + 4 * dim + n_goals], row[4 + 4 * dim + n_goals] = target, beta, leg
         # measures that read this frame
-        if target != own:
-            right_since = math.nan
-        elif math.isnan(right_since):
-            right_since, at_streak = time, since_switch
-        if prev_theta >= 0 and target != prev_theta:
-            changes += 1
+        right_since, at_streak, changes = _theta_seen(target, prev_theta, own, time, since_switch, right_since,
+                                                      at_streak, changes)
         prev_theta = target
         if switch_frame >= 0 and _dist(goals[decoy], s) < p.goal_radius and _dist(goals[own], s) >= p.goal_radius:
             decoy_entered = True
@@ -485,13 +492,8 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
             hit = hit or s[d] <= lo[d] + 1e-9 or s[d] >= hi[d] - 1e-9
         time += dt
         t += 1
-    final = _argmax(b)
-    if final != own:
-        right_since = math.nan
-    elif math.isnan(right_since):
-        right_since, at_streak = time, since_switch
-    if prev_theta >= 0 and final != prev_theta:
-        changes += 1
+    right_since, at_streak, changes = _theta_seen(_argmax(b), prev_theta, own, time, since_switch, right_since,
+                                                  at_streak, changes)
     summary[0] = t
     summary[1] = right_since
     summary[2] = t_obs
