@@ -1,13 +1,11 @@
 """lsa.sim.engine against the numpy specification: each step to 1e-12, each suite trial frame by frame."""
 
-import dataclasses
 import math
 
 import numpy as np
 import pytest
 
 import lsa
-from lsa.core.presets import StudyPreset
 from lsa.data.logs import frame_columns
 from lsa.sim import baselines, engine, scenarios, suite
 from lsa.sim.participants import SimulatedParticipant
@@ -70,14 +68,13 @@ def test_each_suite_trial_matches_run_trial_frame_by_frame(scenario):
 
 
 def test_options_it_does_not_follow_are_refused_by_name():
-    @dataclasses.dataclass(frozen=True)
-    class Later(StudyPreset):  # a preset with an option the core may grow
-        update_order: str = "act-then-update"
-
-    later = Later(**{f.name: getattr(lsa.PAPER_2D, f.name) for f in dataclasses.fields(StudyPreset) if f.name != "sources"})
-    engine.check_preset(later)  # at its default the engine is what the option means
-    with pytest.raises(ValueError, match=r"does not follow preset option\(s\) \['update_order'\]"):
-        engine.Engine(dataclasses.replace(later, update_order="update-then-act"))
+    engine.check_preset(lsa.PAPER_CR5)
+    for option, value in (("update_order", "update-then-act"), ("normaliser", "none"), ("q_horizon", 0.1),
+                          ("stick_mapping", "per-axis")):
+        with pytest.raises(ValueError, match=f"does not follow {option}="):
+            engine.Engine(lsa.PAPER_2D.replace(**{option: value}))
+    with pytest.raises(ValueError, match="does not follow normaliser='none'"):
+        engine.Engine(lsa.AUTHORS_2D)
     with pytest.raises(ValueError, match="normaliser='table' holds 2D models only"):
         engine.Engine(lsa.PAPER_CR5, "table")
 

@@ -21,14 +21,13 @@ Serial for small N: below ``PARALLEL_FROM`` trials a batch runs on one thread (a
 thread pool costs more than it gives at a handful of trials), and sweep workers
 always run one thread each.
 
-Preset options: the engine follows the fields of ``FOLLOWED``; a preset that sets any
-other field away from its default (an option the core grows later) is refused with
-its name, never silently run as something else.
+Preset options: the engine follows what ``lsa.sim.batch`` follows (``FOLLOWS``) and the
+horizons of Eqs. 5, 7 and 9 at the control period; any other value is refused with the
+option's name (``check_preset``), never silently run as something else.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from collections import namedtuple
 
@@ -38,7 +37,7 @@ import numpy as np
 from lsa.core.assist import SharedAutonomy
 from lsa.core.presets import StudyPreset
 from lsa.sim.baselines import Hindsight
-from lsa.sim.batch import exact_normaliser, make_normaliser
+from lsa.sim.batch import FOLLOWS, exact_normaliser, make_normaliser
 from lsa.sim.participants import OBSERVER_FLOOR, SimulatedParticipant, stick_noise
 
 PAPER, BLEND_FIXED, BLEND_LINEAR, HINDSIGHT = range(4)
@@ -47,7 +46,6 @@ METHOD_CODES = {"paper": PAPER, "blend-fixed": BLEND_FIXED, "blend-linear": BLEN
 PARALLEL_FROM = 64
 TINY = float(np.finfo(float).tiny)
 PUSH, RELEASE, CORRECT = 0, 1, 2
-FOLLOWED = frozenset(f.name for f in dataclasses.fields(StudyPreset)) - {"sources"}
 
 # System scalars (Eqs. 2, 4, 5, 8, 10-13, the world), one tuple for the kernels.
 Params = namedtuple("Params", "beta_r lambda_e dt q_unit beta_base beta_min b_thresh d_min d_max eps floor vmax "
@@ -61,14 +59,19 @@ SUMMARY = ("frames", "t_theta_right", "t_observer_80", "control_effort", "durati
 
 
 def check_preset(preset: StudyPreset) -> None:
-    """Refuse a preset that sets an option the engine does not follow (named in the error)."""
+    """Refuse, by name, a preset option the engine does not follow: those ``lsa.sim.batch`` follows
+    (``FOLLOWS``), and the horizons of Eqs. 5, 7 and 9 at the control period only."""
     if preset.dim not in (2, 3):
         raise ValueError(f"the engine runs 2D and 3D states, {preset.name!r} is {preset.dim}-D")
-    unfollowed = [f.name for f in dataclasses.fields(preset) if f.name not in FOLLOWED and f.name != "sources"
-                  and getattr(preset, f.name) != f.default]
-    if unfollowed:
-        raise ValueError(f"the engine does not follow preset option(s) {unfollowed} of {preset.name!r}; "
-                         "use lsa.sim.suite.run_trial (the per-step kit)")
+    for option, followed in FOLLOWS.items():
+        if getattr(preset, option) not in followed:
+            raise ValueError(f"the engine does not follow {option}={getattr(preset, option)!r} of {preset.name!r} "
+                             f"(it follows {followed}); use lsa.sim.suite.run_trial (the per-step kit)")
+    for option, horizon in (("reward_horizon", preset.h_reward), ("legibility_horizon", preset.h_legibility),
+                            ("q_horizon", preset.h_q)):
+        if horizon != preset.dt:
+            raise ValueError(f"the engine does not follow {option}={getattr(preset, option)!r} of {preset.name!r} "
+                             "(it follows the control period only); use lsa.sim.suite.run_trial (the per-step kit)")
 
 
 def params(preset: StudyPreset, observer_sure: float, max_changes: int) -> Params:
@@ -340,7 +343,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
                  goals, lo, hi, p, norm_, obs_norm, obs_beta_r, local, actions, speeds, hop, person, frames,
                  summary):
     """One trial of ``lsa.sim.suite.run_trial``: ``SimulatedParticipant`` (perceive, decide, stick,
-    ``_aim``), the switch and display of the scenario, the suite's dead zone, ``step_kernel``,
+    ``_aim``), the switch and display of the scenario, ``lsa.sim.stick.user_input`` (radial), ``step_kernel``,
     ``KinematicWorld``; measures as ``trial_measures`` / ``observer_time`` / ``override_measures``."""
     n_goals, dim = goals.shape
     dt = p.dt
@@ -445,7 +448,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
                 for d in range(dim):
                     stick[d] = magnitude * stick[d]
                 pushes += 1
-        deflection = _length(stick)  # suite.dead_zone, then vmax
+        deflection = _length(stick)  # lsa.sim.stick.user_input, radial: dead zone, then vmax
         if deflection <= person.dead_zone:
             for d in range(dim):
                 a_h[d] = 0.0

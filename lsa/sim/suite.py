@@ -49,6 +49,7 @@ from lsa.sim import baselines, scenarios
 from lsa.sim.engine import SUMMARY, Engine, check_preset
 from lsa.sim.participants import SimulatedParticipant
 from lsa.sim.scenarios import Scenario
+from lsa.sim.stick import user_input
 from lsa.sim.trial import Trial
 from lsa.sim.worlds.kinematic import KinematicWorld
 
@@ -63,15 +64,6 @@ OVERRIDE_MEASURES = ("switch_confident", "t_switch", "t_override", "effort_overr
 def default_participant(seed: int) -> Participant:
     """The kit's simulated participant with its default parameters."""
     return SimulatedParticipant(seed=seed)
-
-
-def dead_zone(stick: np.ndarray, zone: float) -> np.ndarray:
-    """The joystick's radial dead zone with rescaling (as ``lsa.study.joystick.apply_dead_zone``,
-    which sits a layer above the simulation)."""
-    mag = float(norm(stick))
-    if mag <= zone:
-        return np.zeros_like(stick)
-    return stick / mag * min(1.0, (mag - zone) / (1.0 - zone))
 
 
 class _View:
@@ -111,7 +103,7 @@ def run_trial(scenario: Scenario, method: baselines.Assistance, person: Particip
             if len(shown) == shown.maxlen:
                 person.o = shown.popleft()
         view = _View(run, aim, None if shown is not None else run.last)
-        run.step(preset.vmax * dead_zone(person.stick(view), preset.dead_zone))
+        run.step(user_input(person.stick(view), preset))
         steps += 1
     table = run.frames()
     out = trial_measures(table, scenario, goal, final_belief=method.belief, final_state=run.state,
