@@ -43,6 +43,9 @@ from lsa.core.presets import PAPER_2D, StudyPreset
 from lsa.data import __version__
 from lsa.data.logs import TRIAL_FIELDS, coerce_trials, frame_columns
 from lsa.data.protocol import plane_protocol
+from lsa.sim.kernels import argmax_kernel as _argmax
+from lsa.sim.kernels import catmull_rom_kernel as _interpolate
+from lsa.sim.kernels import posterior_kernel as _posterior
 from lsa.sim.participants import (
     MODES,
     OBSERVER_FLOOR,
@@ -184,15 +187,6 @@ def _reward(ax, ay, sx, sy, gx, gy, dt, lambda_e):
 
 
 @nb.njit(cache=True)
-def _interpolate(table, x):
-    """Catmull-Rom through table[i-1..i+2] at fractional index x."""
-    i = min(max(int(x), 1), table.shape[0] - 3)
-    t = x - i
-    p0, p1, p2, p3 = table[i - 1], table[i], table[i + 1], table[i + 2]
-    return p1 + 0.5 * t * (p2 - p0 + t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)))
-
-
-@nb.njit(cache=True)
 def _log_z(sx, sy, gx, gy, actions, norm_, dt, lambda_e):
     """Eq. 4's log Z(s, θ). Mirrors ``lsa.core.model.UserModel.log_normaliser_kernel``: tabulated far out,
     else a streaming logsumexp."""
@@ -208,32 +202,6 @@ def _log_z(sx, sy, gx, gy, actions, norm_, dt, lambda_e):
         else:
             acc += math.exp(x - m)
     return m + math.log(acc)
-
-
-@nb.njit(cache=True)
-def _posterior(b, log_lik, floor):
-    """Eq. 2. Mirrors ``lsa.core.model.update_belief_kernel`` (floor kind "mix"): b ∝ b·π_H in log space,
-    then the floor; in place."""
-    n = b.shape[0]
-    m = -math.inf
-    for g in range(n):
-        log_lik[g] += math.log(b[g]) if b[g] > 0 else -math.inf
-        m = max(m, log_lik[g])
-    acc = 0.0
-    for g in range(n):
-        acc += math.exp(log_lik[g] - m)
-    lse = m + math.log(acc)
-    for g in range(n):
-        b[g] = (1.0 - n * floor) * math.exp(log_lik[g] - lse) + floor
-
-
-@nb.njit(cache=True)
-def _argmax(x):
-    best = 0
-    for i in range(1, x.shape[0]):
-        if x[i] > x[best]:
-            best = i
-    return best
 
 
 @nb.njit(cache=True)

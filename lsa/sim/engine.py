@@ -38,6 +38,7 @@ from lsa.core.assist import SharedAutonomy
 from lsa.core.presets import StudyPreset
 from lsa.sim.baselines import Hindsight
 from lsa.sim.batch import FOLLOWS, exact_normaliser, make_normaliser
+from lsa.sim.kernels import argmax_kernel, catmull_rom_kernel, posterior_kernel
 from lsa.sim.participants import OBSERVER_FLOOR, SimulatedParticipant, stick_noise
 
 PAPER, BLEND_FIXED, BLEND_LINEAR, HINDSIGHT = range(4)
@@ -132,15 +133,6 @@ def _reward(a, speed, s, g, before, dt, lambda_e):
 
 
 @nb.njit(cache=True)
-def catmull_rom_kernel(table, x):
-    """Catmull-Rom through table[i-1..i+2] at fractional index x (``LogZTable``'s interpolation)."""
-    i = min(max(int(x), 1), table.shape[0] - 3)
-    t = x - i
-    p0, p1, p2, p3 = table[i - 1], table[i], table[i + 1], table[i + 2]
-    return p1 + 0.5 * t * (p2 - p0 + t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)))
-
-
-@nb.njit(cache=True)
 def _log_z(s, g, before, actions, speeds, norm_, dt, lambda_e):
     """log Z(s, θ) of Eq. 4 as ``UserModel.log_normaliser_kernel``: tabulated (2D, far) or a streaming logsumexp."""
     beta_r, table, w_step, d_exact = norm_
@@ -154,31 +146,6 @@ def _log_z(s, g, before, actions, speeds, norm_, dt, lambda_e):
         else:
             acc += math.exp(x - m)
     return m + math.log(acc)
-
-
-@nb.njit(cache=True)
-def _posterior(b, log_lik, floor):
-    """Eq. 2 as ``update_belief_kernel``: b ∝ b·π_H in log space, then the floor; in place."""
-    n = b.shape[0]
-    m = -math.inf
-    for g in range(n):
-        log_lik[g] += math.log(b[g]) if b[g] > 0 else -math.inf
-        m = max(m, log_lik[g])
-    acc = 0.0
-    for g in range(n):
-        acc += math.exp(log_lik[g] - m)
-    lse = m + math.log(acc)
-    for g in range(n):
-        b[g] = (1.0 - n * floor) * math.exp(log_lik[g] - lse) + floor
-
-
-@nb.njit(cache=True)
-def _argmax(x):
-    best = 0
-    for i in range(1, x.shape[0]):
-        if x[i] > x[best]:
-            best = i
-    return best
 
 
 @nb.njit(cache=True)
@@ -234,7 +201,7 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, local, actions, speeds,
     for g in range(n_goals):
         before[g] = _dist(goals[g], s)
         log_z[g] = _log_z(s, goals[g], before[g], actions, speeds, norm_, p.dt, p.lambda_e)
-    target = _argmax(b)
+    target = argmax_kernel(b)
     goal = goals[target]
     dist = before[target]
     u = np.empty(dim)
@@ -303,7 +270,7 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, local, actions, speeds,
         best_leg, beta = _legibility(log_prob, target), math.nan
     if updated:  # Eq. 2 after acting
         _log_probs(a_h, _length(a_h), s, goals, before, log_z, p.beta_r, p.dt, p.lambda_e, log_prob)
-        _posterior(b, log_prob, p.floor)
+        posterior_kernel(b, log_prob, p.floor)
     return target, beta, best_leg, dist, updated
 
 
@@ -409,7 +376,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
                                               p.lambda_e)
                     _log_probs(seen[k], _length(seen[k]), where[k], goals, obs_before, obs_log_z, obs_beta_r, dt,
                                p.lambda_e, log_lik)
-                    _posterior(o, log_lik, person.observer_floor)
+                    posterior_kernel(o, log_lik, person.observer_floor)
         # SimulatedParticipant._decide, toward aim
         rival = -math.inf
         for g in range(n_goals):
@@ -478,7 +445,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
         speed = _length(a)
         if speed > 1e-9 and math.isnan(t_obs):  # observer_time: the robot's Eq. 4 on the fused motion
             _log_probs(a, speed, s, goals, before, log_z, p.beta_r, dt, p.lambda_e, log_lik)
-            _posterior(w, log_lik, p.floor)
+            posterior_kernel(w, log_lik, p.floor)
             if w[own] >= p.observer_sure:
                 t_obs = (t + 1) * dt
         effort += _length(a_h)
@@ -495,7 +462,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
             hit = hit or s[d] <= lo[d] + 1e-9 or s[d] >= hi[d] - 1e-9
         time += dt
         t += 1
-    right_since, at_streak, changes = _theta_seen(_argmax(b), prev_theta, own, time, since_switch, right_since,
+    right_since, at_streak, changes = _theta_seen(argmax_kernel(b), prev_theta, own, time, since_switch, right_since,
                                                   at_streak, changes)
     summary[0] = t
     summary[1] = right_since
