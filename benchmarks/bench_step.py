@@ -25,21 +25,21 @@ P = lsa.PAPER_2D
 def plain_step(s, a_h, belief, goals, lam):
     actions = lsa.action_grid(P.vmax, 2, P.n_directions, P.n_speeds)
 
-    def reward(a):
+    def reward(a, h):  # Eq. 5 over the horizon h
         return (np.linalg.norm(goals - s, axis=-1)
-                - np.linalg.norm(goals[None] - (s + P.dt * a)[:, None], axis=-1)
+                - np.linalg.norm(goals[None] - (s + h * a)[:, None], axis=-1)
                 - P.lambda_e * np.linalg.norm(a, axis=-1)[:, None])
 
-    def log_pi(a):
-        return P.beta_r * reward(a) - logsumexp(P.beta_r * reward(actions), axis=0)
+    def log_pi(a, h=P.h_reward, beta_r=P.beta_r):  # Eq. 4
+        return beta_r * reward(a, h) - logsumexp(beta_r * reward(actions, h), axis=0)
 
     target = int(np.argmax(belief))
     to_goal = goals[target] - s
     angles = np.arctan2(to_goal[1], to_goal[0]) + np.linspace(-P.cone_half_angle, P.cone_half_angle, P.n_candidates)
     cands = P.vmax * np.column_stack([np.cos(angles), np.sin(angles)])
-    lp = log_pi(cands)
+    lp = log_pi(cands, P.h_legibility, P.beta_r * P.h_reward / P.h_legibility)  # Eq. 7 over its own move
     legib = lp[:, target] - np.delete(lp, target, axis=1).max(axis=1)
-    q = -np.linalg.norm(goals[target] - (s + P.dt * cands), axis=-1)
+    q = -np.linalg.norm(goals[target] - (s + P.h_q * cands), axis=-1)
     a_r = cands[np.argmax(lam * legib + q / P.q_unit)]
     d = np.linalg.norm(goals[target] - s)
     alpha = np.clip((belief[target] - P.b_thresh) / (1 - P.b_thresh), 0, 1)
