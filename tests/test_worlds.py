@@ -1,4 +1,4 @@
-"""The kinematic world and the Trial loop that every world and participant shares."""
+"""lsa.sim.worlds: the kinematic world and the goal regions."""
 
 import numpy as np
 import pytest
@@ -45,33 +45,3 @@ def test_the_goal_regions_overlap_so_only_the_true_goal_ends_a_trial():
     f = trial.frames()
     passed_goal0 = np.hypot(f.s_x - g[0, 0], f.s_y - g[0, 1]).min() < preset.goal_radius
     assert passed_goal0  # it crossed Goal 0's region on the way without ending there
-
-
-def test_trial_frames_summary_and_progress():
-    preset = lsa.PAPER_2D
-    trial = Trial(KinematicWorld(preset), lsa.SharedAutonomy.from_preset(preset, lam=5.0), true_goal=0)
-    assert trial.progress == 0.0
-    push = straight_user(speed=25.0)  # half speed: a_H differs from the robot's vmax a_R
-    for k in range(60):
-        trial.step(push(trial) if k % 2 else np.zeros(2), lateness=0.002)
-    f = trial.frames()
-    assert len(f) == 60 and list(f.columns) == lsa.data.logs.frame_columns(2, 2)
-    assert (f.lateness == 0.002).all() and f.t.iloc[-1] == pytest.approx(59 / 30)
-    assert trial.summary()["control_effort"] == pytest.approx(12.5)  # Eq. 14: half the frames at 25
-    assert 0 < trial.progress < 0.5 and trial.summary()["reached_goal"] is None
-
-
-def test_trial_is_deterministic_and_refuses_steps_after_the_end():
-    preset = lsa.PAPER_2D
-    runs = [run(Trial(KinematicWorld(preset), lsa.SharedAutonomy.from_preset(preset, lam=10.0), true_goal=1,
-                      seed=3), straight_user()) for _ in range(2)]
-    assert runs[0].frames().equals(runs[1].frames())
-    with pytest.raises(RuntimeError, match="the trial is over"):
-        runs[0].step(np.zeros(2))
-
-
-def test_the_same_loop_runs_in_3d():
-    preset = lsa.PAPER_CR5
-    trial = run(Trial(KinematicWorld(preset), lsa.SharedAutonomy.from_preset(preset, lam=1.0), true_goal=0),
-                straight_user())
-    assert trial.reached and trial.time < preset.timeout
