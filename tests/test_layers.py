@@ -15,7 +15,7 @@ import lsa
 PACKAGE = Path(lsa.__file__).parent
 LAYERS = ["core", "data", "stats", "sim", "study"]  # bottom to top; top-level modules sit above all
 CORE_THIRD_PARTY = {"numpy"}
-STDLIB_OK = {"__future__", "dataclasses", "math", "typing", "collections", "functools"}
+STDLIB_OK = {"__future__", "dataclasses", "math", "typing", "collections", "functools", "inspect", "re"}  # the standard library
 
 
 def _module_layer(dotted: str) -> int:
