@@ -84,9 +84,8 @@ def test_scripted_and_replay_joysticks_map_to_velocities():
 
 
 def test_keyboard_joystick_holds_keys_until_released():
-    import ipywidgets as w
 
-    keys = js.KeyboardJoystick(w.Label())
+    keys = js.KeyboardJoystick()
     keys.handle({"type": "keydown", "key": "ArrowRight"})
     np.testing.assert_allclose(keys.read(), [1.0, 0.0])
     keys.handle({"type": "keydown", "key": "S"})  # WASD, either case

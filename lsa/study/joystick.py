@@ -83,12 +83,13 @@ class GamepadJoystick(Joystick):
 
     ``axes`` picks the controller axes for each world axis and ``signs`` their
     direction. The 2D default is the left stick (axes 0, 1). The browser reports
-    y growing downward, like the screen. ``ARM_AXES``/``ARM_SIGNS`` are the authors'
-    CR5 mapping: left stick vertical → x, left horizontal → y, right vertical → z,
-    each reversed (pushing up moves away, left moves +y, right stick up raises).
+    y growing downward, like the screen. ``ARM_AXES``/``ARM_SIGNS`` follow the kit's CR5
+    camera (``lsa.sim.worlds.arm.CAMERA``), as the arrow keys do: left stick right → +x
+    (right in the picture), left stick up → +y (away from the viewer), right stick up
+    raises. (The authors, standing at the robot, mapped left stick up → +x, left → +y.)
     """
 
-    ARM_AXES, ARM_SIGNS = (1, 0, 3), (-1.0, -1.0, -1.0)
+    ARM_AXES, ARM_SIGNS = (0, 1, 3), (1.0, -1.0, -1.0)
 
     def __init__(self, controller=None, axes=(0, 1), signs=None, dead_zone: float = DEAD_ZONE):
         import ipywidgets
@@ -105,28 +106,110 @@ class GamepadJoystick(Joystick):
         return self.signs * np.array([pad.axes[i].value for i in self.axes], dtype=float)
 
 
+class KeyCapture:
+    """Takes the keyboard for a view while it has focus, wherever the pointer is.
+
+    A transparent, focusable pad lies over the view (same grid cell). While it has focus
+    every key but Tab stops there: no scrolling, no JupyterLab shortcut. Escape gives
+    the focus back. It shows plainly whether it has the keyboard (a coloured frame and a
+    caption) and clicking it takes the keyboard. ``take_focus()`` moves the focus to it
+    from Python (at Start), whatever was clicked last.
+
+    Why not ipyevents: it listens to keys only while the pointer is over the widget, so
+    a student whose pointer rests on the Start button drives JupyterLab instead. Why not
+    ipycanvas' key events: they have no key-up. The pad's few lines of inline script
+    report the held keys through a hidden text widget, ``sink``, which works the same
+    in JupyterLab and Voilà without a browser extension.
+    """
+
+    STYLE = """<style>
+.lsa-keys-pad-widget,.lsa-keys-pad-widget .widget-html-content{width:100%;height:100%;margin:0;padding:0}
+.lsa-keys-pad{width:100%;height:100%;box-sizing:border-box;border:4px dashed #c0392b;outline:none;
+  position:relative;cursor:pointer}
+.lsa-keys-pad:focus{border:4px solid #2a9d8f}
+.lsa-keys-pad::after{position:absolute;left:8px;bottom:8px;padding:3px 8px;border-radius:4px;
+  font:600 15px sans-serif;color:#fff;background:#c0392b;content:"Keys off: click here to steer with the keyboard"}
+.lsa-keys-pad:focus::after{background:#2a9d8f;content:"Keys on: arrows steer (Esc to leave)"}
+</style>"""
+    # Runs in the pad's element: report focus and the held keys as "<focus 0/1>|<key,key>|<n>".
+    REPORT = ("var s=this.closest('.lsa-keys-box').querySelector('.lsa-keys-sink input');"
+              "var h=this.lsaHeld||(this.lsaHeld=new Set());this.lsaN=(this.lsaN||0)+1;"
+              "s.value=(document.activeElement===this?'1':'0')+'|'+Array.from(h).join(',')+'|'+this.lsaN;"
+              "s.dispatchEvent(new Event('input',{bubbles:true}));")
+    KEYDOWN = ("if(event.key==='Tab')return;event.preventDefault();event.stopPropagation();"
+               "if(event.key==='Escape'){this.blur();return;}"
+               "(this.lsaHeld=this.lsaHeld||new Set()).add(event.key.length===1?event.key.toLowerCase():event.key);")
+    KEYUP = ("if(event.key==='Tab')return;event.preventDefault();event.stopPropagation();"
+             "(this.lsaHeld=this.lsaHeld||new Set()).delete(event.key.length===1?event.key.toLowerCase():event.key);")
+
+    def __init__(self):
+        import ipywidgets as w
+
+        self.held: set[str] = set()
+        self.focused = False
+        self.sink = w.Text(continuous_update=True, layout={"display": "none"})
+        self.sink.add_class("lsa-keys-sink")
+        self.pad = w.HTML(layout={"width": "100%", "height": "100%", "grid_area": "view"})
+        self.pad.add_class("lsa-keys-pad-widget")
+        self._focus_requests = 0
+        self.sink.observe(self._reported, "value")
+        self._render(focus=False)
+
+    def _render(self, focus: bool) -> None:
+        report = self.REPORT.replace('"', "&quot;")
+        grab = ""
+        if focus:  # a new element each request, so its onerror runs once: take the focus now
+            self._focus_requests += 1
+            grab = (f'<img src="data:," alt="" style="display:none" data-n="{self._focus_requests}" '
+                    'onerror="this.parentNode.focus({preventScroll:true})">')
+        self.pad.value = (f'{self.STYLE}<div class="lsa-keys-pad" tabindex="0" '
+                          f'onkeydown="{self.KEYDOWN}{report}" onkeyup="{self.KEYUP}{report}" '
+                          f'onfocus="{report}" onblur="this.lsaHeld&&this.lsaHeld.clear();{report}">{grab}</div>')
+
+    def take_focus(self) -> None:
+        """Give the pad the keyboard (the browser moves the focus when it redraws the pad)."""
+        self._render(focus=True)
+
+    def _reported(self, change) -> None:
+        focus, keys, _ = (change["new"].split("|") + ["", "", ""])[:3]
+        self.focused = focus == "1"
+        self.held = {k for k in keys.split(",") if k} if self.focused else set()
+
+    def overlay(self, view):
+        """The view with the pad over it: one grid cell holding both, plus the hidden sink."""
+        import ipywidgets as w
+
+        view.layout.grid_area = "view"
+        box = w.GridBox([view, self.pad, self.sink], layout={"grid_template_areas": '"view"',
+                                                             "width": "max-content"})
+        box.add_class("lsa-keys-box")
+        return box
+
+
 class KeyboardJoystick(Joystick):
-    """Arrow keys or WASD held down, seen through ipyevents on a focusable widget.
+    """Arrow keys or WASD held down, as a ``KeyCapture`` reports them.
 
     ``keys`` maps each world axis to its (negative, positive) key names. The 2D
     default: left/right (A/D) for x, up/down (W/S) for y, screen frame (down is +y).
     """
 
     KEYS_2D = ((("ArrowLeft", "a"), ("ArrowRight", "d")), (("ArrowUp", "w"), ("ArrowDown", "s")))
-    # The arm (robot base frame): up/down arrows move away/toward along x, left/right along ±y,
-    # W/S raise and lower the tool.
-    KEYS_ARM = ((("ArrowDown",), ("ArrowUp",)), (("ArrowRight",), ("ArrowLeft",)), (("s",), ("w",)))
+    # The arm (robot base frame), as the kit's camera shows it (``lsa.sim.worlds.arm.CAMERA``):
+    # right/left arrows move ±x (right/left in the picture), up/down ±y (away from / toward the
+    # viewer, up/down in the picture), W/S raise and lower the tool.
+    KEYS_ARM = ((("ArrowLeft",), ("ArrowRight",)), (("ArrowDown",), ("ArrowUp",)), (("s",), ("w",)))
 
-    def __init__(self, source, keys=KEYS_2D, dead_zone: float = 0.0):
-        from ipyevents import Event
-
+    def __init__(self, capture: KeyCapture | None = None, keys=KEYS_2D, dead_zone: float = 0.0):
         super().__init__(len(keys), dead_zone)
-        self.keys, self.held = keys, set()
-        self.event = Event(source=source, watched_events=["keydown", "keyup"],
-                           prevent_default_action=True)
-        self.event.on_dom_event(self.handle)
+        self.keys = keys
+        self.capture = capture if capture is not None else KeyCapture()
+
+    @property
+    def held(self) -> set[str]:
+        return self.capture.held
 
     def handle(self, event: dict) -> None:
+        """Apply one key event by hand (tests, scripts): ``{"type": "keydown", "key": "a"}``."""
         key = event.get("key", "")
         key = key.lower() if len(key) == 1 else key
         (self.held.add if event.get("type") == "keydown" else self.held.discard)(key)

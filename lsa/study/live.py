@@ -8,6 +8,10 @@ says: a late frame is logged as ``lateness`` and never stretches Δt.
 Headless runs (nbconvert, nbval, ``make reproduce``; ``LSA_HEADLESS=1``) have no
 frontend, so no widget can move. There the same apps run their stand-in
 participant synchronously and log to a temporary folder, not ``data/raw``.
+
+Keys go to whatever has the browser's focus, so each view carries a
+``joystick.KeyCapture``: it takes the keyboard when play starts, shows whether it has
+it, and keeps keys from reaching JupyterLab while it does.
 """
 
 from __future__ import annotations
@@ -22,7 +26,7 @@ import numpy as np
 from ipycanvas import Canvas, hold_canvas
 
 from lsa.core.assist import SharedAutonomy
-from lsa.data import paths
+from lsa.data import logs, paths
 from lsa.data.protocol import Participant
 from lsa.sim.trial import Trial
 from lsa.study import joystick as js
@@ -100,16 +104,23 @@ class PlaneView:
         self.canvas = Canvas(width=int(w_), height=int(h_),
                              layout={"width": f"{width_px}px", "height": f"{int(width_px * h_ / w_)}px"})
         self.trail: list[np.ndarray] = []
-        self.widget = self.focus = self.canvas
-        self.overlay_text = w.HTML()
+        self.keys = js.KeyCapture()
+        self.widget = self.keys.overlay(self.canvas)
+        self.overlay_text = w.HTML(layout={"min_height": "1.5em"})
 
     def clear_trail(self):
         self.trail = []
 
-    def draw(self, state, goals, overlay: dict | None = None, world=None) -> None:
+    def placeholder(self) -> None:
+        """The layout before any trial: walls, goals and the start, no agent."""
+        self.clear_trail()
+        self.draw(self.preset.start_array(), self.preset.goals_array(), agent=False)
+
+    def draw(self, state, goals, overlay: dict | None = None, world=None, agent: bool = True) -> None:
         c, p = self.canvas, self.preset
-        self.trail.append(np.asarray(state, dtype=float))
-        self.trail = self.trail[-self.trail_len:]
+        if agent:
+            self.trail.append(np.asarray(state, dtype=float))
+            self.trail = self.trail[-self.trail_len:]
         with hold_canvas(c):
             c.clear()
             c.fill_style = "#fbfbf8"
@@ -122,25 +133,28 @@ class PlaneView:
                 c.fill_circle(float(g[0]), float(g[1]), p.goal_radius)
                 c.global_alpha = 1.0
                 c.font, c.fill_style = "16px sans-serif", "#222"
+                # canvas y grows downward: Goal 0 (upper) labelled above, the others below
                 c.fill_text(f"Goal {i}", float(g[0]) + 24, float(g[1]) + (-14 if i == 0 else 26))
             if len(self.trail) > 1:
                 c.stroke_style, c.line_width = "#9aa5ad", 2
                 c.stroke_lines(np.array(self.trail))
             if overlay:
                 self._overlay(overlay, state)
-            c.fill_style = "#d1495b"
-            c.fill_circle(float(state[0]), float(state[1]), p.agent_radius)
+            if agent:
+                c.fill_style = "#d1495b"
+                c.fill_circle(float(state[0]), float(state[1]), p.agent_radius)
 
     def _overlay(self, o: dict, state) -> None:
-        """Teaching overlay: belief bars, β, candidate fan, L of the chosen action."""
+        """Teaching overlay: belief bars, θ*, β, candidate fan, L of the chosen action."""
         c = self.canvas
         for i, b in enumerate(o["belief"]):
             c.fill_style = GOAL_COLOURS[i % len(GOAL_COLOURS)]
             c.fill_rect(20, 20 + 26 * i, 200 * float(b), 18)
             c.fill_style = "#222"
             c.font = "14px sans-serif"
-            c.fill_text(f"b(goal {i}) = {float(b):.2f}", 230, 34 + 26 * i)
-        c.fill_text(f"β = {o['beta']:.2f} (user share)   L(a_R) = {o['legibility']:+.3f} nats   λ = {o['lam']:g}",
+            c.fill_text(f"b(goal {i}) = {float(b):.2f}" + ("  ← robot's guess θ*" if i == o["theta_star"] else ""),
+                        230, 34 + 26 * i)
+        c.fill_text(f"β = {o['beta']:.2f} (your share)   L(a_R) = {o['legibility']:+.3f} nats   λ = {o['lam']:g}",
                     20, 40 + 26 * len(o["belief"]))
         if "candidates" in o:
             c.stroke_style, c.line_width = "#edae49", 1
@@ -155,38 +169,55 @@ class PlaneView:
 class ArmView:
     """The CR5 scene through pybullet's TinyRenderer camera, as a JPEG image widget.
 
-    Rendering costs ~7 ms at 320×240 here, so it runs every ``every``-th control
-    frame (15 frames/s at 30 Hz control); the loop itself stays at 30 Hz.
+    Rendering costs ~21 ms at 480×360 here, so it runs every ``every``-th control
+    frame (15 frames/s at 30 Hz control); the loop itself stays at 30 Hz. CSS shows
+    the picture at ``width_px``.
     """
 
     every = 2
 
-    def __init__(self, preset, size=(400, 300)):
+    def __init__(self, preset, size=(480, 360), width_px: int = 720):
         self.size, self.count = size, 0
-        self.widget = self.focus = w.Image(format="jpeg", layout={"width": f"{size[0]}px"})
-        self.overlay_text = w.HTML()
+        height_px = int(width_px * size[1] / size[0])
+        self.image = w.Image(format="jpeg", layout={"width": f"{width_px}px", "height": f"{height_px}px"})
+        self.keys = js.KeyCapture()
+        self.widget = self.keys.overlay(self.image)
+        self.overlay_text = w.HTML(layout={"min_height": "1.5em"})
         self.frames_drawn = 0
 
     def clear_trail(self):
         self.count = 0
 
-    def draw(self, state, goals, overlay: dict | None = None, world=None) -> None:
+    def placeholder(self) -> None:
+        """A plain picture with a caption before the first trial (never a broken-image icon)."""
+        from PIL import Image, ImageDraw
+
+        picture = Image.new("RGB", self.size, "#f2efe9")
+        ImageDraw.Draw(picture).text((20, self.size[1] // 2 - 10), "The camera view appears when the trial starts.",
+                                     fill="#444")
+        self._show(picture)
+
+    def _show(self, picture) -> None:
         import io
 
+        buf = io.BytesIO()
+        picture.save(buf, format="JPEG", quality=80)
+        self.image.value = buf.getvalue()
+
+    def draw(self, state, goals, overlay: dict | None = None, world=None) -> None:
         from PIL import Image
 
         self.count += 1
         if world is None or (self.count - 1) % self.every:
             return
-        buf = io.BytesIO()
-        Image.fromarray(world.render(*self.size)).save(buf, format="JPEG", quality=80)
-        self.widget.value = buf.getvalue()
+        self._show(Image.fromarray(world.render(*self.size)))
         self.frames_drawn += 1
         s = np.asarray(state) * 1000
         text = f"tool point x {s[0]:.0f}, y {s[1]:.0f}, z {s[2]:.0f} mm"
         if overlay:
             beliefs = ", ".join(f"b(goal {i}) = {b:.2f}" for i, b in enumerate(overlay["belief"]))
-            text += f" · {beliefs} · β = {overlay['beta']:.2f} · L(a_R) = {overlay['legibility']:+.3f}"
+            text += (f" · {beliefs} (robot's guess θ* = goal {overlay['theta_star']}) · β = {overlay['beta']:.2f}"
+                     f" (your share) · L(a_R) = {overlay['legibility']:+.3f} nats")
         self.overlay_text.value = f"<small>{text}</small>"
 
 
@@ -194,32 +225,67 @@ def make_view(preset):
     return PlaneView(preset) if preset.dim == 2 else ArmView(preset)
 
 
-def input_joystick(dim: int = 2, keyboard_source=None):
-    """Gamepad, keyboard (over ``keyboard_source``) and on-screen pads, all live at once.
-    Returns (joystick, widgets to display)."""
+def _gamepad_line(gamepad: js.GamepadJoystick) -> w.HTML:
+    """One line that appears only once a game controller is connected (keyboard users see nothing)."""
+    line = w.HTML()
+
+    def show(_=None):
+        line.value = "<small>Game controller connected: its stick steers too.</small>" \
+            if gamepad.controller.connected else ""
+
+    gamepad.controller.observe(show, "connected")
+    show()
+    return line
+
+
+def input_joystick(dim: int, keys: js.KeyCapture):
+    """Gamepad, keyboard (through the view's ``keys``) and on-screen pads, all live at once.
+    Returns (joystick, widgets to display). The gamepad's own widget is not shown: the
+    browser polls it anyway, and its "Connect gamepad" prompt would puzzle keyboard users."""
     if dim == 2:
         pad = js.PadJoystick()
         gamepad = js.GamepadJoystick()
-        keys = js.KeyboardJoystick(keyboard_source if keyboard_source is not None else pad.canvas)
-        help_text = w.HTML("<small>Controller: left stick (press a button once so the browser sees it). "
-                           "Keyboard: arrows or WASD with the pointer over the view. Or drag the pad.</small>")
-        return js.AnyJoystick([gamepad, keys, pad]), [gamepad.controller, pad.canvas, help_text]
+        keyboard = js.KeyboardJoystick(keys)
+        help_text = w.HTML("<small>Keyboard: arrows or WASD while the view has the keyboard (its frame turns "
+                           "green; click the view to give it back). Or drag the pad, or use a game controller's "
+                           "left stick.</small>")
+        return js.AnyJoystick([gamepad, keyboard, pad]), [pad.canvas, help_text, _gamepad_line(gamepad)]
     plane_pad, height_pad = js.PadJoystick(), js.PadJoystick(size=100)
     gamepad = js.GamepadJoystick(axes=js.GamepadJoystick.ARM_AXES, signs=js.GamepadJoystick.ARM_SIGNS)
-    keys = js.KeyboardJoystick(keyboard_source if keyboard_source is not None else plane_pad.canvas,
-                               keys=js.KeyboardJoystick.KEYS_ARM)
-    # pad up = away from the robot (+x), pad right = -y; the second pad's vertical = height
-    on_plane = js.MappedJoystick(plane_pad, [[0, -1], [-1, 0], [0, 0]])
+    keyboard = js.KeyboardJoystick(keys, keys=js.KeyboardJoystick.KEYS_ARM)
+    # as on screen: pad right = +x (right in the picture), pad up = +y (away from you); second pad = height
+    on_plane = js.MappedJoystick(plane_pad, [[1, 0], [0, -1], [0, 0]])
     on_height = js.MappedJoystick(height_pad, [[0, 0], [0, 0], [0, -1]])
-    help_text = w.HTML("<small>Controller: left stick moves over the table, right stick up/down the height. "
-                       "Keyboard (pointer over the view): arrows over the table, W/S height. "
-                       "Or drag the pads (left: table plane, right: height).</small>")
-    return (js.AnyJoystick([gamepad, keys, on_plane, on_height]),
-            [gamepad.controller, w.HBox([plane_pad.canvas, height_pad.canvas]), help_text])
+    help_text = w.HTML("<small>Keyboard, while the view has it (green frame): arrows move the tool over the "
+                       "table as in the picture (right, left, away from you, toward you), W/S raise and lower "
+                       "it. Or drag the pads (left: over the table, right: height), or use a game controller "
+                       "(left stick over the table, right stick height).</small>")
+    return (js.AnyJoystick([gamepad, keyboard, on_plane, on_height]),
+            [w.HBox([plane_pad.canvas, height_pad.canvas]), help_text, _gamepad_line(gamepad)])
+
+
+WIDE = {"description_width": "initial"}
+
+
+def free_play_help(dim: int) -> str:
+    """What free play shows and what the robot does, in the app itself."""
+    unit = "px" if dim == 2 else "m"
+    return (
+        "<div style='max-width:34em;font-size:13px;line-height:1.35'>"
+        "<b>How it works.</b> <i>Your goal</i> is where you mean to go: the trial ends when you reach it. "
+        "The robot is <b>not told</b> your goal; it guesses from how you steer (50/50 at first, and on a tie it "
+        "picks Goal 0). While you steer, the motion is a blend of your input and the robot's. "
+        "<b>Let go and the robot takes over</b>: it drives on its own to the goal it currently believes in, "
+        "which may not be yours.<br>"
+        "<b>The overlay</b> (teaching only; study participants never see it): b(goal i) is the robot's "
+        "belief that you want goal i; θ* its current guess; β your share of control (1 = all yours); "
+        "the yellow fan the directions it considered, teal the one it chose; L(a_R) how clearly that motion "
+        f"points to θ* rather than the other goal (nats); λ how much it values that clarity. Lengths in {unit}."
+        "</div>")
 
 
 class PlayApp:
-    """Free play on the 2D layout with an optional teaching overlay (off by default).
+    """Free play on a study's layout with an optional teaching overlay (off by default).
 
     ``stand_in`` is the joystick used when headless (no frontend); by default a
     scripted stick pushing straight at the goal.
@@ -229,23 +295,27 @@ class PlayApp:
                  stand_in: js.Joystick | None = None, seconds: float = 8.0):
         self.design, self.preset = design, design.preset
         self.view = make_view(self.preset)
-        self.joystick, input_widgets = input_joystick(self.preset.dim, keyboard_source=self.view.focus)
+        self.joystick, input_widgets = input_joystick(self.preset.dim, self.view.keys)
         self.stand_in = stand_in or js.toward_goal()
         self.headless_seconds = seconds
         self.lam = w.Dropdown(options=[(f"λ = {v:g}", v) for v in self.preset.lambdas], value=lam,
-                              description="condition")
-        self.goal = w.Dropdown(options=list(range(len(self.preset.goals))), value=goal, description="goal")
-        self.overlay = w.Checkbox(value=overlay, description="teaching overlay (belief, β, fan)")
+                              description="robot's λ", style=WIDE, layout={"width": "auto"})
+        self.goal = w.Dropdown(options=[(f"Goal {i}", i) for i in range(len(self.preset.goals))], value=goal,
+                               description="your goal (the robot is not told)", style=WIDE,
+                               layout={"width": "auto"})
+        self.overlay = w.Checkbox(value=overlay, description="teaching overlay: the robot's belief, β and choices",
+                                  indent=False, layout={"width": "auto"})
         self.button = w.ToggleButton(description="Start", icon="play")
-        self.status = w.HTML()
+        self.status = w.HTML(layout={"min_height": "4.5em", "width": "32em"})
         self.button.observe(self._toggle, "value")
         self.clock = FrameClock(self.preset.dt)
         self.task: asyncio.Task | None = None
         self.trial: Trial | None = None
         # the view's column keeps its full width; the controls take what is left
         view_column = w.VBox([self.view.widget, self.view.overlay_text], layout={"flex": "0 0 auto"})
-        self.widget = w.HBox([view_column, w.VBox([self.lam, self.goal, self.overlay, self.button, self.status,
-                                                   *input_widgets])])
+        self.widget = w.VBox([w.HBox([view_column, w.VBox([self.lam, self.goal, self.overlay, self.button,
+                                                           self.status, *input_widgets])]),
+                              w.HTML(free_play_help(self.preset.dim))])
         # stable names for browser tests and custom styling
         for widget, name in ((self.view.widget, "lsa-play-view"), (self.button, "lsa-play-start"),
                              (self.status, "lsa-play-status")):
@@ -277,6 +347,7 @@ class PlayApp:
                 self._tick(0.0, self.stand_in)
             return self.trial
         self.button.description, self.button.icon = "Stop", "stop"
+        self.view.keys.take_focus()  # the Start button has the focus now; the keys belong to the view
         if self.task is not None and not self.task.done():
             self.task.cancel()
         self.task = asyncio.get_event_loop().create_task(self._run())
@@ -293,12 +364,19 @@ class PlayApp:
         overlay = None
         if self.overlay.value:
             ev = rec.evaluation  # the candidates this step's a_R was chosen from
-            overlay = {"belief": rec.belief, "beta": rec.beta, "legibility": rec.legibility,
+            overlay = {"belief": rec.belief, "beta": rec.beta, "legibility": rec.legibility, "theta_star": rec.theta_star,
                        "lam": self.lam.value, "candidates": ev.candidates, "a_r": ev.action}
         self.view.draw(trial.state, trial.system.goals, overlay, world=trial.world)
         rate = self.clock.measured_rate()
-        self.status.value = (f"t = {trial.time:5.2f} s · {describe_state(trial.state)} · {rate:4.1f} frames/s · "
-                             f"{'reached the goal' if trial.reached else 'running'}")
+        if trial.done:
+            who = "reached your goal" if trial.reached else "time is up"
+        elif not rec.updated:
+            who = "stick released: the robot drives alone" + (f", toward Goal {rec.theta_star}" if overlay else "")
+        else:
+            who = "you steer, the robot blends in" + (f" (your share β = {rec.beta:.2f})" if overlay else "")
+        keys = "keyboard: the view has it" if self.view.keys.focused else "keyboard: not on the view (click it)"
+        self.status.value = (f"t = {trial.time:5.2f} s · {describe_state(trial.state)} · {rate:4.1f} frames/s<br>"
+                             f"<b>{who}</b><br><small>{keys}</small>")
         if trial.done:
             self.button.value = False
         return not trial.done
@@ -309,12 +387,16 @@ class PlayApp:
         display(self.widget)
 
 
+ANSWER_FIRST = "Please answer both questions, then press Continue."
+
+
 class StudyApp:
     """Runs a participant through a study design: ID entry, instructions, trials,
     midpoint questions, ratings; each trial logged when it ends. No overlay, ever:
     participants never see λ or the belief.
 
-    ``stand_in`` answers everything when headless (no frontend).
+    ``stand_in`` answers everything when headless (no frontend). ``buttons`` is the
+    row beside the ID; other tools may add theirs to it.
     """
 
     def __init__(self, design: StudyDesign, root=None, stand_in: Participant | None = None,
@@ -323,55 +405,93 @@ class StudyApp:
         self.root = Path(root) if root is not None else log_root()
         self.stand_in, self.per_condition = stand_in, per_condition
         self.view = make_view(self.preset)
-        self.joystick, input_widgets = input_joystick(self.preset.dim, keyboard_source=self.view.focus)
-        self.participant = w.Text(description="participant ID", placeholder="e.g. P07 (no names)")
-        self.resume = w.Checkbox(description="resume this participant")
+        self.view.placeholder()
+        self.joystick, input_widgets = input_joystick(self.preset.dim, self.view.keys)
+        self.participant = w.Text(description="Participant ID", placeholder="e.g. P07 (no names)", style=WIDE)
+        self.resume = w.Checkbox(description="resume this participant (continue an ID that has trials)",
+                                 indent=False, layout={"width": "auto"})
         self.begin = w.Button(description="Begin session", button_style="primary")
-        self.message = w.HTML()
-        self.go = w.Button(description="Start trial", icon="play", layout={"display": "none"})
+        self.buttons = w.HBox([self.begin])
+        self.message = w.HTML(layout={"min_height": "1.6em"})
+        self.saved = w.HTML(layout={"min_height": "1.4em"})
+        self.go = w.Button(description="Start trial", icon="play", button_style="primary",
+                           layout={"display": "none"})
         self.q_understood = w.ToggleButtons(options=[("Yes", True), ("No", False)], value=None,
-                                            description="Did the robot understand your intention?",
-                                            style={"description_width": "initial"})
+                                            description="Did the robot understand your intention?", style=WIDE)
         self.q_goal = w.ToggleButtons(options=[(f"Goal {i}", i) for i in range(len(self.preset.goals))],
-                                      value=None, description="What goal did the robot infer?",
-                                      style={"description_width": "initial"})
-        self.q_submit = w.Button(description="Continue", button_style="success")
-        self.questions = w.VBox([self.q_understood, self.q_goal, self.q_submit], layout={"display": "none"})
-        self.r_intuitive = w.IntSlider(5, 1, 10, description="How intuitive was the robot's behavior?",
-                                       style={"description_width": "initial"})
-        self.r_collab = w.IntSlider(5, 1, 10, description="How well did you collaborate with the robot?",
-                                    style={"description_width": "initial"})
+                                      value=None, description="What goal did the robot infer?", style=WIDE)
+        self.q_submit = w.Button(description="Continue", button_style="success", disabled=True,
+                                 tooltip=ANSWER_FIRST)
+        self.q_hint = w.HTML(f"<small>{ANSWER_FIRST}</small>")
+        for question in (self.q_understood, self.q_goal):
+            question.observe(self._answered, "value")
+        self.questions = w.VBox([self.q_understood, self.q_goal, w.HBox([self.q_submit, self.q_hint])],
+                                layout={"display": "none"})
+        self.r_intuitive = w.IntSlider(5, 1, 10, description="How intuitive was the robot's behavior? (1–10)",
+                                       style=WIDE, layout={"width": "32em"})
+        self.r_collab = w.IntSlider(5, 1, 10, description="How well did you collaborate with the robot? (1–10)",
+                                    style=WIDE, layout={"width": "32em"})
         self.r_submit = w.Button(description="Submit ratings", button_style="success")
         self.ratings = w.VBox([self.r_intuitive, self.r_collab, self.r_submit], layout={"display": "none"})
         self.begin.on_click(lambda _: self.start(self.participant.value.strip(), resume=self.resume.value))
-        self.widget = w.VBox([w.HBox([self.participant, self.resume, self.begin]), self.message,
+        self.form = w.HBox([self.participant, self.resume, self.buttons])
+        self.widget = w.VBox([self.form, self.message, self.saved,
                               w.HBox([self.view.widget, w.VBox([self.go, self.questions, self.ratings,
                                                                  *input_widgets])])])
         for widget, name in ((self.view.widget, "lsa-study-view"), (self.participant, "lsa-study-id"),
-                             (self.begin, "lsa-study-begin"), (self.go, "lsa-study-go"),
-                             (self.message, "lsa-study-message"), (self.q_understood, "lsa-q-understood"),
-                             (self.q_goal, "lsa-q-goal"), (self.q_submit, "lsa-q-submit")):
+                             (self.resume, "lsa-study-resume"), (self.begin, "lsa-study-begin"),
+                             (self.go, "lsa-study-go"), (self.message, "lsa-study-message"),
+                             (self.saved, "lsa-study-saved"), (self.q_understood, "lsa-q-understood"),
+                             (self.q_goal, "lsa-q-goal"), (self.q_submit, "lsa-q-submit"),
+                             (self.r_submit, "lsa-r-submit")):
             widget.add_class(name)
         self.session: StudySession | None = None
         self.task: asyncio.Task | None = None
         self.clock = FrameClock(self.preset.dt)
         self.frame_rates: list[float] = []
 
+    def _answered(self, _=None) -> None:
+        ready = self.q_understood.value is not None and self.q_goal.value is not None
+        self.q_submit.disabled = not ready
+        self.q_hint.value = "" if ready else f"<small>{ANSWER_FIRST}</small>"
+
+    def _refuse(self, text: str) -> None:
+        self.message.value = f"<b style='color:#b00'>{text}</b>"
+
+    def _taken(self, participant: str) -> str:
+        done = logs.TrialLogger(self.root, self.design.name, participant, resume=True).completed_trials()
+        return (f"ID {participant} already has {len(done)} saved trial(s). Tick “resume this participant” to "
+                f"continue at trial {max(done) + 1}, or enter a new ID.")
+
+    def _lock_form(self, locked: bool) -> None:
+        for widget in (self.participant, self.resume, self.begin):
+            widget.disabled = locked
+
     def start(self, participant: str, resume: bool = False, seed: int | None = None):
-        """Open the participant's session (an error message if the ID is taken) and run it."""
+        """Open the participant's session (a message on the form if the ID is refused) and run it."""
+        if self.task is not None and not self.task.done():
+            return self.task  # one session at a time (Begin is disabled meanwhile)
         try:
+            if not participant:
+                raise ValueError("Enter a participant ID first (letters then digits, e.g. P07; never a name).")
             self.session = StudySession(self.design, self.root, participant, seed=seed, resume=resume,
                                         synthetic=headless(), per_condition=self.per_condition)
-        except ValueError as exc:
-            self.message.value = f"<b style='color:#b00'>{exc}</b>"
+        except logs.LogError as exc:
             if headless():
                 raise
+            self._refuse(self._taken(participant) if "already has" in str(exc) and not resume else str(exc))
             return None
-        self.message.value = f"Logging to <code>{self.session.logger.folder}</code>"
+        except ValueError as exc:
+            if headless():
+                raise
+            self._refuse(str(exc)[0].upper() + str(exc)[1:])
+            return None
         if headless():
             if self.stand_in is None:
                 raise RuntimeError("headless: give StudyApp a stand_in participant")
             return run_session(self.session, self.stand_in)
+        self._lock_form(True)
+        self.saved.value = ""
         self.task = asyncio.get_event_loop().create_task(self._run())
         return self.task
 
@@ -394,23 +514,29 @@ class StudyApp:
 
     async def _run(self):
         session = self.session
-        while not session.finished:
-            self.message.value = session.instructions()
-            self._show(self.go, True)
-            await self._click(self.go)
-            self._show(self.go, False)
-            trial = session.begin_trial()
-            self.view.clear_trail()
-            await self._play(session, trial)
-            if session.spec.rate:
-                self.message.value = "Please rate this trial."
-                self._show(self.ratings, True)
-                await self._click(self.r_submit)
-                session.rate(self.r_intuitive.value, self.r_collab.value)
-                self._show(self.ratings, False)
-            path = session.finish_trial()
-            self.message.value = f"Saved {path.name}."
-        self.message.value = f"Session complete: {len(session.specs)} trials in {session.logger.folder}"
+        try:
+            while not session.finished:
+                self.message.value = session.instructions() + " Press <b>Start trial</b> when ready."
+                self._show(self.go, True)
+                await self._click(self.go)
+                self._show(self.go, False)
+                self.message.value = session.instructions()
+                trial = session.begin_trial()
+                self.view.clear_trail()
+                self.view.keys.take_focus()
+                await self._play(session, trial)
+                if session.spec.rate:
+                    self.message.value = "Please rate this trial."
+                    self._show(self.ratings, True)
+                    await self._click(self.r_submit)
+                    session.rate(self.r_intuitive.value, self.r_collab.value)
+                    self._show(self.ratings, False)
+                path = session.finish_trial()
+                done = session.position
+                self.saved.value = f"<span style='color:#2a7a2a'>✔ Trial {done} of {len(session.specs)} saved ({path.name}).</span>"
+            self.message.value = f"<b>Session complete: all {len(session.specs)} trials saved. Thank you!</b>"
+        finally:
+            self._lock_form(False)
 
     async def _play(self, session: StudySession, trial: Trial):
         async for lateness in self.clock.frames():
@@ -419,6 +545,7 @@ class StudyApp:
             if event == "pause":
                 self.frame_rates.append(self.clock.measured_rate())
                 await self._ask(session)
+                self.view.keys.take_focus()  # Continue had the focus; the keys go back to the view
                 self.clock.restart()
             elif event == "ended":
                 break
@@ -427,14 +554,44 @@ class StudyApp:
     async def _ask(self, session: StudySession):
         self.message.value = "Paused: please answer."
         self.q_understood.value = self.q_goal.value = None
+        self._answered()
         self._show(self.questions, True)
-        while self.q_understood.value is None or self.q_goal.value is None:
-            await self._click(self.q_submit)
+        await self._click(self.q_submit)  # enabled only once both are answered
         session.answer(self.q_understood.value, self.q_goal.value)
         self._show(self.questions, False)
         self.message.value = session.instructions()
+
+    def my_trials(self):
+        """This app's participant's logged trials (one row each), or a line saying there are none yet.
+
+        Only the session opened here: never the rest of the log root (other people, synthetic cohorts)."""
+        from IPython.display import Markdown
+
+        folder = self.session.logger.folder if self.session is not None else None
+        if folder is None or not any(folder.glob("trial-*[0-9].json")):
+            return Markdown("*No trials of yours yet.* Enter an ID in the form above, press **Begin session**, play "
+                            "a trial to its end, then run this cell again.")
+        trials = logs.load_trials(folder)
+        shown = ["participant", "trial", "phase", "lam", "true_goal", "reached_goal", "duration", "understood",
+                 "inferred_goal_answer", "intuitiveness", "collaboration", "synthetic"]
+        return trials[[c for c in shown if c in trials]].sort_values("trial").reset_index(drop=True)
 
     def _ipython_display_(self):
         from IPython.display import display
 
         display(self.widget)
+
+
+def participant_app(study: str | None = None, root=None, per_condition: int | None = None) -> StudyApp:
+    """The study as a participant sees it (``make study``, Voilà): the form, the view and the
+    questions; no code, no overlay, no belief. Settings come from the arguments or from
+    ``LSA_STUDY`` (plane or cr5), ``LSA_LOG_ROOT`` and ``LSA_PER_CONDITION``, which
+    ``python -m lsa.serve`` sets from its command line."""
+    from lsa.study.session import CR5, PLANE
+
+    designs = {"plane": PLANE, "cr5": CR5}
+    name = study or os.environ.get("LSA_STUDY", "plane")
+    if name not in designs:
+        raise ValueError(f"study {name!r} must be one of {sorted(designs)}")
+    per = per_condition or int(os.environ.get("LSA_PER_CONDITION", "5"))
+    return StudyApp(designs[name], root=root, per_condition=per)

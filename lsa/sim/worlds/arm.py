@@ -14,12 +14,11 @@ reference and where the tool got to.
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import os
 import sys
 
 import numpy as np
-import pybullet
-from pybullet_utils.bullet_client import BulletClient
 
 from lsa.core.presets import PAPER_CR5, StudyPreset
 from lsa.sim.worlds import cr5
@@ -31,18 +30,35 @@ PHYSICS_HZ = 240
 MAX_LEAD = 0.005  # m: the reference waits for a tool that cannot follow (no wind-up)
 
 
+# Where the camera stands: beside the table, facing the boxes, as a person watching the arm
+# would. On screen +x (away from the robot) runs to the right and +y away from the viewer
+# (up the picture); ``lsa.study.joystick.KeyboardJoystick.KEYS_ARM`` maps the arrows to match.
+CAMERA = {"eye": (0.50, -0.82, 0.98), "target": (0.50, -0.03, 0.42), "up": (0, 0, 1), "fov": 45.0}
+
+
 @contextlib.contextmanager
-def _quiet_c_stdout():
-    """Send file descriptor 1 to /dev/null for the duration (C-level prints only)."""
+def _quiet_c_output():
+    """Send file descriptors 1 and 2 to /dev/null for the duration (C-level prints only),
+    flushing C's buffers before they come back, so nothing printed inside leaks out later."""
     sys.stdout.flush()
-    saved, devnull = os.dup(1), os.open(os.devnull, os.O_WRONLY)
+    sys.stderr.flush()
+    saved = os.dup(1), os.dup(2)
+    devnull = os.open(os.devnull, os.O_WRONLY)
     try:
         os.dup2(devnull, 1)
+        os.dup2(devnull, 2)
         yield
     finally:
-        os.dup2(saved, 1)
-        os.close(saved)
-        os.close(devnull)
+        ctypes.CDLL(None).fflush(None)
+        os.dup2(saved[0], 1)
+        os.dup2(saved[1], 2)
+        for fd in (*saved, devnull):
+            os.close(fd)
+
+
+with _quiet_c_output():  # pybullet prints a build-time banner on import (an alarming red box in a notebook)
+    import pybullet
+    from pybullet_utils.bullet_client import BulletClient
 
 
 class ArmWorld(World):
@@ -54,7 +70,7 @@ class ArmWorld(World):
         super().__init__(preset)
         if gui and not os.environ.get("DISPLAY"):
             raise RuntimeError("gui=True needs a display (DISPLAY is unset); use the notebook's camera view")
-        with _quiet_c_stdout():  # pybullet's C code prints "argv[0]=" on every connection
+        with _quiet_c_output():  # pybullet's C code prints "argv[0]=" on every connection
             self.client = BulletClient(connection_mode=pybullet.GUI if gui else pybullet.DIRECT)
         self.substeps = max(1, int(round(PHYSICS_HZ * preset.dt)))
         self.client.setTimeStep(preset.dt / self.substeps)
@@ -116,14 +132,27 @@ class ArmWorld(World):
         self.tracking_error = float(np.linalg.norm(tool - reference))
         return tool
 
-    def render(self, width: int = 320, height: int = 240) -> np.ndarray:
-        """RGB image (height, width, 3) from a fixed camera beside the table (TinyRenderer)."""
+    def _camera(self, width: int, height: int):
         c = self.client
-        view = c.computeViewMatrix(cameraEyePosition=[1.10, -0.72, 0.88], cameraTargetPosition=[0.52, -0.03, 0.42],
-                                   cameraUpVector=[0, 0, 1])
-        proj = c.computeProjectionMatrixFOV(fov=45, aspect=width / height, nearVal=0.05, farVal=4.0)
-        _, _, rgba, _, _ = c.getCameraImage(width, height, view, proj, renderer=pybullet.ER_TINY_RENDERER)
+        view = c.computeViewMatrix(cameraEyePosition=CAMERA["eye"], cameraTargetPosition=CAMERA["target"],
+                                   cameraUpVector=CAMERA["up"])
+        proj = c.computeProjectionMatrixFOV(fov=CAMERA["fov"], aspect=width / height, nearVal=0.05, farVal=4.0)
+        return view, proj
+
+    def render(self, width: int = 320, height: int = 240) -> np.ndarray:
+        """RGB image (height, width, 3) from the fixed ``CAMERA`` beside the table (TinyRenderer)."""
+        view, proj = self._camera(width, height)
+        _, _, rgba, _, _ = self.client.getCameraImage(width, height, view, proj,
+                                                      renderer=pybullet.ER_TINY_RENDERER)
         return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
+
+    def project(self, points, width: int = 320, height: int = 240) -> np.ndarray:
+        """Pixel coordinates (column right, row down) of base-frame points in ``render``'s picture."""
+        view, proj = (np.asarray(m, dtype=float).reshape(4, 4).T for m in self._camera(width, height))
+        points = np.atleast_2d(points)
+        clip = np.column_stack([points, np.ones(len(points))]) @ (proj @ view).T
+        ndc = clip[:, :2] / clip[:, 3:]
+        return np.column_stack([(ndc[:, 0] + 1) / 2 * width, (1 - ndc[:, 1]) / 2 * height])
 
     def close(self):
         if self.client is not None:
