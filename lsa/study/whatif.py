@@ -26,6 +26,7 @@ from lsa.sim.participants import ParticipantParams
 from lsa.sim.sweep import configure
 from lsa.stats import analysis, figures
 
+FONT = 12  # pt at the figure's 96 dpi: 16 px, legible on a laptop and from the back of a room
 MEASURES = (("understanding_rate", "understanding rate"), ("prediction_accuracy", "prediction accuracy"),
             ("control_effort", "control effort (px/s, Eq. 14)"), ("duration", "task duration (s)"))
 
@@ -78,24 +79,25 @@ def draw_results(fig: Figure, long: pd.DataFrame, tests: pd.DataFrame) -> None:
     people = sorted(long.participant.unique())
     jitter = np.random.default_rng(0).uniform(-0.12, 0.12, (len(people), len(conds)))  # same jitter every redraw
     friedman = tests[tests.test == "friedman"].set_index("measure").p
-    axes = fig.subplots(1, len(MEASURES))
+    axes = fig.subplots(2, 2).ravel()  # 2 × 2, not 1 × 4: each panel wide enough to read on a laptop
     for k, (ax, (measure, label)) in enumerate(zip(axes, MEASURES, strict=True)):
         wide = long[long.measure == measure].pivot(index="participant", columns="lam", values="value")
         wide = wide.reindex(index=people, columns=conds).to_numpy()
         xs = np.arange(len(conds)) + jitter
         ax.add_collection(LineCollection(np.stack([xs, wide], axis=-1), colors="0.7", linewidths=0.5))
-        ax.scatter(xs.ravel(), wide.ravel(), c=np.tile(colours, (len(people), 1)), s=14, edgecolor="k",
+        ax.scatter(xs.ravel(), wide.ravel(), c=np.tile(colours, (len(people), 1)), s=30, edgecolor="k",
                    linewidth=0.3, zorder=2)
         means = np.nanmean(wide, axis=0)
         ax.hlines(means, np.arange(len(conds)) - 0.3, np.arange(len(conds)) + 0.3, colors="k", lw=2, zorder=3)
         ax.set_xticks(range(len(conds)), [f"λ = {c:g}" for c in conds])
         ax.set_xlim(-0.5, len(conds) - 0.5)
-        ax.set_ylabel(label)
+        ax.set_ylabel(label, fontsize=FONT)
+        ax.tick_params(labelsize=FONT)
         test = f"Friedman p = {friedman[measure]:.2g}" if measure in friedman else "one λ: no test"
-        ax.set_title(f"({'abcd'[k]}) {test}", loc="left", fontsize=9)
+        ax.set_title(f"({'abcd'[k]}) {test}", loc="left", fontsize=FONT)
     n = len(people)
-    fig.suptitle(figures.title(f"What if? 2D study, Phase 1, {n} participants", synthetic=True), fontsize=11)
-    fig.subplots_adjust(left=0.05, right=0.99, bottom=0.12, top=0.78, wspace=0.35)
+    fig.suptitle(figures.title(f"What if? 2D study, Phase 1, {n} participants", synthetic=True), fontsize=FONT + 3)
+    fig.subplots_adjust(left=0.08, right=0.99, bottom=0.07, top=0.86, wspace=0.25, hspace=0.45)
 
 
 class WhatIfApp:
@@ -118,11 +120,12 @@ class WhatIfApp:
             slider.add_class(f"lsa-whatif-{name}")
         self.reset_button = widgets.Button(description="back to defaults", icon="undo")
         self.reset_button.on_click(lambda _: self.reset())
-        self.image = widgets.Image(format="png", layout=widgets.Layout(width="100%"))
+        # full width under the sliders, never squeezed beside them; at most its own pixel size
+        self.image = widgets.Image(format="png", layout=widgets.Layout(width="100%", max_width="960px"))
         self.image.add_class("lsa-whatif-figure")
         self.status = widgets.HTML()
         self.status.add_class("lsa-whatif-status")
-        self.fig = Figure(figsize=(13, 3.6), dpi=80)
+        self.fig = Figure(figsize=(10, 6.25), dpi=96)  # 960 × 600 px, shown at that size
         self.timing: dict[str, float] = {}
         self.results: tuple[pd.DataFrame, pd.DataFrame] | None = None
         self._hold = False
@@ -181,9 +184,9 @@ class WhatIfApp:
                              f"(total {self.timing['total']:.2f} s)")
 
     def widget(self) -> widgets.Widget:
-        controls = widgets.VBox([*self.sliders.values(), self.reset_button],
-                                layout=widgets.Layout(min_width="370px"))
-        return widgets.VBox([widgets.HBox([controls, widgets.VBox([self.image, self.status])])])
+        controls = widgets.GridBox([*self.sliders.values(), self.reset_button],
+                                   layout=widgets.Layout(grid_template_columns="repeat(auto-fill, 370px)"))
+        return widgets.VBox([controls, self.status, self.image])
 
 
 def tuned_lambda(table: pd.DataFrame, clarity: str = "prediction_accuracy", within: float = 0.05):
