@@ -10,6 +10,7 @@ in fast mode (as ``make test`` does) and stores exactly those outputs.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import sys
 import tempfile
@@ -74,14 +75,30 @@ def problems(path) -> list[str]:
     return found
 
 
+@contextlib.contextmanager
+def local_kernel():
+    """A kernel manager over Unix sockets for executing a notebook here. Over TCP, ipykernel
+    warns "Kernel is running over TCP without encryption" for every notebook, which reads
+    like an error although the kernel only listens on this machine."""
+    from jupyter_client.manager import KernelManager
+
+    with tempfile.TemporaryDirectory(prefix="lsa-kernel-") as sockets:
+        km = KernelManager(kernel_name="python3", transport="ipc", ip=str(Path(sockets) / "kernel"))
+        try:
+            yield km
+        finally:  # nbclient shuts down only the kernels it created itself
+            if km.has_kernel:
+                km.shutdown_kernel(now=True)
+
+
 def refresh(paths) -> None:
     from nbclient import NotebookClient
 
     for path in paths:
         nb = nbformat.read(path, as_version=4)
-        with tempfile.TemporaryDirectory() as out:
+        with tempfile.TemporaryDirectory() as out, local_kernel() as km:
             os.environ.update(LSA_FAST="1", LSA_HEADLESS="1", LSA_OUT=out)
-            NotebookClient(nb, timeout=600, kernel_name="python3",
+            NotebookClient(nb, km=km, timeout=600, kernel_name="python3",
                            resources={"metadata": {"path": str(Path(path).parent)}}).execute()
         nbformat.write(strip(nb), path)
         print(f"refreshed {path}")

@@ -19,6 +19,7 @@ import pandas as pd
 from nbconvert.preprocessors import ExecutePreprocessor
 
 from lsa.data import paths
+from lsa.notebooks import local_kernel
 from lsa.stats import paperdata, reported
 from lsa.study import cohorts
 
@@ -31,8 +32,9 @@ NEEDS = {name: ("the authors' published CR5 logs", paperdata.default_data_dir, "
 def run_notebook(path: Path) -> float:
     nb = nbformat.read(path, as_version=4)
     start = time.perf_counter()
-    ExecutePreprocessor(timeout=1800, kernel_name="python3").preprocess(
-        nb, {"metadata": {"path": str(path.parent)}})
+    with local_kernel() as km:  # Unix sockets: no "running over TCP without encryption" per notebook
+        ExecutePreprocessor(timeout=1800, kernel_name="python3").preprocess(
+            nb, {"metadata": {"path": str(path.parent)}}, km=km)
     BUILD.mkdir(parents=True, exist_ok=True)
     nbformat.write(nb, BUILD / path.name)
     return time.perf_counter() - start
