@@ -11,7 +11,7 @@ NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 LSA_CR5_DATA ?= $(abspath $(firstword $(wildcard data/external/cr5-study ../shared/paper-data/cr5-study)))
 export LSA_CR5_DATA
 
-.PHONY: help setup test lint notebooks lab lock data reproduce fetch-paper-data bench clean
+.PHONY: help setup test lint notebooks lab study lock data reproduce fetch-paper-data bench clean
 
 help: ## list every target
 	@grep -E '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-18s %s\n", $$1, $$2}'
@@ -41,6 +41,13 @@ notebooks: $(STAMP) ## re-execute notebooks (fast mode) and store the key-number
 
 lab: $(STAMP) ## start JupyterLab on the notebooks
 	$(VENV)/bin/jupyter lab notebooks
+
+STUDY ?= plane
+LOG_ROOT ?= data/raw
+PROTOCOL ?= paper
+PORT ?= 8866
+study: $(STAMP) ## serve a study to participants (Voilà; STUDY=plane|cr5 LOG_ROOT=data/raw PROTOCOL=paper|short PORT=8866)
+	$(PY) -m lsa.serve --study $(STUDY) --root $(LOG_ROOT) --protocol $(PROTOCOL) --port $(PORT)
 
 data: $(STAMP) ## simulate the SYNTHETIC cohorts into data/raw/synthetic (skips what exists)
 	$(PY) -m lsa.cohorts all

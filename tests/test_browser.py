@@ -63,6 +63,13 @@ if REASON and CI:
 pytestmark = pytest.mark.skipif(bool(REASON), reason=REASON)
 
 
+def _artifacts(work: Path) -> Path:
+    """Screenshots go to ``$LSA_BROWSER_SHOTS`` if set (to keep them), else to the run's temporary folder."""
+    folder = Path(os.environ.get("LSA_BROWSER_SHOTS") or work / "artifacts")
+    folder.mkdir(parents=True, exist_ok=True)
+    return folder
+
+
 def _free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -78,8 +85,7 @@ def running_lab():
     settings.mkdir(parents=True)
     (settings / "notification.jupyterlab-settings").write_text(
         json.dumps({"fetchNews": "false", "checkForUpdates": False}))
-    artifacts = work / "artifacts"
-    artifacts.mkdir()
+    artifacts = _artifacts(work)
     port, token = _free_port(), secrets.token_hex(16)
     env = {k: v for k, v in os.environ.items() if k not in ("LSA_HEADLESS", "LSA_FAST")}
     # fast mode keeps notebook 07's checks and sweep small; outputs go to the temporary folder
@@ -177,20 +183,65 @@ def _hold(page, key: str, seconds: float) -> list[float]:
         page.keyboard.up(key)
 
 
+SCROLLER = ".jp-WindowedPanel-outer"  # the notebook's scrolling element
+
+
+def _notebook_position(page) -> tuple[float, int]:
+    """How far the notebook is scrolled (px) and which cell is active: keys reaching JupyterLab change them."""
+    return page.evaluate(f"""() => [document.querySelector('{SCROLLER}').scrollTop,
+                                     window.jupyterapp.shell.currentWidget.content.activeCellIndex]""")
+
+
+def _truncated_labels(page) -> list[str]:
+    """Widget labels whose text does not fit (shown with an ellipsis)."""
+    return page.evaluate("""() => Array.from(document.querySelectorAll(
+        '.jp-OutputArea .widget-label, .jp-OutputArea .widget-label-basic, .jp-OutputArea label'))
+        .filter(e => e.offsetParent !== null && e.scrollWidth > e.clientWidth + 1).map(e => e.textContent)""")
+
+
+def _run_last_cell(page) -> None:
+    page.evaluate("""() => { const nb = window.jupyterapp.shell.currentWidget.content;
+                             nb.activeCellIndex = nb.widgets.length - 1;
+                             window.jupyterapp.commands.execute('notebook:run-cell'); }""")
+
+
+def _hold_until(page, key: str, done, seconds: float = 60.0) -> bool:
+    """Hold ``key`` until ``done()`` or ``seconds`` pass; whether it came true."""
+    page.keyboard.down(key)
+    try:
+        deadline = time.time() + seconds
+        while not done() and time.time() < deadline:
+            time.sleep(0.25)
+        return bool(done())
+    finally:
+        page.keyboard.up(key)
+
+
 def test_plane_study_in_the_browser(browser, lab):
     page, view = _live_view(browser, lab, "03-plane-study.ipynb", timeout=120_000)
     shots = lab["artifacts"]
+    # item 4: with nothing logged yet, the last cell says so (no LogError, nobody else's trials)
+    page.get_by_text("No trials of yours yet").wait_for(timeout=120_000)
     page.screenshot(path=shots / "01-plane-notebook.png")
+    view.scroll_into_view_if_needed()
 
-    page.locator(".lsa-play-start").click()
-    view.hover()
+    # item 1: Start hands the keyboard to the view; the pointer stays on the button (and then moves
+    # off the view entirely), yet the keys steer, and none reaches JupyterLab
+    start = page.locator(".lsa-play-start")
+    start.click()
+    page.locator(".lsa-play-view .lsa-keys-pad:focus").wait_for(timeout=10_000)
+    before = _notebook_position(page)
+    page.mouse.move(5, 600)  # over JupyterLab's side bar, far from the view
     vx, vy = _hold(page, "ArrowRight", 2.0)
-    page.screenshot(path=shots / "02-keyboard-right.png")
+    page.screenshot(path=shots / "02-keyboard-right-pointer-elsewhere.png")
     # the user pushes right at 50 px/s with β = 0.6; the robot's share also heads right
     assert 35.0 < vx < 55.0, (vx, vy)
+    assert _notebook_position(page) == before, "the arrow key scrolled the notebook or moved its cell selection"
+    assert "keyboard: the view has it" in page.locator(".lsa-play-status").inner_text()
 
     vx, vy = _hold(page, "ArrowDown", 1.5)
     assert vy > 10.0, f"the down key did not move the agent down: vy = {vy:.1f} px/s"
+    assert _notebook_position(page) == before
 
     page.evaluate("window.__pad.axes = [0, 1, 0, 0]; window.__pad.timestamp += 1")
     time.sleep(0.5)
@@ -202,46 +253,73 @@ def test_plane_study_in_the_browser(browser, lab):
     rate = float(re.search(r"([\d.]+) frames/s", status).group(1))
     print(f"2D live view: {rate:.1f} frames/s in the browser (kernel loop, with the page connected)")
     assert rate > 25.0
-    page.locator(".lsa-play-start").click()  # stop free play
+    page.keyboard.press("Escape")  # gives the keyboard back: the view says so
+    page.locator(".lsa-play-view .lsa-keys-pad:not(:focus)").wait_for(timeout=5_000)
+    start.click()  # stop free play
 
-    # the study: ID, begin, one trial to the midpoint pause, answers by clicking, finish
+    # item 6: the study form's feedback
+    assert _truncated_labels(page) == []
+    assert "Connect gamepad" not in page.inner_text("body")
+    page.locator(".lsa-study-begin").click()  # no ID yet
+    page.locator(".lsa-study-message", has_text="Enter a participant ID").wait_for(timeout=10_000)
     page.locator(".lsa-study-id input").fill("P801")
     page.locator(".lsa-study-begin").click()
     page.locator(".lsa-study-go").click()
-    study_view = page.locator(".lsa-study-view").first
-    study_view.hover()
-    page.keyboard.down("ArrowRight")
-    page.locator(".lsa-q-submit").wait_for(state="visible", timeout=30_000)
-    page.keyboard.up("ArrowRight")
+    assert page.locator(".lsa-study-begin").is_disabled(), "Begin must be locked while a session runs"
+    page.mouse.move(5, 600)  # the pointer nowhere near the view: the keys still steer
+    submit = page.locator(".lsa-q-submit")
+    assert _hold_until(page, "ArrowRight", submit.is_visible, 30.0), "the trial never reached its pause"
     page.screenshot(path=shots / "04-midpoint-questions.png")
+    assert submit.is_disabled(), "Continue must wait for both answers"
     page.locator(".lsa-q-understood button", has_text="Yes").click()
+    assert submit.is_disabled(), "Continue must wait for both answers"
     page.locator(".lsa-q-goal button", has_text="Goal 1").click()
-    page.locator(".lsa-q-submit").click()
+    assert submit.is_enabled()
+    submit.click()
     record = lab["logs"] / "plane" / "P801" / "trial-001.json"
-    study_view.hover()
-    page.keyboard.down("ArrowRight")
-    deadline = time.time() + 60
-    while not record.exists() and time.time() < deadline:
-        time.sleep(0.25)
-    page.keyboard.up("ArrowRight")
+    assert _hold_until(page, "ArrowRight", record.exists), "the finished trial was not logged"
+    saved = page.locator(".lsa-study-saved", has_text="Trial 1 of 18 saved")
+    saved.wait_for(timeout=10_000)
+    time.sleep(3)  # the next trial's instructions are up, and the saved line is still there
+    assert saved.is_visible() and "Trial 2 of 18" in page.locator(".lsa-study-message").inner_text()
     page.screenshot(path=shots / "05-trial-logged.png")
-    assert record.exists(), "the finished trial was not logged"
     logged = json.loads(record.read_text())
     assert logged["understood"] is True and logged["inferred_goal_answer"] == 1
     assert logged["participant"] == "P801" and logged["synthetic"] is False
+
+    # item 4: the last cell now shows this student's own trial, and only theirs
+    _run_last_cell(page)
+    own = page.locator(".jp-Cell").last.locator(".jp-OutputArea-output table")
+    own.wait_for(timeout=30_000)
+    own.scroll_into_view_if_needed()
+    page.screenshot(path=shots / "05b-my-session.png")
+    rows = own.locator("tbody tr")
+    assert rows.count() == 1 and "P801" in rows.first.inner_text()
     page.context.close()
 
 
 def test_cr5_study_in_the_browser(browser, lab):
     page, view = _live_view(browser, lab, "04-cr5-study.ipynb", timeout=180_000)
     shots = lab["artifacts"]
-    before = view.get_attribute("src")
-    page.locator(".lsa-play-start").first.click()
-    view.hover()
-    vx, vy, vz = _hold(page, "ArrowUp", 2.0)  # away from the robot: +x
+    page.wait_for_function(
+        "document.querySelector('.jp-Notebook-ExecutionIndicator')?.dataset.status === 'idle'", timeout=180_000)
+    view.scroll_into_view_if_needed()
+    picture = view.locator("img")
+    assert picture.bounding_box()["width"] >= 700, "the camera view is too small to see the tool move"
+    before = picture.get_attribute("src")
+    start = page.locator(".lsa-play-start").first
+    where = start.bounding_box()
+    start.click()
+    time.sleep(0.5)
+    moved = start.bounding_box()
+    assert abs(moved["y"] - where["y"]) < 3 and abs(moved["x"] - where["x"]) < 3, ("Start jumped", where, moved)
+    page.mouse.move(5, 600)  # keys go to the view wherever the pointer is
+    vx, vy, vz = _hold(page, "ArrowRight", 2.0)  # right in the picture: away from the robot, +x
     page.screenshot(path=shots / "06-cr5-camera.png")
-    assert view.get_attribute("src") != before, "the camera view did not update"
-    assert vx > 20.0, f"the arrow key did not move the tool point along +x: {vx:.1f} mm/s"
+    assert picture.get_attribute("src") != before, "the camera view did not update"
+    assert vx > 20.0, f"the right arrow did not move the tool point along +x: {vx:.1f} mm/s"
+    vx, vy, vz = _hold(page, "ArrowUp", 2.0)  # up in the picture: away from the viewer, +y
+    assert vy > 10.0, f"the up arrow did not move the tool away from the viewer (+y): {vy:.1f} mm/s"
     # the robot alone (stick released) lowers the tool toward the boxes; the right stick pushed up
     # must raise it against the robot's share
     *_, vz_released = _velocity(page, 1.0)
@@ -251,6 +329,12 @@ def test_cr5_study_in_the_browser(browser, lab):
     page.evaluate("window.__pad.axes = [0, 0, 0, 0]")
     page.screenshot(path=shots / "07-cr5-gamepad-up.png")
     assert vz_stick - vz_released > 15.0, (vz_released, vz_stick)
+    start.click()
+    # the study form before a session: a real picture, never a broken-image icon
+    study = page.locator(".lsa-study-view img").first
+    study.scroll_into_view_if_needed()
+    assert page.evaluate("e => e.complete && e.naturalWidth > 0", study.element_handle())
+    page.screenshot(path=shots / "07b-cr5-study-form.png")
     page.context.close()
 
 
@@ -294,3 +378,78 @@ def test_what_if_redraws_within_a_second_of_slider_release(browser, lab):
     assert "synthetic trials re-simulated" in status
     assert 0 < latency < 1.0, f"the figure took {latency:.2f} s after the slider's release"
     page.context.close()
+
+
+@contextlib.contextmanager
+def running_study(study: str, root: Path):
+    """``python -m lsa.serve`` (what ``make study`` runs) on a free port, the short protocol."""
+    port = _free_port()
+    log = root.parent / f"voila-{study}.log"
+    env = {k: v for k, v in os.environ.items() if k not in ("LSA_HEADLESS", "LSA_FAST")}
+    server = subprocess.Popen([sys.executable, "-m", "lsa.serve", "--study", study, "--root", str(root),
+                               "--protocol", "short", "--port", str(port)], env=env, cwd=ROOT,
+                              stdout=open(log, "w"), stderr=subprocess.STDOUT)
+    url = f"http://127.0.0.1:{port}/"
+    for _ in range(120):
+        try:
+            urllib.request.urlopen(url, timeout=1)
+            break
+        except OSError:
+            time.sleep(0.5)
+    else:
+        server.kill()
+        raise RuntimeError(f"Voilà did not start; see {log}")
+    try:
+        yield url
+    finally:
+        server.terminate()  # by its own PID
+        try:
+            server.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            server.kill()
+
+
+def test_participant_app_in_voila_from_the_form_to_the_saved_log(browser):
+    work = Path(tempfile.mkdtemp(prefix="lsa-voila-"))
+    shots, root = _artifacts(work), work / "logs"
+    with running_study("plane", root) as url:
+        page = browser.new_page(viewport={"width": 1440, "height": 900})
+        page.goto(url)
+        ident = page.locator(".lsa-study-id input")
+        ident.wait_for(timeout=120_000)
+        page.screenshot(path=shots / "10-voila-form.png")
+        text = page.inner_text("body")
+        # a participant sees no code, no overlay, no belief, no λ
+        assert page.locator(".jp-InputArea, .cm-editor, .jp-CodeCell .jp-InputPrompt").count() == 0
+        for hidden in ("participant_app", "import", "b(goal", "belief", "β", "λ", "Connect gamepad"):
+            assert hidden not in text, f"the participant app shows {hidden!r}"
+        ident.fill("P901")
+        page.locator(".lsa-study-begin").click()
+        page.locator(".lsa-study-go").click()
+        submit = page.locator(".lsa-q-submit")
+        assert _hold_until(page, "ArrowRight", submit.is_visible, 30.0), "the trial never reached its pause"
+        page.screenshot(path=shots / "11-voila-question.png")
+        page.locator(".lsa-q-understood button", has_text="Yes").click()
+        page.locator(".lsa-q-goal button", has_text="Goal 0").click()
+        submit.click()
+        record = root / "plane" / "P901" / "trial-001.json"
+        assert _hold_until(page, "ArrowRight", record.exists), "the finished trial was not logged"
+        page.locator(".lsa-study-saved", has_text="Trial 1 of 6 saved").wait_for(timeout=10_000)
+        page.screenshot(path=shots / "12-voila-saved.png")
+        logged = json.loads(record.read_text())
+        assert logged["participant"] == "P901" and logged["synthetic"] is False
+        assert logged["understood"] is True and logged["inferred_goal_answer"] == 0
+
+        # the same ID again, in a fresh page: refused in the form's words, then resumed with its checkbox
+        page.reload()
+        ident.wait_for(timeout=120_000)
+        ident.fill("P901")
+        page.locator(".lsa-study-begin").click()
+        message = page.locator(".lsa-study-message", has_text="already has 1 saved trial")
+        message.wait_for(timeout=10_000)
+        assert "resume=True" not in message.inner_text() and "resume this participant" in message.inner_text()
+        page.screenshot(path=shots / "13-voila-id-taken.png")
+        page.locator(".lsa-study-resume input").check()
+        page.locator(".lsa-study-begin").click()
+        page.locator(".lsa-study-message", has_text="Trial 2 of 6").wait_for(timeout=10_000)
+        page.close()

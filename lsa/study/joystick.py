@@ -181,7 +181,7 @@ class KeyCapture:
 
         view.layout.grid_area = "view"
         box = w.GridBox([view, self.pad, self.sink], layout={"grid_template_areas": '"view"',
-                                                             "width": "max-content"})
+                                                             "width": "max-content", "flex": "0 0 auto"})
         box.add_class("lsa-keys-box")
         return box
 
@@ -238,6 +238,7 @@ class PadJoystick(Joystick):
         self.canvas.on_touch_start(lambda touches: self._down(*touches[0]))
         self.canvas.on_touch_move(lambda touches: self._move(*touches[0]))
         self.canvas.on_touch_end(lambda touches: self._up())
+        self.canvas.on_client_ready(self.draw)  # Voilà: the first drawing is sent before the page shows
         self.draw()
 
     def _to_stick(self, x, y):

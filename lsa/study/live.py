@@ -107,6 +107,10 @@ class PlaneView:
         self.keys = js.KeyCapture()
         self.widget = self.keys.overlay(self.canvas)
         self.overlay_text = w.HTML(layout={"min_height": "1.5em"})
+        self._last: tuple | None = None
+        # drawing commands sent before a browser shows the canvas are lost (Voilà runs the cells
+        # first): paint the last picture again when it appears
+        self.canvas.on_client_ready(lambda: self._last is not None and self._paint(*self._last))
 
     def clear_trail(self):
         self.trail = []
@@ -117,10 +121,14 @@ class PlaneView:
         self.draw(self.preset.start_array(), self.preset.goals_array(), agent=False)
 
     def draw(self, state, goals, overlay: dict | None = None, world=None, agent: bool = True) -> None:
-        c, p = self.canvas, self.preset
         if agent:
             self.trail.append(np.asarray(state, dtype=float))
             self.trail = self.trail[-self.trail_len:]
+        self._last = (state, goals, overlay, agent)
+        self._paint(state, goals, overlay, agent)
+
+    def _paint(self, state, goals, overlay, agent) -> None:
+        c, p = self.canvas, self.preset
         with hold_canvas(c):
             c.clear()
             c.fill_style = "#fbfbf8"
@@ -190,11 +198,11 @@ class ArmView:
 
     def placeholder(self) -> None:
         """A plain picture with a caption before the first trial (never a broken-image icon)."""
-        from PIL import Image, ImageDraw
+        from PIL import Image, ImageDraw, ImageFont
 
         picture = Image.new("RGB", self.size, "#f2efe9")
-        ImageDraw.Draw(picture).text((20, self.size[1] // 2 - 10), "The camera view appears when the trial starts.",
-                                     fill="#444")
+        ImageDraw.Draw(picture).text((24, self.size[1] // 2 - 12), "The camera view appears when the trial starts.",
+                                     fill="#444", font=ImageFont.load_default(size=20))
         self._show(picture)
 
     def _show(self, picture) -> None:
@@ -238,6 +246,9 @@ def _gamepad_line(gamepad: js.GamepadJoystick) -> w.HTML:
     return line
 
 
+HELP_STYLE = "<div style='max-width:30em;font-size:12px;line-height:1.35;color:#333'>"
+
+
 def input_joystick(dim: int, keys: js.KeyCapture):
     """Gamepad, keyboard (through the view's ``keys``) and on-screen pads, all live at once.
     Returns (joystick, widgets to display). The gamepad's own widget is not shown: the
@@ -246,9 +257,9 @@ def input_joystick(dim: int, keys: js.KeyCapture):
         pad = js.PadJoystick()
         gamepad = js.GamepadJoystick()
         keyboard = js.KeyboardJoystick(keys)
-        help_text = w.HTML("<small>Keyboard: arrows or WASD while the view has the keyboard (its frame turns "
+        help_text = w.HTML(f"{HELP_STYLE}Keyboard: arrows or WASD while the view has the keyboard (its frame turns "
                            "green; click the view to give it back). Or drag the pad, or use a game controller's "
-                           "left stick.</small>")
+                           "left stick.</div>")
         return js.AnyJoystick([gamepad, keyboard, pad]), [pad.canvas, help_text, _gamepad_line(gamepad)]
     plane_pad, height_pad = js.PadJoystick(), js.PadJoystick(size=100)
     gamepad = js.GamepadJoystick(axes=js.GamepadJoystick.ARM_AXES, signs=js.GamepadJoystick.ARM_SIGNS)
@@ -256,10 +267,10 @@ def input_joystick(dim: int, keys: js.KeyCapture):
     # as on screen: pad right = +x (right in the picture), pad up = +y (away from you); second pad = height
     on_plane = js.MappedJoystick(plane_pad, [[1, 0], [0, -1], [0, 0]])
     on_height = js.MappedJoystick(height_pad, [[0, 0], [0, 0], [0, -1]])
-    help_text = w.HTML("<small>Keyboard, while the view has it (green frame): arrows move the tool over the "
+    help_text = w.HTML(f"{HELP_STYLE}Keyboard, while the view has it (green frame): arrows move the tool over the "
                        "table as in the picture (right, left, away from you, toward you), W/S raise and lower "
                        "it. Or drag the pads (left: over the table, right: height), or use a game controller "
-                       "(left stick over the table, right stick height).</small>")
+                       "(left stick over the table, right stick height).</div>")
     return (js.AnyJoystick([gamepad, keyboard, on_plane, on_height]),
             [w.HBox([plane_pad.canvas, height_pad.canvas]), help_text, _gamepad_line(gamepad)])
 
