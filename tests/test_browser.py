@@ -266,16 +266,20 @@ def test_plane_study_in_the_browser(browser, lab):
     page.locator(".lsa-study-begin").click()
     page.locator(".lsa-study-go").click()
     assert page.locator(".lsa-study-begin").is_disabled(), "Begin must be locked while a session runs"
+    study_keys = page.locator(".lsa-study-view .lsa-keys-pad:focus")
+    study_keys.wait_for(timeout=10_000)  # Start trial hands the keyboard to the view
     page.mouse.move(5, 600)  # the pointer nowhere near the view: the keys still steer
     submit = page.locator(".lsa-q-submit")
     assert _hold_until(page, "ArrowRight", submit.is_visible, 30.0), "the trial never reached its pause"
     page.screenshot(path=shots / "04-midpoint-questions.png")
     assert submit.is_disabled(), "Continue must wait for both answers"
     page.locator(".lsa-q-understood button", has_text="Yes").click()
+    time.sleep(0.5)  # the kernel's answer to the click has arrived
     assert submit.is_disabled(), "Continue must wait for both answers"
     page.locator(".lsa-q-goal button", has_text="Goal 1").click()
-    assert submit.is_enabled()
+    page.locator(".lsa-q-submit:enabled").wait_for(timeout=5_000)
     submit.click()
+    study_keys.wait_for(timeout=10_000)  # and back to the view once the questions are answered
     record = lab["logs"] / "plane" / "P801" / "trial-001.json"
     assert _hold_until(page, "ArrowRight", record.exists), "the finished trial was not logged"
     saved = page.locator(".lsa-study-saved", has_text="Trial 1 of 18 saved")
@@ -290,7 +294,13 @@ def test_plane_study_in_the_browser(browser, lab):
     # item 4: the last cell now shows this student's own trial, and only theirs
     _run_last_cell(page)
     own = page.locator(".jp-Cell").last.locator(".jp-OutputArea-output table")
-    own.wait_for(timeout=30_000)
+    try:
+        own.wait_for(timeout=30_000)
+    except Exception:
+        page.locator(".jp-Cell").last.scroll_into_view_if_needed()
+        page.screenshot(path=shots / "05b-my-session-fail.png")
+        print(page.locator(".jp-Cell").last.inner_text())
+        raise
     own.scroll_into_view_if_needed()
     page.screenshot(path=shots / "05b-my-session.png")
     rows = own.locator("tbody tr")
@@ -420,18 +430,21 @@ def test_participant_app_in_voila_from_the_form_to_the_saved_log(browser):
         page.screenshot(path=shots / "10-voila-form.png")
         text = page.inner_text("body")
         # a participant sees no code, no overlay, no belief, no λ
-        assert page.locator(".jp-InputArea, .cm-editor, .jp-CodeCell .jp-InputPrompt").count() == 0
+        assert page.locator(".jp-CodeCell .jp-InputArea, .cm-editor, .jp-InputPrompt").count() == 0
         for hidden in ("participant_app", "import", "b(goal", "belief", "β", "λ", "Connect gamepad"):
             assert hidden not in text, f"the participant app shows {hidden!r}"
         ident.fill("P901")
         page.locator(".lsa-study-begin").click()
         page.locator(".lsa-study-go").click()
+        keys = page.locator(".lsa-study-view .lsa-keys-pad:focus")
+        keys.wait_for(timeout=10_000)
         submit = page.locator(".lsa-q-submit")
         assert _hold_until(page, "ArrowRight", submit.is_visible, 30.0), "the trial never reached its pause"
         page.screenshot(path=shots / "11-voila-question.png")
         page.locator(".lsa-q-understood button", has_text="Yes").click()
         page.locator(".lsa-q-goal button", has_text="Goal 0").click()
         submit.click()
+        keys.wait_for(timeout=10_000)
         record = root / "plane" / "P901" / "trial-001.json"
         assert _hold_until(page, "ArrowRight", record.exists), "the finished trial was not logged"
         page.locator(".lsa-study-saved", has_text="Trial 1 of 6 saved").wait_for(timeout=10_000)

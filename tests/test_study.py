@@ -113,3 +113,52 @@ def test_gamepad_joystick_reads_the_left_stick():
 def test_any_joystick_takes_the_first_deflected_input():
     idle, push = js.ScriptedJoystick(lambda t: [0.05, 0.0]), js.ScriptedJoystick(lambda t: [0.0, 1.0])
     np.testing.assert_allclose(js.AnyJoystick([idle, push]).read(), [0.0, 1.0])
+
+
+def test_a_fresh_seed_still_fits_the_logs_int64(tmp_path):
+    # each trial logs seed * 1000 + trial: a fresh session seed must leave room for that
+    session = study.StudySession(study.PLANE, tmp_path, "P11", per_condition=1)
+    study.run_session(session, study.ScriptedParticipant(), max_trials=1)
+    trials = logs.load_trials(tmp_path)
+    assert session.seed < 2**32 and int(trials.seed.iloc[0]) == session.seed * 1000 + 1
+
+
+def test_study_form_feedback(tmp_path, monkeypatch):
+    import asyncio
+
+    from lsa.study import live
+
+    monkeypatch.delenv("LSA_HEADLESS", raising=False)
+
+    async def play():
+        app = live.StudyApp(study.PLANE, root=tmp_path, per_condition=1)
+        assert "No trials of yours yet" in app.my_trials().data
+        app.start("")
+        assert "Enter a participant ID" in app.message.value
+        app.start("P12")
+        assert app.begin.disabled and app.participant.disabled  # one session at a time
+        await asyncio.sleep(0.1)
+        app.go.click()
+        app.joystick.joysticks[2].stick = np.array([1.0, 0.0])  # the on-screen pad, pushed right
+        for _ in range(600):
+            await asyncio.sleep(0.02)
+            if app.questions.layout.display is None:
+                break
+        assert app.q_submit.disabled
+        app.q_understood.value = True
+        assert app.q_submit.disabled
+        app.q_goal.value = 0
+        assert not app.q_submit.disabled
+        app.q_submit.click()
+        for _ in range(1500):
+            await asyncio.sleep(0.02)
+            if "saved" in app.saved.value:
+                break
+        assert "Trial 1 of 6 saved" in app.saved.value
+        assert list(app.my_trials().participant) == ["P12"]
+        app.task.cancel()
+        again = live.StudyApp(study.PLANE, root=tmp_path, per_condition=1)
+        again.start("P12")
+        assert "Tick “resume this participant”" in again.message.value and "resume=True" not in again.message.value
+
+    asyncio.run(play())

@@ -265,7 +265,7 @@ class PadJoystick(Joystick):
         from ipycanvas import hold_canvas
 
         c, half = self.canvas, self.size / 2
-        with hold_canvas(c):
+        with hold_canvas():
             c.clear()
             c.fill_style, c.stroke_style = "#eef2f5", "#5b6770"
             c.fill_circle(half, half, half * 0.8)

@@ -129,7 +129,7 @@ class PlaneView:
 
     def _paint(self, state, goals, overlay, agent) -> None:
         c, p = self.canvas, self.preset
-        with hold_canvas(c):
+        with hold_canvas():
             c.clear()
             c.fill_style = "#fbfbf8"
             c.fill_rect(0, 0, c.width, c.height)
@@ -504,7 +504,15 @@ class StudyApp:
         self._lock_form(True)
         self.saved.value = ""
         self.task = asyncio.get_event_loop().create_task(self._run())
+        self.task.add_done_callback(self._ended)
         return self.task
+
+    def _ended(self, task: asyncio.Task) -> None:
+        """A session that stops on an error says so on the form (a task's error is otherwise silent)."""
+        if not task.cancelled() and task.exception() is not None:
+            err = task.exception()
+            self._refuse(f"The session stopped: {type(err).__name__}: {err}. Saved trials are kept; "
+                         "tick resume to continue.")
 
     @staticmethod
     def _show(box, shown: bool):
@@ -519,7 +527,10 @@ class StudyApp:
 
         button.on_click(done)
         try:
-            await future
+            # poll rather than sleep on the future alone: under ipykernel 7 a loop with nothing
+            # scheduled handled a click only when some other message woke it (seen in JupyterLab)
+            while not future.done():
+                await asyncio.sleep(0.05)
         finally:
             button.on_click(done, remove=True)
 

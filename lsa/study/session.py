@@ -100,7 +100,8 @@ class StudySession:
             if not resume and seed is not None and stored["seed"] != seed:
                 raise LogError(f"{path}: participant {self.participant} already has seed {stored['seed']}")
             return stored
-        settings = {"seed": int(np.random.SeedSequence().entropy % 2**63) if seed is None else int(seed),
+        # fresh seeds below 2**32: each trial logs seed * 1000 + trial, which must fit the logs' int64
+        settings = {"seed": int(np.random.SeedSequence().entropy % 2**32) if seed is None else int(seed),
                     "per_condition": int(per_condition), "synthetic": self.synthetic}
         write_atomic(path, lambda fh: json.dump(settings, fh, indent=1))
         return settings
