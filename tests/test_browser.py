@@ -314,8 +314,9 @@ def test_cr5_study_in_the_browser(browser, lab):
     page.wait_for_function(
         "document.querySelector('.jp-Notebook-ExecutionIndicator')?.dataset.status === 'idle'", timeout=180_000)
     view.scroll_into_view_if_needed()
-    picture = view.locator("img")
-    assert picture.bounding_box()["width"] >= 700, "the camera view is too small to see the tool move"
+    picture = view.locator("img.widget-image")
+    assert picture.bounding_box()["width"] >= 640, "the camera view is too small to see the tool move"
+    assert _truncated_labels(page) == []
     before = picture.get_attribute("src")
     start = page.locator(".lsa-play-start").first
     where = start.bounding_box()
@@ -341,7 +342,7 @@ def test_cr5_study_in_the_browser(browser, lab):
     assert vz_stick - vz_released > 15.0, (vz_released, vz_stick)
     start.click()
     # the study form before a session: a real picture, never a broken-image icon
-    study = page.locator(".lsa-study-view img").first
+    study = page.locator(".lsa-study-view img.widget-image").first
     study.scroll_into_view_if_needed()
     assert page.evaluate("e => e.complete && e.naturalWidth > 0", study.element_handle())
     page.screenshot(path=shots / "07b-cr5-study-form.png")

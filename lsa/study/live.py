@@ -106,7 +106,7 @@ class PlaneView:
         self.trail: list[np.ndarray] = []
         self.keys = js.KeyCapture()
         self.widget = self.keys.overlay(self.canvas)
-        self.overlay_text = w.HTML(layout={"min_height": "1.5em"})
+        self.overlay_text = w.HTML(layout={"min_height": "1.5em", "width": f"{width_px}px"})
         self._last: tuple | None = None
         # drawing commands sent before a browser shows the canvas are lost (Voilà runs the cells
         # first): paint the last picture again when it appears
@@ -184,13 +184,14 @@ class ArmView:
 
     every = 2
 
-    def __init__(self, preset, size=(480, 360), width_px: int = 720):
+    def __init__(self, preset, size=(480, 360), width_px: int = 640):
         self.size, self.count = size, 0
         height_px = int(width_px * size[1] / size[0])
         self.image = w.Image(format="jpeg", layout={"width": f"{width_px}px", "height": f"{height_px}px"})
         self.keys = js.KeyCapture()
         self.widget = self.keys.overlay(self.image)
-        self.overlay_text = w.HTML(layout={"min_height": "1.5em"})
+        # as wide as the picture and never wider: a longer line would push the controls sideways
+        self.overlay_text = w.HTML(layout={"min_height": "3em", "width": f"{width_px}px"})
         self.frames_drawn = 0
 
     def clear_trail(self):
@@ -280,7 +281,7 @@ WIDE = {"description_width": "initial"}
 
 def free_play_help(dim: int) -> str:
     """What free play shows and what the robot does, in the app itself."""
-    unit = "px" if dim == 2 else "m"
+    unit = "px" if dim == 2 else "mm"
     return (
         "<div style='max-width:34em;font-size:13px;line-height:1.35'>"
         "<b>How it works.</b> <i>Your goal</i> is where you mean to go: the trial ends when you reach it. "
@@ -314,18 +315,19 @@ class PlayApp:
         self.goal = w.Dropdown(options=[(f"Goal {i}", i) for i in range(len(self.preset.goals))], value=goal,
                                description="your goal (the robot is not told)", style=WIDE,
                                layout={"width": "auto"})
-        self.overlay = w.Checkbox(value=overlay, description="teaching overlay: the robot's belief, β and choices",
+        self.overlay = w.Checkbox(value=overlay, description="teaching overlay (belief, β, choices)",
                                   indent=False, layout={"width": "auto"})
         self.button = w.ToggleButton(description="Start", icon="play")
-        self.status = w.HTML(layout={"min_height": "4.5em", "width": "32em"})
+        self.status = w.HTML(layout={"min_height": "4.5em"})
         self.button.observe(self._toggle, "value")
         self.clock = FrameClock(self.preset.dt)
         self.task: asyncio.Task | None = None
         self.trial: Trial | None = None
         # the view's column keeps its full width; the controls take what is left
         view_column = w.VBox([self.view.widget, self.view.overlay_text], layout={"flex": "0 0 auto"})
-        self.widget = w.VBox([w.HBox([view_column, w.VBox([self.lam, self.goal, self.overlay, self.button,
-                                                           self.status, *input_widgets])]),
+        controls = w.VBox([self.lam, self.goal, self.overlay, self.button, self.status, *input_widgets],
+                          layout={"flex": "1 1 auto", "min_width": "22em"})
+        self.widget = w.VBox([w.HBox([view_column, controls], layout={"flex_flow": "row wrap"}),
                               w.HTML(free_play_help(self.preset.dim))])
         # stable names for browser tests and custom styling
         for widget, name in ((self.view.widget, "lsa-play-view"), (self.button, "lsa-play-start"),
