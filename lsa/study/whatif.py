@@ -94,7 +94,7 @@ def draw_results(fig: Figure, long: pd.DataFrame, tests: pd.DataFrame) -> None:
         ax.set_ylabel(label, fontsize=FONT)
         ax.tick_params(labelsize=FONT)
         test = f"Friedman p = {friedman[measure]:.2g}" if measure in friedman else "one λ: no test"
-        ax.set_title(f"({'abcd'[k]}) {test}", loc="left", fontsize=FONT)
+        ax.set_title(f"({'abcd'[k]}) {test}", loc="left", fontsize=FONT, y=1.01)  # fixed y: no title layout pass
     n = len(people)
     fig.suptitle(figures.title(f"What if? 2D study, Phase 1, {n} participants", synthetic=True), fontsize=FONT + 3)
     fig.subplots_adjust(left=0.08, right=0.99, bottom=0.07, top=0.86, wspace=0.25, hspace=0.45)
