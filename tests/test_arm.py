@@ -92,3 +92,33 @@ def test_camera_view_shows_the_scene(world):
 def test_arm_world_needs_3d():
     with pytest.raises(ValueError, match="ArmWorld needs a 3D preset"):
         ArmWorld(lsa.PAPER_2D)
+
+
+def test_keys_and_controller_move_the_tool_as_the_camera_shows_it(world):
+    from lsa.study import joystick as js
+
+    s = world.reset(seed=0)
+    keys = js.KeyboardJoystick(keys=js.KeyboardJoystick.KEYS_ARM)
+
+    class Axis:
+        def __init__(self):
+            self.value = 0.0
+
+    class Pad:
+        connected, axes = True, [Axis() for _ in range(4)]
+
+    pad = js.GamepadJoystick(controller=Pad(), axes=js.GamepadJoystick.ARM_AXES, signs=js.GamepadJoystick.ARM_SIGNS)
+    # screen direction (column right, row down) each input must move the tool point's picture
+    expected = {"ArrowRight": ((1, 0), (0, 1.0)), "ArrowLeft": ((-1, 0), (0, -1.0)),
+                "ArrowUp": ((0, -1), (1, -1.0)), "ArrowDown": ((0, 1), (1, 1.0))}
+    for key, (screen, (axis, value)) in expected.items():
+        keys.held.clear()
+        keys.held.add(key)
+        Pad.axes[axis].value, other = value, Pad.axes[1 - axis]
+        other.value = 0.0
+        for stick in (keys, pad):
+            picture = world.project([s, s + 0.05 * stick.read()], 480, 360)
+            move = picture[1] - picture[0]
+            along = move @ np.array(screen, dtype=float)
+            assert along > 2 * abs(move @ np.array(screen[::-1], dtype=float)) and along > 10, (key, stick, move)
+        Pad.axes[axis].value = 0.0
