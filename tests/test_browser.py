@@ -97,20 +97,27 @@ def running_lab():
            "--LabApp.expose_app_in_browser=True", "--allow-root"]
     server = subprocess.Popen(cmd, env=env, stdout=open(work / "lab.log", "w"), stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}"
+    with _serving(server, f"{url}/api/status?token={token}", f"JupyterLab did not start; see {work / 'lab.log'}"):
+        print(f"\nbrowser test artifacts: {artifacts}")
+        yield {"url": url, "token": token, "logs": work / "logs", "artifacts": artifacts, "log": work / "lab.log"}
+
+
+@contextlib.contextmanager
+def _serving(server: subprocess.Popen, url: str, failure: str):
+    """Wait until ``url`` answers, run the block, then stop ``server`` by its own PID."""
     for _ in range(120):
         try:
-            urllib.request.urlopen(f"{url}/api/status?token={token}", timeout=1)
+            urllib.request.urlopen(url, timeout=1)
             break
         except OSError:
             time.sleep(0.5)
     else:
         server.kill()
-        raise RuntimeError(f"JupyterLab did not start; see {work / 'lab.log'}")
-    print(f"\nbrowser test artifacts: {artifacts}")
+        raise RuntimeError(failure)
     try:
-        yield {"url": url, "token": token, "logs": work / "logs", "artifacts": artifacts, "log": work / "lab.log"}
+        yield
     finally:
-        server.terminate()  # by its own PID
+        server.terminate()
         try:
             server.wait(timeout=20)
         except subprocess.TimeoutExpired:
@@ -401,23 +408,8 @@ def running_study(study: str, root: Path):
                                "--protocol", "short", "--port", str(port)], env=env, cwd=ROOT,
                               stdout=open(log, "w"), stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}/"
-    for _ in range(120):
-        try:
-            urllib.request.urlopen(url, timeout=1)
-            break
-        except OSError:
-            time.sleep(0.5)
-    else:
-        server.kill()
-        raise RuntimeError(f"Voilà did not start; see {log}")
-    try:
+    with _serving(server, url, f"Voilà did not start; see {log}"):
         yield url
-    finally:
-        server.terminate()  # by its own PID
-        try:
-            server.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            server.kill()
 
 
 def test_participant_app_in_voila_from_the_form_to_the_saved_log(browser):
