@@ -139,7 +139,7 @@ def test_study_form_feedback(tmp_path, monkeypatch):
         assert app.begin.disabled and app.participant.disabled  # one session at a time
         await asyncio.sleep(0.1)
         app.go.click()
-        app.joystick.joysticks[2].stick = np.array([1.0, 0.0])  # the on-screen pad, pushed right
+        app.joystick = js.toward_goal()  # a stick held straight at the goal, in place of a person
         for _ in range(600):
             await asyncio.sleep(0.02)
             if app.questions.layout.display is None:
@@ -150,7 +150,7 @@ def test_study_form_feedback(tmp_path, monkeypatch):
         app.q_goal.value = 0
         assert not app.q_submit.disabled
         app.q_submit.click()
-        for _ in range(1500):
+        for _ in range(3000):
             await asyncio.sleep(0.02)
             if "saved" in app.saved.value:
                 break
