@@ -228,8 +228,10 @@ def test_plane_study_in_the_browser(browser, lab):
     page, view = _live_view(browser, lab, "03-plane-study.ipynb", timeout=120_000)
     shots = lab["artifacts"]
     # item 4: with nothing logged yet, the last cell says so (no LogError, nobody else's trials)
-    page.get_by_text("No trials of yours yet").wait_for(timeout=120_000)
-    page.screenshot(path=shots / "01-plane-notebook.png")
+    empty = page.get_by_text("No trials of yours yet")
+    empty.wait_for(timeout=120_000)
+    empty.scroll_into_view_if_needed()
+    page.screenshot(path=shots / "01-plane-notebook-no-session-yet.png")
     view.scroll_into_view_if_needed()
 
     # item 1: Start hands the keyboard to the view; the pointer stays on the button (and then moves
