@@ -15,10 +15,11 @@ from lsa.core.legibility import Evaluation, LegiblePolicy, cone_directions, legi
 from lsa.core.model import UserModel, action_grid, unit_directions, update_belief
 from lsa.core.presets import AUTHORS_2D, AUTHORS_CR5, PAPER_2D, PAPER_CR5, StudyPreset
 from lsa.data import __version__ as __version__
+from lsa.data.logs import check_participant_id
 from lsa.sim.worlds.cr5 import CR5_URDF
 
 __all__ = [
     "AUTHORS_2D", "AUTHORS_CR5", "CR5_URDF", "PAPER_2D", "PAPER_CR5", "Authority", "Evaluation", "LegiblePolicy", "SharedAutonomy",
-    "StepRecord", "StudyPreset", "UserModel", "action_grid", "cone_directions", "legibility",
+    "StepRecord", "StudyPreset", "UserModel", "action_grid", "check_participant_id", "cone_directions", "legibility",
     "task_value", "unit_directions", "update_belief",
 ]

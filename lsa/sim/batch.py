@@ -578,9 +578,9 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
 def _record(pid, person, session_seed, spec, summary, counts, length_unit) -> dict:
     frames, duration, effort, reached, at_pause, understood, inferred = summary
     ratings = {"intuitiveness": None, "collaboration": None}
-    if spec.rate:  # in trial order per participant, from the participant's own stream, as in run_session
+    if spec.rate:  # from the participant's stream of this trial, as in run_session
         e = {"clarity": counts[0] / frames, "correcting": counts[1] / frames, "pushing": counts[2] / frames}
-        ratings["intuitiveness"], ratings["collaboration"] = person.rate_experience(e)
+        ratings["intuitiveness"], ratings["collaboration"] = person.rate_experience(e, spec.trial)
     asked = spec.pause and at_pause != NO_GOAL
     return {"study": "plane", "participant": pid, "phase": spec.phase, "trial": spec.trial, "lam": spec.lam,
             "true_goal": spec.goal, "reached_goal": None if reached == NO_GOAL else int(reached),

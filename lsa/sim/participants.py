@@ -25,7 +25,9 @@ The model, in the order it acts each control period:
    is argmax o.
 5. **Ratings** (1-10) from a stated experience model (``rate``): how much of the trial
    it was sure the robot understood (clarity), how much it had to correct, and how
-   much it pushed, plus rating noise.
+   much it pushed, plus rating noise. The rating noise, too, is drawn from the trial's own
+   stream (``rating_noise_draws``, from seed and trial), so a session resumed after a
+   crash rates its remaining trials exactly as an uninterrupted one.
 
 Every parameter has a default, a unit and a one-line reason (``ParticipantParams``).
 """
@@ -69,6 +71,14 @@ MODES = ("push", "release", "correct")
 OBSERVER_FLOOR = 1e-4  # the observer never rules a goal out for good (the Eq. 2 floor of its belief)
 
 
+RATING_STREAM = 1  # the rating noise's stream, beside the stick's, of each (seed, trial)
+
+
+def rating_noise_draws(seed: int, trial: int) -> np.ndarray:
+    """The two standard-normal draws of one trial's rating noise (intuitiveness, collaboration)."""
+    return np.random.default_rng([int(seed), int(trial), RATING_STREAM]).standard_normal(2)
+
+
 def stick_noise(seed: int, trial: int, preset) -> np.ndarray:
     """The standard-normal draws of one trial's pushing frames, ``(max frames, D)``:
     row k serves the k-th frame spent pushing, D − 1 aiming shocks then the magnitude."""
@@ -88,6 +98,7 @@ class SimulatedParticipant(Participant):
     def __init__(self, seed: int, params: ParticipantParams | None = None):
         self.params = params = params or ParticipantParams()
         self.seed = int(seed)
+        self.trial_index = 0  # the trial being played (set by begin); its number seeds the rating noise
         self.rng = np.random.default_rng(seed)
         spread = params.threshold_spread
         # This person's thresholds, drawn once: individual differences within the cohort.
@@ -112,7 +123,8 @@ class SimulatedParticipant(Participant):
         self.o = np.full(n, 1.0 / n)
         self.delay = deque(maxlen=self.delay_frames(preset))
         self.aim_error = np.zeros(preset.dim - 1)
-        self.noise = iter(stick_noise(self.seed, session.spec.trial, preset))
+        self.trial_index = session.spec.trial
+        self.noise = iter(stick_noise(self.seed, self.trial_index, preset))
         self.log: dict[str, list] = {"sim_mode": [], **{f"sim_observer_{i}": [] for i in range(n)}}
         self.mode = "push"
 
@@ -174,13 +186,13 @@ class SimulatedParticipant(Participant):
         """Ratings model: intuitiveness = 1 + 9·clip(clarity − correcting + 0.3, 0, 1);
         collaboration = 1 + 9·clip(0.5·clarity + 0.5·(1 − pushing) − correcting + 0.3, 0, 1);
         each plus N(0, rating_noise), rounded and clipped to 1..10."""
-        return self.rate_experience(self.experience(trial.true_goal))
+        return self.rate_experience(self.experience(trial.true_goal), self.trial_index)
 
-    def rate_experience(self, e: dict) -> tuple[int, int]:
-        """The ratings model of ``rate`` on an experience (see ``experience``)."""
+    def rate_experience(self, e: dict, trial: int) -> tuple[int, int]:
+        """The ratings model of ``rate`` on an experience (see ``experience``) of trial number ``trial``."""
         base_i = np.clip(e["clarity"] - e["correcting"] + 0.3, 0.0, 1.0)
         base_c = np.clip(0.5 * e["clarity"] + 0.5 * (1 - e["pushing"]) - e["correcting"] + 0.3, 0.0, 1.0)
-        noisy = 1 + 9 * np.array([base_i, base_c]) + self.rng.normal(0, self.params.rating_noise, 2)
+        noisy = 1 + 9 * np.array([base_i, base_c]) + self.params.rating_noise * rating_noise_draws(self.seed, trial)
         i, c = np.clip(np.rint(noisy), 1, 10).astype(int)
         return int(i), int(c)
 

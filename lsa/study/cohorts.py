@@ -3,8 +3,11 @@
 Writes through the same ``StudySession`` and logger as real sessions, into
 ``data/raw/synthetic/<study>/S01 ...``: every path, record (``synthetic: true``)
 and table made from them says synthetic. Same seed, same bytes. Participants
-already complete are skipped; an interrupted one resumes. ``--regenerate``
-rewrites them, and only ever deletes folders under a ``synthetic`` root.
+already complete are skipped; an interrupted one resumes (to the same bytes: every
+trial's randomness comes from the seed, the participant and the trial number).
+Each simulated participant's folder carries the marker file ``SYNTHETIC.txt``;
+``--regenerate`` deletes only folders whose marker has exactly the kit's bytes, and
+in them only the kit's own files (anything else there stops it, named).
 
     python -m lsa.cohorts {plane,cr5,all} [--participants N] [--seed S] [--regenerate]
 """
@@ -12,19 +15,43 @@ rewrites them, and only ever deletes folders under a ``synthetic`` root.
 from __future__ import annotations
 
 import os
-import shutil
 from pathlib import Path
 
 from tqdm.auto import tqdm
 
 from lsa import study
 from lsa.data import __version__, paths
+from lsa.data.logs import FRAMES_NAME, LOCK_FILE, RECORD_NAME, SESSION_FILE, SYNTHETIC_MARKER, LogError, write_atomic
 from lsa.sim.participants import ParticipantParams, SimulatedParticipant
 
 SYNTHETIC_ROOT = paths.ROOT / "data" / "raw" / "synthetic"
 COHORT_SIZES = {"plane": 20, "cr5": 15}  # §IV-A and §V-A
 DEFAULT_PARAMS = ParticipantParams()
 SOURCE = f"lsa {__version__} simulated participant (synthetic)"
+MARKER_TEXT = ("SYNTHETIC: the trials in this folder were simulated by lsa (python -m lsa.cohorts), "
+               "not recorded from a person.\n")
+
+
+def is_synthetic_folder(folder: Path) -> bool:
+    """True when ``folder`` carries the kit's synthetic marker with exactly the kit's bytes."""
+    marker = Path(folder) / SYNTHETIC_MARKER
+    return marker.is_file() and marker.read_bytes() == MARKER_TEXT.encode()
+
+
+def remove_synthetic_folder(folder: Path) -> None:
+    """Delete a simulated participant's folder: only with the exact marker, only the kit's files."""
+    if not is_synthetic_folder(folder):
+        raise LogError(f"{folder}: not removed by --regenerate: it has no {SYNTHETIC_MARKER} written by the kit")
+    own = [p for p in folder.iterdir() if p.name in (SYNTHETIC_MARKER, SESSION_FILE, LOCK_FILE)
+           or RECORD_NAME.fullmatch(p.name) or FRAMES_NAME.fullmatch(p.name)
+           or (p.name.startswith(".") and p.name.endswith((".tmp",)) or ".interrupted-" in p.name)]
+    others = sorted(set(folder.iterdir()) - set(own))
+    if others:
+        raise LogError(f"{others[0]}: not a file the kit writes, so --regenerate leaves {folder} alone; "
+                       "move it out first")
+    for p in own:
+        p.unlink()
+    folder.rmdir()
 
 
 def designs() -> dict[str, study.StudyDesign]:
@@ -43,8 +70,8 @@ def generate(name: str, root=SYNTHETIC_ROOT, participants: int | None = None, se
              progress: bool = True) -> list[str]:
     """Simulate one study's cohort; returns the IDs simulated now (skipped ones excluded)."""
     root = Path(root)
-    if not any("synthetic" in part for part in root.parts):
-        raise ValueError(f"synthetic cohorts go under a path containing 'synthetic', got {root}")
+    if "synthetic" not in root.parts:
+        raise ValueError(f"synthetic cohorts go under a path containing 'synthetic' as a folder name, got {root}")
     design = designs()[name]
     n = COHORT_SIZES[name] if participants is None else participants
     done = []
@@ -52,13 +79,20 @@ def generate(name: str, root=SYNTHETIC_ROOT, participants: int | None = None, se
     for k, pid in enumerate(participant_ids(n)):
         folder = root / design.name / pid
         if regenerate and folder.exists():
-            shutil.rmtree(folder)
-        resume = folder.exists()
-        session = study.StudySession(design, root, pid, seed=seed * 1000 + k, resume=resume, synthetic=True,
+            remove_synthetic_folder(folder)
+        resume = folder.exists() and any(folder.iterdir())
+        if resume and not is_synthetic_folder(folder):
+            raise LogError(f"{folder} exists without the kit's {SYNTHETIC_MARKER}; the cohort is not written "
+                           "into a folder it did not create")
+        folder.mkdir(parents=True, exist_ok=True)
+        if not resume:
+            write_atomic(folder / SYNTHETIC_MARKER, lambda fh: fh.write(MARKER_TEXT))
+        session = study.StudySession(design, root, pid, seed=seed * 1000 + k, resume=True, synthetic=True,
                                      source=SOURCE)
         if not session.finished:
             study.run_session(session, SimulatedParticipant(seed=seed * 1000 + 500 + k, params=params))
             done.append(pid)
+        session.close()
         bar.update()
     bar.close()
     return done

@@ -359,6 +359,8 @@ class StudyApp:
 
     def start(self, participant: str, resume: bool = False, seed: int | None = None):
         """Open the participant's session (an error message if the ID is taken) and run it."""
+        if self.session is not None:  # free the previous participant's folder (it holds a writer lock)
+            self.session.close()
         try:
             self.session = StudySession(self.design, self.root, participant, seed=seed, resume=resume,
                                         synthetic=headless(), per_condition=self.per_condition)

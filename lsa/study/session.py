@@ -23,7 +23,7 @@ import numpy as np
 from lsa.core.assist import SharedAutonomy
 from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
 from lsa.data import __version__
-from lsa.data.logs import LogError, TrialLogger, write_atomic
+from lsa.data.logs import SESSION_FILE, LogError, TrialLogger, read_session, write_session
 from lsa.data.protocol import Participant, TrialSpec, cr5_protocol, plane_protocol
 from lsa.sim.stick import user_input
 from lsa.sim.trial import Trial
@@ -56,7 +56,6 @@ PLANE = StudyDesign("plane", PAPER_2D, _plane_world, plane_protocol)
 CR5 = StudyDesign("cr5", PAPER_CR5, _arm_world, cr5_protocol)
 
 RATING_RANGE = (1, 10)
-SESSION_FILE = "session.json"
 
 
 class StudySession:
@@ -86,7 +85,11 @@ class StudySession:
         self.logger = TrialLogger(root, design.name, participant, resume=resume)
         self.participant = participant
         self.source = source or f"lsa {__version__}"
-        settings = self._session_settings(seed, per_condition, resume)
+        try:
+            settings = self._session_settings(seed, per_condition, resume)
+        except BaseException:
+            self.logger.close()  # a session that could not open must not keep the folder locked
+            raise
         self.seed, self.per_condition = settings["seed"], settings["per_condition"]
         self.specs = design.protocol(self.seed, design.preset, per_condition=self.per_condition)
         self.position = self.logger.next_trial - 1
@@ -94,16 +97,28 @@ class StudySession:
         self._reset_trial_state()
 
     def _session_settings(self, seed, per_condition, resume) -> dict:
-        path = self.logger.folder / SESSION_FILE
-        if path.exists():
-            stored = json.loads(path.read_text())
+        folder = self.logger.folder
+        stored = read_session(folder)  # a corrupt file is a LogError naming it
+        if stored is not None:
             if not resume and seed is not None and stored["seed"] != seed:
-                raise LogError(f"{path}: participant {self.participant} already has seed {stored['seed']}")
+                raise LogError(f"{folder / SESSION_FILE}: participant {self.participant} already has seed {stored['seed']}")
+            n = len(self.design.protocol(stored["seed"], self.design.preset, per_condition=stored["per_condition"]))
+            if n != stored["trials"]:
+                raise LogError(f"{folder / SESSION_FILE}: {stored['trials']} trials, but the "
+                               f"{self.design.name} protocol now has {n}")
             return stored
-        settings = {"seed": int(np.random.SeedSequence().entropy % 2**63) if seed is None else int(seed),
-                    "per_condition": int(per_condition), "synthetic": self.synthetic}
-        write_atomic(path, lambda fh: json.dump(settings, fh, indent=1))
+        if self.logger.completed_trials():  # never reseed: the logged trials' order would be lost
+            raise LogError(f"{folder / SESSION_FILE} is missing but the folder has logged trials; the trial "
+                           "order cannot be recovered. Restore the file from a copy, or use a new participant ID")
+        seed = int(np.random.SeedSequence().entropy % 2**63) if seed is None else int(seed)
+        n = len(self.design.protocol(seed, self.design.preset, per_condition=int(per_condition)))
+        settings = {"seed": seed, "per_condition": int(per_condition), "synthetic": self.synthetic, "trials": n}
+        write_session(folder, settings)
         return settings
+
+    def close(self) -> None:
+        """Release the participant folder for another session (see ``TrialLogger``)."""
+        self.logger.close()
 
     def _reset_trial_state(self):
         self.paused = self.asked = False
@@ -182,7 +197,10 @@ class StudySession:
         if spec.rate and self.ratings["intuitiveness"] is None:
             raise RuntimeError("rate the trial first")
         summary = trial.summary()
-        record = {"phase": spec.phase, "trial": spec.trial, "lam": spec.lam, "true_goal": spec.goal,
+        if self.logger.next_trial != spec.trial:
+            raise LogError(f"{self.logger.folder}: the next trial on disk is {self.logger.next_trial}, "
+                           f"this session is at trial {spec.trial}")
+        record = {"phase": spec.phase, "lam": spec.lam, "true_goal": spec.goal,
                   **summary, **self.answers, **self.ratings, "length_unit": self.design.preset.length_unit,
                   "seed": trial.seed, "synthetic": self.synthetic, "source": self.source}
         frames = trial.frames()
@@ -228,5 +246,6 @@ def run_session(session: StudySession, participant: Participant, max_trials: int
         if session.spec.rate:
             session.rate(*participant.rate(trial))
         written.append(session.finish_trial(participant.frame_columns()))
+    session.close()  # the folder is free again; the session takes the lock back if it writes more
     return written
 
