@@ -5,6 +5,7 @@ import json
 import os
 import shutil
 import threading
+import warnings
 from functools import partial
 
 import pandas as pd
@@ -82,12 +83,16 @@ def test_malformed_files_name_the_file_and_field(tmp_path):
     data = json.loads(path.read_text())
     del data["rounds"][3]["task_weight"]
     path.write_text(json.dumps(data))
-    with pytest.raises(LogError, match=r"P20260224_102004.json: round 4 has no field 'task_weight'"):
+    with pytest.raises(LogError, match=r"P20260224_102004.json differs from the pinned release"):
         paperdata.read_cr5_study(src)
+    with pytest.raises(LogError, match=r"P20260224_102004.json: round 4 has no field 'task_weight'"), \
+            pytest.warns(paperdata.ModifiedDataWarning):
+        paperdata.read_cr5_study(src, allow_modified=True)
     data["rounds"][3]["task_weight"] = 7
     path.write_text(json.dumps(data))
-    with pytest.raises(LogError, match=r"Scores_P20260224_102004.xlsx: Round 4 Task_Weight=\d+ but the JSON has 7"):
-        paperdata.read_cr5_study(src)
+    with pytest.raises(LogError, match=r"Scores_P20260224_102004.xlsx: Round 4 Task_Weight=\d+ but the JSON has 7"), \
+            pytest.warns(paperdata.ModifiedDataWarning):
+        paperdata.read_cr5_study(src, allow_modified=True)
 
 
 @pytest.fixture
@@ -125,3 +130,104 @@ def test_fetch_refuses_a_tampered_file(upstream, tmp_path):
     with pytest.raises(LogError, match="Scores_P20260225_100846.xlsx: sha256 .* does not match"):
         fetch.fetch(dest, base_url=url)
     assert not (dest / "Scores_P20260225_100846.xlsx").exists()
+
+
+# -- the importer's cross-checks (always on) and the pinned manifest -------------------
+
+FIRST = "P20260223_193332"
+
+
+def _rounds(path, edit):
+    data = json.loads(path.read_text())
+    edit(data)
+    path.write_text(json.dumps(data, indent=1))
+
+
+@needs_data
+@pytest.mark.parametrize("attack, message", [
+    (lambda d: shutil.copy(d / f"{FIRST}.json", d / "P20260301_120000.json"),
+     rf"P20260301_120000.json and .*{FIRST}.json: identical files under two names"),
+    (lambda d: shutil.copy(d / f"{FIRST}.json", d / "P20260301_120000.json")
+     and _rounds(d / "P20260301_120000.json", lambda x: x.update(completion_time="later")),
+     r"P20260301_120000.json: the file name disagrees with its participant_id 'P20260223_193332'"),
+    (lambda d: shutil.copy(d / f"{FIRST}.json", d / f"{FIRST} (copy).json"), r"not a CR5 participant file"),
+    (lambda d: _rounds(d / f"{FIRST}.json", lambda x: x["rounds"][2]["frames"].pop(5)),
+     rf"{FIRST}.json: round 3 has 189 frames but says num_frames=190"),
+    (lambda d: _rounds(d / f"{FIRST}.json", lambda x: x["rounds"][3].update(round_num=3)),
+     rf"{FIRST}.json: round 3 is repeated"),
+    (lambda d: _rounds(d / f"{FIRST}.json", lambda x: x.update(rounds=[])), rf"{FIRST}.json: the file has no rounds"),
+    (lambda d: (d / f"{FIRST}.json").write_bytes(b"\xff\xfe garbage"), rf"{FIRST}.json: not valid UTF-8 JSON"),
+    (lambda d: (d / "backup").mkdir(), r"backup: not a CR5 participant file.*include="),
+])
+def test_the_importer_refuses_what_would_change_the_numbers(tmp_path, attack, message):
+    """The cross-checks run always, also on a copy that may differ from the release."""
+    src = _copy(tmp_path)
+    attack(src)
+    with pytest.raises(LogError, match=message), warnings.catch_warnings():
+        warnings.simplefilter("ignore", paperdata.ModifiedDataWarning)
+        paperdata.read_cr5_study(src, allow_modified=True)
+
+
+@needs_data
+def test_a_missing_published_participant_is_named_with_the_way_past(tmp_path):
+    src = _copy(tmp_path)
+    (src / f"{FIRST}.json").unlink()
+    (src / f"Scores_{FIRST}.xlsx").unlink()
+    with pytest.raises(LogError, match=rf"{FIRST}.json is missing \(and 1 more\).*allow_modified=True \(--allow-modified\)"):
+        paperdata.read_cr5_study(src)
+    with pytest.warns(paperdata.ModifiedDataWarning, match=f"{FIRST}.json is missing"):
+        assert paperdata.read_cr5_study(src, allow_modified=True)[0].participant.nunique() == 14
+
+
+@needs_data
+def test_a_removed_frame_with_its_effort_recomputed_is_caught_by_the_manifest(tmp_path):
+    src = _copy(tmp_path)
+
+    def drop_a_frame(data):
+        rnd = data["rounds"][0]
+        del rnd["frames"][7]
+        rnd["num_frames"] -= 1
+        import numpy as np
+        a_h = np.array([f["user_input"] for f in rnd["frames"]])
+        rnd["avg_user_effort"] = float(np.linalg.norm(a_h, axis=1).mean())
+    _rounds(src / f"{FIRST}.json", drop_a_frame)
+    with pytest.raises(LogError, match=rf"{FIRST}.json differs from the pinned release.*--allow-modified"):
+        paperdata.read_cr5_study(src)
+    with pytest.warns(paperdata.ModifiedDataWarning, match=r"MODIFIED copy.*P20260223_193332.json differs"):
+        trials, _ = paperdata.read_cr5_study(src, allow_modified=True)
+    assert len(trials) == 150
+
+
+@needs_data
+def test_other_cr5_logs_in_the_same_format_skip_only_the_manifest(tmp_path):
+    """A class's own recordings: new IDs, not in the manifest, every other check applies."""
+    src = _copy(tmp_path)
+    for path in sorted(src.glob("P*.json"))[2:]:
+        pid = path.stem
+        path.unlink()
+        (src / f"Scores_{pid}.xlsx").unlink()
+    for path in sorted(src.glob("P*.json")):
+        new = "Q" + path.stem[1:]
+        _rounds(path, lambda d, new=new: d["participant_info"].update(participant_id=new))
+        path.rename(src / f"{new}.json")
+        sheet = pd.read_excel(src / f"Scores_{path.stem}.xlsx", sheet_name="Data").assign(Participant_ID=new)
+        sheet.to_excel(src / f"Scores_{new}.xlsx", sheet_name="Data", index=False)
+        (src / f"Scores_{path.stem}.xlsx").unlink()
+    trials, _ = paperdata.read_cr5_study(src)
+    assert sorted(trials.participant.unique()) == ["Q20260223_193332", "Q20260223_194028"]
+    (src / "notes.txt").write_text("room 2")
+    with pytest.raises(LogError, match="notes.txt: not a CR5 participant file"):
+        paperdata.read_cr5_study(src)
+    assert len(paperdata.read_cr5_study(src, include=[src / "notes.txt"])[0]) == 20
+
+
+@needs_data
+def test_an_extra_participant_beside_the_published_ones_is_named(tmp_path):
+    src = _copy(tmp_path)
+    _rounds(src / f"{FIRST}.json", lambda d: d["participant_info"].update(participant_id="P20990101_000000"))
+    (src / f"{FIRST}.json").rename(src / "P20990101_000000.json")
+    sheet = pd.read_excel(src / f"Scores_{FIRST}.xlsx", sheet_name="Data").assign(Participant_ID="P20990101_000000")
+    sheet.to_excel(src / "Scores_P20990101_000000.xlsx", sheet_name="Data", index=False)
+    (src / f"Scores_{FIRST}.xlsx").unlink()
+    with pytest.raises(LogError, match=r"P20260223_193332.json is missing \(and 2 more\)"):
+        paperdata.read_cr5_study(src)

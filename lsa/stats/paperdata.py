@@ -17,6 +17,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -25,7 +26,15 @@ import pandas as pd
 from lsa.core.measures import control_effort
 from lsa.core.presets import length_factor
 from lsa.data import paths
-from lsa.data.logs import TRIAL_FIELDS, LogError, coerce_trials
+from lsa.data.logs import (
+    TRIAL_FIELDS,
+    TRIAL_SCHEMA,
+    LogError,
+    check_participant_id,
+    coerce_trials,
+    read_json,
+    validate,
+)
 
 REPO = "Jinwei-Liu/legible_shared_autonomy_CR5"
 COMMIT = "f759c4ad01c7e4ddcb986bff8a0fbdea49023751"
@@ -74,14 +83,40 @@ def verify(folder) -> None:
             raise LogError(f"{path}: sha256 does not match the pinned release ({digest[:12]}…)")
 
 
-def read_cr5_study(folder=None, *, length_unit: str = "m") -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Import the published CR5 logs as the kit's tidy (trials, frames) tables.
+class ModifiedDataWarning(UserWarning):
+    """A changed copy of the published CR5 logs is being analysed (``allow_modified``)."""
+
+
+def read_cr5_study(folder=None, *, length_unit: str = "m", include=(),
+                   allow_modified: bool = False) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Import CR5 logs in the authors' format as the kit's tidy (trials, frames) tables.
 
     Positions and velocities are converted from the logs' mm to ``length_unit``
     (m by default; "mm" keeps the logged numbers exactly); control effort is
-    recomputed from the frames by Eq. 14 (and checked against the authors'
-    ``avg_user_effort``). Ratings come from the spreadsheets; λ, goal and
-    duration must agree between spreadsheet and JSON.
+    recomputed from the frames by Eq. 14. Ratings come from the spreadsheets.
+    Every cross-check runs, always: each file's name agrees with its participant ID
+    (which must pass ``check_participant_id``), round numbers are unique and match
+    the file's trial sequence and spreadsheet rows, λ, goal and duration agree
+    between spreadsheet and JSON, each round has the frames it says it has and the
+    ``avg_user_effort`` they give, no two files are identical, and the folder holds
+    nothing else.
+
+    When the files carry the published participants' IDs, the folder must also be
+    the published release: every pinned file present with its pinned sha256 and no
+    other participant. A difference is a LogError naming the file, unless
+    ``allow_modified``, which turns it into a one-line ``ModifiedDataWarning`` so that
+    a deliberately changed copy can be analysed. Folders of other CR5 logs in this
+    format (a new study, a class's recordings) skip only the manifest.
+
+    Parameters
+    ----------
+    folder : path, optional
+        Default: ``default_data_dir()``.
+    include : iterable of paths
+        Files or folders in ``folder`` to accept although they are not participant
+        files; they are left unread.
+    allow_modified : bool
+        Analyse a copy of the published logs that differs from the pinned release.
 
     Examples
     --------
@@ -92,9 +127,8 @@ def read_cr5_study(folder=None, *, length_unit: str = "m") -> tuple[pd.DataFrame
     folder = Path(folder) if folder is not None else default_data_dir()
     if folder is None or not folder.is_dir():
         raise LogError("published CR5 logs not found: set LSA_CR5_DATA or run `make fetch-paper-data`")
-    json_paths = sorted(folder.glob("P*.json"))
-    if not json_paths:
-        raise LogError(f"{folder}: no participant files P*.json")
+    json_paths = _participant_files(folder, {Path(p).resolve() for p in include})
+    _check_against_manifest(folder, [p.stem for p in json_paths], allow_modified)
     trials, frames, origins = [], [], []
     scale = length_factor("mm", length_unit)
     for path in json_paths:
@@ -106,51 +140,139 @@ def read_cr5_study(folder=None, *, length_unit: str = "m") -> tuple[pd.DataFrame
     return table, pd.concat(frames, ignore_index=True)
 
 
+def _participant_files(folder: Path, include: set) -> list[Path]:
+    """The P<id>.json files of a CR5 folder, after refusing strays and identical copies."""
+    json_paths, sheets, seen = [], set(), {}
+    for path in sorted(folder.iterdir()):
+        if path.name.startswith(".") or path.resolve() in include:
+            continue
+        stem = path.stem.removeprefix("Scores_")
+        kind = {".json": "json", ".xlsx": "sheet"}.get(path.suffix) if path.is_file() else None
+        if kind is None or (kind == "sheet") != path.name.startswith("Scores_") or not _is_id(stem):
+            raise LogError(f"{path}: not a CR5 participant file (P<id>.json, Scores_P<id>.xlsx); move it "
+                           f"out, or pass include=[{str(path)!r}] (--include) to leave it unread")
+        digest = sha256(path.read_bytes())
+        if digest in seen:
+            raise LogError(f"{path} and {seen[digest]}: identical files under two names; remove one copy "
+                           "(the statistics would count it twice)")
+        seen[digest] = path
+        (json_paths.append(path) if kind == "json" else sheets.add(stem))
+    if not json_paths:
+        raise LogError(f"{folder}: no participant files P<id>.json")
+    lonely = sorted(sheets - {p.stem for p in json_paths})
+    if lonely:
+        raise LogError(f"{folder / f'Scores_{lonely[0]}.xlsx'}: a rating spreadsheet without {lonely[0]}.json")
+    return json_paths
+
+
+def _is_id(text: str) -> bool:
+    try:
+        check_participant_id(text)
+    except ValueError:
+        return False
+    return True
+
+
+def _check_against_manifest(folder: Path, pids: list[str], allow_modified: bool) -> None:
+    """A folder with the published IDs must be the pinned release, or an explicitly allowed change."""
+    if not set(pids) & set(PARTICIPANTS):
+        return  # other CR5 logs in the same format: every check but this one
+    pinned = manifest()
+    problems = [f"{name} is missing" for name in pinned if not (folder / name).exists()]
+    problems += [f"{name} differs from the pinned release (sha256)" for name in pinned
+                 if (folder / name).exists() and sha256((folder / name).read_bytes()) != pinned[name]]
+    problems += [f"{pid}.json is not one of the published participants" for pid in pids if pid not in PARTICIPANTS]
+    if not problems:
+        return
+    more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
+    if not allow_modified:
+        raise LogError(f"{folder}: {problems[0]}{more}; these are the published participants' IDs, so the "
+                       "folder must be the release `make fetch-paper-data` verifies. To analyse a changed copy "
+                       "on purpose, pass allow_modified=True (--allow-modified)")
+    warnings.warn(f"{folder}: analysing a MODIFIED copy of the published CR5 logs: {problems[0]}{more}",
+                  ModifiedDataWarning, stacklevel=3)
+
+
 def _field(obj: dict, key: str, path: Path, where: str):
-    if key not in obj:
+    if not isinstance(obj, dict) or key not in obj:
         raise LogError(f"{path}: {where} has no field {key!r}")
     return obj[key]
 
 
+def _number(obj: dict, key: str, path: Path, where: str, kind=float):
+    value = _field(obj, key, path, where)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value) \
+            or (kind is int and value != int(value)):
+        raise LogError(f"{path}: {where} field {key!r} is {value!r}, expected a finite {kind.__name__}")
+    return kind(value)
+
+
 def _read_participant(path: Path, scale: float, length_unit: str):
-    try:
-        data = json.loads(path.read_bytes())
-    except json.JSONDecodeError as exc:
-        raise LogError(f"{path}: not valid JSON ({exc})") from None
+    data = read_json(path)
     info = _field(data, "participant_info", path, "the file")
     pid = _field(info, "participant_id", path, "participant_info")
-    scores = _read_scores(path.with_name(f"Scores_{pid}.xlsx"))
+    if pid != path.stem:
+        raise LogError(f"{path}: the file name disagrees with its participant_id {pid!r}")
+    rounds = _field(data, "rounds", path, "the file")
+    if not isinstance(rounds, list) or not rounds:
+        raise LogError(f"{path}: the file has no rounds")
+    numbers = [_number(rnd, "round_num", path, "a round", int) for rnd in rounds]
+    repeated = sorted({n for n in numbers if numbers.count(n) > 1})
+    if repeated or min(numbers) < 1:
+        bad = repeated[0] if repeated else min(numbers)
+        raise LogError(f"{path}: round {bad} is repeated or not a positive number")
+    sequence = _field(data, "trial_sequence", path, "the file")
+    planned = ({_number(s, "round_num", path, "trial_sequence", int): s for s in sequence}
+               if isinstance(sequence, list) else {})
+    if sorted(planned) != sorted(numbers):
+        raise LogError(f"{path}: rounds {sorted(numbers)} disagree with its trial_sequence {sorted(planned)}")
+    scores = _read_scores(path.with_name(f"Scores_{pid}.xlsx"), pid)
+    if sorted(scores) != sorted(numbers):
+        raise LogError(f"Scores_{pid}.xlsx: rounds {sorted(scores)} but {path.name} has rounds {sorted(numbers)}")
     trials, frames = [], []
-    for rnd in _field(data, "rounds", path, "the file"):
-        n = int(_field(rnd, "round_num", path, "a round"))
+    for n, rnd in zip(numbers, rounds, strict=True):
         where = f"round {n}"
         raw = _field(rnd, "frames", path, where)
-        if not raw:
+        if not isinstance(raw, list) or not raw:
             raise LogError(f"{path}: {where} has no frames")
+        if len(raw) != _number(rnd, "num_frames", path, where, int):
+            raise LogError(f"{path}: {where} has {len(raw)} frames but says num_frames={rnd['num_frames']}")
         frame = _frame_table(raw, path, where, scale)
         effort = control_effort(frame[["a_h_x", "a_h_y", "a_h_z"]].to_numpy())
-        logged = float(_field(rnd, "avg_user_effort", path, where)) * scale
+        logged = _number(rnd, "avg_user_effort", path, where) * scale
         if not np.isclose(effort, logged, rtol=1e-9):
             raise LogError(f"{path}: {where} avg_user_effort {logged / scale} disagrees with its frames")
-        lam, goal = float(_field(rnd, "task_weight", path, where)), int(_field(rnd, "target_goal", path, where))
-        duration = float(_field(rnd, "duration", path, where))
-        score = scores.get(n)
-        if score is None:
-            raise LogError(f"Scores_{pid}.xlsx: no row for Round {n}")
+        lam, goal = _number(rnd, "task_weight", path, where), _number(rnd, "target_goal", path, where, int)
+        duration = _number(rnd, "duration", path, where)
+        score = scores[n]
         for col, value in (("Task_Weight", lam), ("Target_Goal", goal), ("Duration_sec", duration)):
             if not np.isclose(score[col], value):
                 raise LogError(f"Scores_{pid}.xlsx: Round {n} {col}={score[col]} but the JSON has {value}")
-        trials.append(dict(
+        plan = planned[n]
+        if (_number(plan, "task_weight", path, "trial_sequence"),
+                _number(plan, "target_goal", path, "trial_sequence", int)) != (lam, goal):
+            raise LogError(f"{path}: {where} has λ={lam}, goal {goal}; its trial_sequence says otherwise")
+        record = dict(
             study="cr5", participant=pid, phase=1, trial=n, lam=lam, true_goal=goal,
             reached_goal=None, duration=duration, control_effort=effort, understood=None,
-            inferred_goal_answer=None, robot_goal_at_pause=None, intuitiveness=int(score["Intuitiveness_Score"]),
-            collaboration=int(score["Collaboration_Score"]), length_unit=length_unit, seed=None,
-            synthetic=False, source=f"{REPO}@{COMMIT[:7]} (authors' published logs)"))
+            inferred_goal_answer=None, robot_goal_at_pause=None, intuitiveness=score["Intuitiveness_Score"],
+            collaboration=score["Collaboration_Score"], length_unit=length_unit, seed=None,
+            synthetic=False, source=f"{REPO}@{COMMIT[:7]} (authors' published logs)")
+        trials.append(validate(_plain(record), TRIAL_SCHEMA, f"{path}: {where}"))
         frame.insert(0, "trial", n)
         frame.insert(0, "participant", pid)
         frame.insert(0, "study", "cr5")
         frames.append(frame)
     return trials, pd.concat(frames, ignore_index=True)
+
+
+def _plain(record: dict) -> dict:
+    """numpy scalars from the spreadsheet as Python numbers (integral floats as int), for the schema."""
+    out = {}
+    for k, v in record.items():
+        v = v.item() if isinstance(v, np.generic) else v
+        out[k] = int(v) if isinstance(v, float) and v.is_integer() and TRIAL_FIELDS[k][0] == "Int64" else v
+    return out
 
 
 def _frame_table(raw: list, path: Path, where: str, scale: float) -> pd.DataFrame:
@@ -172,14 +294,25 @@ def _frame_table(raw: list, path: Path, where: str, scale: float) -> pd.DataFram
     return pd.DataFrame(cols)
 
 
-def _read_scores(path: Path) -> dict[int, dict]:
+def _read_scores(path: Path, pid: str) -> dict[int, dict]:
     if not path.exists():
         raise LogError(f"{path}: rating spreadsheet missing")
-    sheet = pd.read_excel(path, sheet_name="Data")
-    need = ["Round", "Task_Weight", "Target_Goal", "Duration_sec", "Intuitiveness_Score", "Collaboration_Score"]
+    try:
+        sheet = pd.read_excel(path, sheet_name="Data")
+    except Exception as exc:  # openpyxl raises many types for a damaged workbook
+        raise LogError(f"{path}: not a readable spreadsheet with a sheet 'Data' ({type(exc).__name__}: {exc})") from None
+    need = ["Participant_ID", "Round", "Task_Weight", "Target_Goal", "Duration_sec", "Intuitiveness_Score",
+            "Collaboration_Score"]
     missing = [c for c in need if c not in sheet]
     if missing:
         raise LogError(f"{path}: sheet 'Data' lacks column(s) {missing}")
+    others = sorted(set(sheet["Participant_ID"].astype(str)) - {pid})
+    if others:
+        raise LogError(f"{path}: rows of participant {others[0]!r} in {pid}'s spreadsheet")
+    rounds = sheet["Round"].tolist()
+    repeated = sorted({r for r in rounds if rounds.count(r) > 1})
+    if repeated:
+        raise LogError(f"{path}: Round {repeated[0]} appears more than once")
     return {int(r["Round"]): r for r in sheet[need].to_dict("records")}
 
 # The layout the published logs were recorded in (authors' code, robot base frame, m):

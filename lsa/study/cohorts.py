@@ -21,7 +21,15 @@ from tqdm.auto import tqdm
 
 from lsa import study
 from lsa.data import __version__, paths
-from lsa.data.logs import FRAMES_NAME, LOCK_FILE, RECORD_NAME, SESSION_FILE, SYNTHETIC_MARKER, LogError, write_atomic
+from lsa.data.logs import (
+    FRAMES_NAME,
+    LOCK_FILE,
+    RECORD_NAME,
+    SESSION_FILE,
+    SYNTHETIC_MARKER,
+    LogError,
+    write_atomic,
+)
 from lsa.sim.participants import ParticipantParams, SimulatedParticipant
 
 SYNTHETIC_ROOT = paths.ROOT / "data" / "raw" / "synthetic"

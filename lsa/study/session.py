@@ -13,7 +13,6 @@ protocol shows them (which goal to reach, the questions).
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
