@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import warnings
 from collections.abc import Callable, Sequence
 
 from lsa.data.logs import LogError
@@ -15,10 +16,19 @@ def parser(prog: str, description: str) -> argparse.ArgumentParser:
     return argparse.ArgumentParser(prog=f"python -m {prog}", description=description)
 
 
+def _one_line(message, category, filename, lineno, line=None) -> str:
+    return f"warning: {message}\n"
+
+
 def run(main: Callable[[Sequence[str] | None], int], argv: Sequence[str] | None = None) -> int:
-    """Run a command's ``main``; the kit's errors and bad files become one line on stderr."""
+    """Run a command's ``main``; the kit's errors and bad files become one line on stderr,
+    and its warnings (a modified data copy, say) one line each."""
+    shown = warnings.formatwarning
+    warnings.formatwarning = _one_line
     try:
         return main(argv)
     except (LogError, ValueError, OSError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
+        print(f"error: {' '.join(str(exc).split())}", file=sys.stderr)
         return BAD_INPUT
+    finally:
+        warnings.formatwarning = shown

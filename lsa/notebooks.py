@@ -9,13 +9,14 @@ in fast mode (as ``make test`` does) and stores exactly those outputs.
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 import tempfile
 from pathlib import Path
 
 import nbformat
+
+from lsa import cli
 
 CHECK = "# NBVAL_CHECK_OUTPUT"
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
@@ -88,11 +89,14 @@ def refresh(paths) -> None:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m lsa.notebooks")
+    parser = cli.parser("lsa.notebooks", "refresh or check the committed notebooks' stored outputs")
     parser.add_argument("command", choices=["refresh", "check"])
     parser.add_argument("paths", nargs="*", type=Path)
     args = parser.parse_args(argv)
     paths = args.paths or sorted(NOTEBOOKS.glob("*.ipynb"))
+    for p in paths:
+        if not p.is_file():
+            raise FileNotFoundError(f"{p}: no such notebook")
     if args.command == "refresh":
         refresh(paths)
         return 0
@@ -104,4 +108,4 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(cli.run(main))

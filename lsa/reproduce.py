@@ -18,6 +18,7 @@ import nbformat
 import pandas as pd
 from nbconvert.preprocessors import ExecutePreprocessor
 
+from lsa import cli
 from lsa.data import paths
 from lsa.stats import paperdata, reported
 from lsa.study import cohorts
@@ -88,7 +89,8 @@ def synthetic_summary(name: str, title: str) -> list[str]:
     return lines + [""]
 
 
-def main() -> int:
+def main(argv=None) -> int:
+    cli.parser("lsa.reproduce", "rerun every notebook, write figures and tables (`make reproduce`)").parse_args(argv)
     notebooks = sorted((paths.ROOT / "notebooks").glob("*.ipynb"))
     missing, timings = [], []
     for name in cohorts.designs():  # the synthetic cohorts, simulated only if missing
@@ -130,4 +132,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(cli.run(main))

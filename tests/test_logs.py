@@ -196,10 +196,13 @@ def test_a_record_is_validated_before_anything_is_written(tmp_path, change, mess
     assert os.listdir(log.folder) == [logs.LOCK_FILE]
 
 
-def _corrupt(folder, name, edit):
+def _corrupt(folder, name, edit, checksum=True):
+    """Edit a record; with ``checksum``, as one who knows the scheme would (so the deeper checks are reached)."""
     path = folder / name
     rec = json.loads(path.read_text())
     edit(rec)
+    if checksum and "record_sha256" in rec:
+        rec["record_sha256"] = logs.record_checksum(rec)
     path.write_text(json.dumps(rec))
 
 
@@ -212,10 +215,26 @@ def _corrupt(folder, name, edit):
     (lambda r: r.update(frames_sha256="0" * 64), r"trial-001-frames.csv: bytes differ from the sha256"),
 ])
 def test_malformed_records_name_file_and_field(tmp_path, edit, message):
+    """Values that break the schema, and values that disagree with where the file is."""
     folder = _participant(tmp_path)
     _corrupt(folder, "trial-001.json", edit)
     with pytest.raises(logs.LogError, match=message):
         logs.load_trials(tmp_path)
+
+
+def test_an_edited_value_is_caught_by_the_records_own_checksum(tmp_path):
+    folder = _participant(tmp_path)
+    _corrupt(folder, "trial-002.json", lambda r: r.update(duration=11.5), checksum=False)
+    with pytest.raises(logs.LogError, match=r"trial-002.json: its values differ from its record_sha256"):
+        logs.load_trials(tmp_path)
+
+
+def test_frames_without_a_record_are_named(tmp_path):
+    folder = _participant(tmp_path)
+    shutil.copy(folder / "trial-001-frames.csv", folder / "trial-003-frames.csv")
+    with pytest.raises(logs.LogError, match=r"trial-003-frames.csv: frames without their record"):
+        logs.load_trials(tmp_path)
+    assert len(logs.load_trials(tmp_path, include=[folder / "trial-003-frames.csv"])) == 2
 
 
 def test_bad_bytes_and_bad_json_name_the_file(tmp_path):
@@ -278,7 +297,8 @@ def test_identical_files_under_two_names_are_refused(tmp_path):
 
 def test_lost_trials_and_unfinished_sessions_are_named(tmp_path):
     folder = _participant(tmp_path, trials=3)
-    (folder / "trial-002.json").unlink()
+    for name in ("trial-002.json", "trial-002-frames.csv"):
+        (folder / name).unlink()
     with pytest.raises(logs.LogError, match="trial 2 is missing"):
         logs.load_trials(tmp_path)
     folder = _participant(tmp_path, "P02", trials=3)

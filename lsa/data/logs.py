@@ -13,7 +13,7 @@ The rules every reader shares, so that nothing is silently lost or counted twice
 * one writer per participant folder (a ``filelock`` lock held while the logger is open);
 * a record is validated against ``TRIAL_FILE_SCHEMA`` on write and on load, its file
   name matches its ``trial``, its folder its ``participant`` and ``study``, and it
-  carries the sha256 of its frames file;
+  carries the sha256 of its frames file and of its own values;
 * loaders refuse repeated (study, participant, trial), identical files under two
   names, and folders or files the layout does not have, unless named in ``include``.
 
@@ -105,8 +105,12 @@ TRIAL_FILE_SCHEMA = {  # trial-NNN.json as written: the record plus the checksum
     **TRIAL_SCHEMA, "title": "lsa trial record file (trial-NNN.json)",
     "properties": {**TRIAL_SCHEMA["properties"], "frames_sha256": {
         "description": "sha256 of trial-NNN-frames.csv: binds the record to its own frames",
-        "type": "string", "pattern": "^[0-9a-f]{64}$"}},
-    "required": [*TRIAL_FIELDS, "frames_sha256"],
+        "type": "string", "pattern": "^[0-9a-f]{64}$"},
+        "record_sha256": {
+            "description": "sha256 of the other fields as canonical JSON (keys sorted, separators ',' ':'): "
+                           "an edited or damaged value cannot pass as data",
+            "type": "string", "pattern": "^[0-9a-f]{64}$"}},
+    "required": [*TRIAL_FIELDS, "frames_sha256", "record_sha256"],
 }
 SESSION_SCHEMA = {
     "$schema": _DRAFT, "title": "lsa session file (session.json)", "type": "object",
@@ -151,12 +155,16 @@ def check_study(study) -> str:
     return study
 
 
+_VALIDATORS: dict[str, jsonschema.Draft202012Validator] = {}
+
+
 def validate(value: dict, schema: dict, origin) -> dict:
     """Check ``value`` against a JSON Schema; LogError names ``origin``, the field and the value."""
     for name, v in value.items() if isinstance(value, dict) else ():
         if isinstance(v, float) and not math.isfinite(v):
             raise LogError(f"{origin}: field {name!r} is {v!r}; values must be finite")
-    error = jsonschema.exceptions.best_match(jsonschema.Draft202012Validator(schema).iter_errors(value))
+    validator = _VALIDATORS.setdefault(schema["title"], jsonschema.Draft202012Validator(schema))
+    error = jsonschema.exceptions.best_match(validator.iter_errors(value))
     if error is not None:
         where = f"field {error.path[0]!r}" if error.path else "record"
         raise LogError(f"{origin}: {where}: {error.message}")
@@ -179,6 +187,12 @@ def read_json(path: Path):
 
 def _dumps(value: dict) -> str:
     return json.dumps(value, indent=1, allow_nan=False)
+
+
+def record_checksum(record: dict) -> str:
+    """sha256 of a record file's fields but ``record_sha256``, as canonical JSON."""
+    fields = {k: v for k, v in record.items() if k != "record_sha256"}
+    return sha256(json.dumps(fields, sort_keys=True, separators=(",", ":"), allow_nan=False).encode())
 
 
 def frame_columns(dim: int, n_goals: int) -> list[str]:
@@ -312,6 +326,7 @@ class TrialLogger:
         validate(record, TRIAL_SCHEMA, f"trial {n} of {self.folder}")
         frames_bytes = frames.to_csv(index=False, float_format="%.17g", lineterminator="\n").encode()
         record["frames_sha256"] = sha256(frames_bytes)
+        record["record_sha256"] = record_checksum(record)
         frames_path, record_path = self.folder / f"trial-{n:03d}-frames.csv", self.folder / f"trial-{n:03d}.json"
         if frames_path.exists():  # an interrupted trial's frames: kept aside, never deleted
             os.rename(frames_path, frames_path.with_name(f".{frames_path.name}.interrupted-{secrets.token_hex(4)}"))
@@ -375,7 +390,8 @@ def read_participant(folder, *, study: str | None = None, include: Iterable = ()
     Refuses (LogError naming the file and the way past it): a record that fails the
     schema, or whose name, folder or ``study`` disagree with its content; a record
     whose frames file is missing or whose bytes differ from the sha256 it carries;
-    a file or folder the layout does not have; a missing or corrupt ``session.json``;
+    a file or folder the layout does not have (frames without a record among them);
+    a missing or corrupt ``session.json``; values that differ from the record's own checksum;
     a gap in the trial numbers or fewer trials than the session's protocol has
     (an unfinished session: include the folder to analyse it anyway). Frames of an interrupted trial (no record) and hidden
     files (the writer's lock and temporaries) are not data and are skipped.
@@ -419,6 +435,12 @@ def read_participant(folder, *, study: str | None = None, include: Iterable = ()
         kind = "folder" if strays[0].is_dir() else "file"
         raise LogError(f"{strays[0]}: a {kind} that is not part of the log layout; move it out, or pass "
                        f"include=[{str(strays[0])!r}] (--include) to accept it")
+    orphans = sorted(set(frames) - set(records.values()))
+    if orphans:
+        path = frames[orphans[0]]
+        raise LogError(f"{path}: frames without their record (a deleted record, or a write cut short; "
+                       "resuming the session sets them aside); pass "
+                       f"include=[{str(path)!r}] (--include) to leave it unread")
     out = _read_records(folder, records, frames, study, own_name)
     _check_complete(folder, out, session, own_name)
     return out
@@ -448,6 +470,8 @@ def _read_records(folder, records, frames, study, own_name) -> list[TrialFile]:
     for path, n in records.items():
         data = path.read_bytes()
         rec = validate(read_json(path), TRIAL_FILE_SCHEMA, path)
+        if rec["record_sha256"] != record_checksum(rec):
+            raise LogError(f"{path}: its values differ from its record_sha256 (edited or damaged)")
         if path.name != f"trial-{rec['trial']:03d}.json":
             raise LogError(f"{path}: the file name disagrees with its content (trial {rec['trial']})")
         if own_name and rec["participant"] != folder.name:

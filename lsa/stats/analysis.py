@@ -181,11 +181,12 @@ def plane_report(trials: pd.DataFrame) -> pd.DataFrame:
                       correlation_table(phase2)], ignore_index=True)
 
 
-def load_study_trials(study: str, data) -> pd.DataFrame:
-    """Trials of ``study`` from a folder of kit logs, or (cr5) of the authors' published logs."""
+def load_study_trials(study: str, data, include=(), allow_modified: bool = False) -> pd.DataFrame:
+    """Trials of ``study`` from a folder of kit logs, or (cr5) of the authors' published logs,
+    with the loaders' refusals (``include`` and ``allow_modified`` are the ways past them)."""
     data = Path(data)
     if study == "cr5" and any(data.glob("P*.json")):
-        trials, _ = paperdata.read_cr5_study(data)
+        trials, _ = paperdata.read_cr5_study(data, include=include, allow_modified=allow_modified)
         return trials
-    trials = logs.load_trials(data)
+    trials = logs.load_trials(data, include=include)
     return trials[trials.study == study]

@@ -10,6 +10,7 @@ already present with the right checksum are kept.
 
 from __future__ import annotations
 
+import http.client
 import urllib.request
 from pathlib import Path
 
@@ -32,8 +33,8 @@ def fetch(dest, base_url: str = DEFAULT_BASE_URL, timeout: float = 60.0) -> list
         try:
             with urllib.request.urlopen(url, timeout=timeout) as resp:
                 data = resp.read()
-        except OSError as exc:
-            raise LogError(f"could not download {url}: {exc}") from None
+        except (OSError, http.client.HTTPException, ValueError) as exc:  # URLError, IncompleteRead, bad URL
+            raise LogError(f"could not download {url} into {target}: {type(exc).__name__}: {exc}") from None
         if name.endswith(".json"):
             data = deidentify(data)
         if sha256(data) != digest:
