@@ -246,7 +246,7 @@ def _read_participant(path: Path, scale: float, length_unit: str):
         duration = _number(rnd, "duration", path, where)
         score = scores[n]
         for col, value in (("Task_Weight", lam), ("Target_Goal", goal), ("Duration_sec", duration)):
-            if not np.isclose(score[col], value):
+            if score[col] != value:  # the authors wrote both from one number: equal to the last bit
                 raise LogError(f"Scores_{pid}.xlsx: Round {n} {col}={score[col]} but the JSON has {value}")
         plan = planned[n]
         if (_number(plan, "task_weight", path, "trial_sequence"),
