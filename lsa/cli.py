@@ -16,19 +16,17 @@ def parser(prog: str, description: str) -> argparse.ArgumentParser:
     return argparse.ArgumentParser(prog=f"python -m {prog}", description=description)
 
 
-def _one_line(message, category, filename, lineno, line=None) -> str:
-    return f"warning: {message}\n"
+def _one_line(message, category, filename, lineno, file=None, line=None) -> None:
+    print(f"warning: {' '.join(str(message).split())}", file=sys.stderr)
 
 
 def run(main: Callable[[Sequence[str] | None], int], argv: Sequence[str] | None = None) -> int:
     """Run a command's ``main``; the kit's errors and bad files become one line on stderr,
     and its warnings (a modified data copy, say) one line each."""
-    shown = warnings.formatwarning
-    warnings.formatwarning = _one_line
-    try:
-        return main(argv)
-    except (LogError, ValueError, OSError) as exc:
-        print(f"error: {' '.join(str(exc).split())}", file=sys.stderr)
-        return BAD_INPUT
-    finally:
-        warnings.formatwarning = shown
+    with warnings.catch_warnings():
+        warnings.showwarning = _one_line
+        try:
+            return main(argv)
+        except (LogError, ValueError, OSError) as exc:
+            print(f"error: {' '.join(str(exc).split())}", file=sys.stderr)
+            return BAD_INPUT
