@@ -11,9 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from lsa import analysis, cli, fetch, notebooks
+from lsa import analysis, cli, fetch, notebooks, study
 from lsa import cohorts as cohorts_cli
-from lsa import study
 from lsa.data import logs
 from lsa.study import cohorts
 
