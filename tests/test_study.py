@@ -41,7 +41,7 @@ def test_session_pauses_exactly_once_at_half_way(tmp_path):
             session.answer(*stand_in.answer(trial))
     assert events.count("pause") == 1
     path = session.finish_trial()
-    record = logs.load_trials(tmp_path).iloc[0]
+    record = logs.load_trials(tmp_path, include=[session.logger.folder]).iloc[0]  # 1 of 18 trials: unfinished
     assert path.name == "trial-001.json" and record.understood in (True, False)
     assert record.robot_goal_at_pause in (0, 1)
 
