@@ -58,7 +58,7 @@ TRIAL_FIELDS: dict[str, tuple[str, str]] = {
     "robot_goal_at_pause": ("Int64", "θ* the robot held at the midpoint pause (scores the answer)"),
     "intuitiveness": ("Int64", "1-10 rating"),
     "collaboration": ("Int64", "1-10 rating"),
-    "length_unit": ("string", "unit of positions in the frames: px, m"),
+    "length_unit": ("string", "unit of positions in the frames: px, m, mm"),
     "seed": ("Int64", "seed of the trial's randomness, null for human trials"),
     "synthetic": ("boolean", "true when a simulated participant produced the trial"),
     "source": ("string", "what produced the log: kit version, or the importer"),
@@ -81,7 +81,7 @@ _RANGE = {"phase": {"enum": [1, 2]}, "trial": {"minimum": 1}, "lam": {"minimum":
           "true_goal": {"minimum": 0}, "reached_goal": {"minimum": 0}, "duration": {"minimum": 0},
           "control_effort": {"minimum": 0}, "inferred_goal_answer": {"minimum": 0},
           "robot_goal_at_pause": {"minimum": 0}, "intuitiveness": {"minimum": 1, "maximum": 10},
-          "collaboration": {"minimum": 1, "maximum": 10}, "length_unit": {"enum": ["px", "m"]},
+          "collaboration": {"minimum": 1, "maximum": 10}, "length_unit": {"enum": ["px", "m", "mm"]},
           "seed": {"minimum": 0}, "study": {"enum": list(STUDIES)},
           "participant": {"pattern": f"^{PARTICIPANT_PATTERN}$"}}
 _NULLABLE = {"reached_goal", "understood", "inferred_goal_answer", "robot_goal_at_pause",
