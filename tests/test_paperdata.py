@@ -231,3 +231,26 @@ def test_an_extra_participant_beside_the_published_ones_is_named(tmp_path):
     (src / f"Scores_{FIRST}.xlsx").unlink()
     with pytest.raises(LogError, match=r"P20260223_193332.json is missing \(and 2 more\)"):
         paperdata.read_cr5_study(src)
+
+
+def test_a_download_cut_short_is_one_error_naming_the_url(tmp_path):
+    """The server promises more bytes than it sends (http.client.IncompleteRead)."""
+    class Short(http.server.BaseHTTPRequestHandler):
+        def do_GET(self):
+            self.send_response(200)
+            self.send_header("Content-Length", "1000")
+            self.end_headers()
+            self.wfile.write(b"{}")
+
+        def log_message(self, *a):
+            pass
+
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), Short)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    url = f"http://127.0.0.1:{server.server_address[1]}"
+    try:
+        with pytest.raises(LogError, match=rf"could not download {url}/P20260223_193332.json into .*IncompleteRead"):
+            fetch.fetch(tmp_path / "external", base_url=url, timeout=5)
+    finally:
+        server.shutdown()
+    assert not list((tmp_path / "external").iterdir())
