@@ -72,7 +72,7 @@ def test_a_second_writer_is_refused_naming_the_folder(tmp_path):
     with pytest.raises(logs.LogError, match="is being written by another"):
         first.write(_record(), _frames())
     second.close()
-    with pytest.raises(logs.LogError, match="appeared or vanished while this logger was closed"):
+    with pytest.raises(logs.LogError, match="next trial is 2 on disk but 1 here; trials appeared or vanished"):
         first.write(_record(), _frames())
 
 

@@ -317,8 +317,8 @@ class TrialLogger:
             self._acquire()
         n = self.next_trial
         if n != self._next:
-            raise LogError(f"{self.folder}: trial {self._next - 1 if n > self._next else n} appeared or "
-                           "vanished while this logger was closed; open the participant again")
+            raise LogError(f"{self.folder}: the next trial is {n} on disk but {self._next} here; trials "
+                           "appeared or vanished while this logger was closed. Open the participant again")
         record = _jsonable({"study": self.study, "participant": self.participant, "trial": n, **record})
         unknown, missing = set(record) - set(TRIAL_FIELDS), set(TRIAL_FIELDS) - set(record)
         if unknown or missing:
