@@ -5,7 +5,8 @@ rename, reorder, nest) to a fresh copy of a log tree and loads it. It must eithe
 give exactly the statistics of the undamaged tree or fail with the kit's LogError
 naming a file or folder. Different numbers without an error fail the test.
 
-Trees: a kit-format synthetic tree (three participants written by TrialLogger), a
+Trees: a kit-format synthetic tree (three participants written by TrialLogger, with its
+datapackage.json roster), a
 CR5 folder of three published participants under new IDs (the importer's
 cross-checks, no manifest), and the published CR5 logs themselves (the manifest).
 """
@@ -43,6 +44,8 @@ def _kit_tree(root):
             log.write(_record(duration=10.0 + k + int(pid[1:]) / 10, intuitiveness=k + 1, collaboration=9 - k),
                       _frames(3 + k, mark=int(pid[1:])))
         log.close()
+        (log.folder / logs.LOCK_FILE).unlink()  # the writer's lock is not part of the tree under test
+    (root / "datapackage.json").write_text(json.dumps(logs.datapackage(root), indent=1))  # its roster
 
 
 def _other_cr5_tree(root):
@@ -72,8 +75,6 @@ def trees(tmp_path_factory):
     base = tmp_path_factory.mktemp("fuzz-base")
     made = {"kit": base / "kit"}
     _kit_tree(made["kit"])
-    for p in made["kit"].rglob(logs.LOCK_FILE):
-        p.unlink()  # the writer's lock is not part of the tree under test
     if DATA is not None:
         made["cr5"] = base / "cr5"
         _other_cr5_tree(made["cr5"])

@@ -347,6 +347,22 @@ def test_the_data_package_validates_with_frictionless_and_catches_a_changed_byte
     assert [task.place for task in report.tasks if not task.valid] == ["plane/S01/trial-001-frames.csv"]
 
 
+def test_a_data_package_in_the_root_is_a_roster_the_tree_must_match(tmp_path):
+    _participant(tmp_path, "S01")
+    s02 = _participant(tmp_path, "S02")
+    (tmp_path / "datapackage.json").write_text(json.dumps(logs.datapackage(tmp_path)))
+    assert len(logs.load_trials(tmp_path)) == 4
+    shutil.move(s02, tmp_path.parent / f"{tmp_path.name}-S02-away")  # a whole participant gone: only the roster can tell
+    with pytest.raises(logs.LogError, match=r"datapackage.json lists .*plane/S02/trial-001-frames.csv, which is "
+                                             r"missing; restore it, or remove datapackage.json"):
+        logs.load_trials(tmp_path)
+    assert len(logs.load_trials(tmp_path / "plane")) == 2  # the study folder alone has no roster
+    shutil.move(tmp_path.parent / f"{tmp_path.name}-S02-away", s02)
+    _participant(tmp_path, "S03")
+    with pytest.raises(logs.LogError, match=r"S03/trial-001.json: not listed in .*datapackage.json"):
+        logs.load_trials(tmp_path)
+
+
 def test_the_published_data_package_describes_the_example_and_validates():
     frictionless = pytest.importorskip("frictionless")
     data = logs.publish_dir()

@@ -566,13 +566,36 @@ def _children(folder: Path, check, include) -> list[Path]:
 
 
 def read_tree(root, include: Iterable = ()) -> list[TrialFile]:
-    """Every trial below ``root``, validated and free of duplicates (see ``participant_folders``)."""
+    """Every trial below ``root``, validated and free of duplicates (see ``participant_folders``).
+    A ``datapackage.json`` in ``root`` is a roster: the tree must match it (``check_datapackage``)."""
     files = [f for folder in participant_folders(root, include)
              for f in read_participant(folder, include=include)]
     if not files:
         raise LogError(f"no trial records (trial-NNN.json) below {root}")
     refuse_duplicates(files)
+    if (Path(root) / "datapackage.json").is_file():
+        check_datapackage(root, files)
     return files
+
+
+def check_datapackage(root, files: list[TrialFile]) -> None:
+    """Check a tree against the ``datapackage.json`` written for it (``datapackage``): every
+    file it lists present with its sha256, and every trial file listed. Without this roster,
+    a participant whose every file was removed would look like one never recorded."""
+    path = Path(root) / "datapackage.json"
+    descriptor = read_json(path)
+    try:
+        listed = {Path(root) / r["path"]: r["hash"].removeprefix("sha256:") for r in descriptor["resources"]}
+    except (KeyError, TypeError, AttributeError):
+        raise LogError(f"{path}: not a data package descriptor with resources of path and hash") from None
+    for p, digest in listed.items():
+        if not p.is_file() or sha256(p.read_bytes()) != digest:
+            raise LogError(f"{path} lists {p}, which is {'changed' if p.is_file() else 'missing'}; restore it, "
+                           "or remove datapackage.json to read the tree without its roster")
+    unlisted = [p for f in files for p in (f.path, f.frames) if p not in listed]
+    if unlisted:
+        raise LogError(f"{unlisted[0]}: not listed in {path}; write the package again (lsa.data.logs.datapackage) "
+                       "if it belongs to the data")
 
 
 def trial_table(files: list[TrialFile]) -> pd.DataFrame:
@@ -658,7 +681,8 @@ _FRAME_TYPES = {"theta_star": "integer", "sim_mode": "string"}
 def datapackage(root, *, basepath=None, schemas: str | None = None, include: Iterable = ()) -> dict:
     """A Frictionless Data Package descriptor of a log tree.
 
-    Every frames CSV is a tabular resource with its table schema, every record and
+    Written as ``<root>/datapackage.json`` it is also the tree's roster: the loaders then
+    refuse a tree that lost, changed or gained a trial file. Every frames CSV is a tabular resource with its table schema, every record and
     session file a JSON resource, and each carries its sha256, so ``frictionless
     validate datapackage.json`` checks the frames' types and every file's bytes
     without the kit.
@@ -674,6 +698,8 @@ def datapackage(root, *, basepath=None, schemas: str | None = None, include: Ite
         then name their JSON Schema in ``jsonschema``.
     """
     root = Path(root)
+    if (root / "datapackage.json").exists():
+        raise LogError(f"{root / 'datapackage.json'} exists; remove it first to describe the tree anew")
     base = Path(basepath) if basepath is not None else root
     rel = lambda p: p.relative_to(base).as_posix()  # noqa: E731
     ident = lambda p: rel(p).lower().replace("/", "-").replace("_", "-").replace(".", "-")  # noqa: E731
