@@ -484,6 +484,8 @@ class StudyApp:
         """Open the participant's session (a message on the form if the ID is refused) and run it."""
         if self.task is not None and not self.task.done():
             return self.task  # one session at a time (Begin is disabled meanwhile)
+        if self.session is not None:  # free the previous participant's folder (it holds a writer lock)
+            self.session.close()
         try:
             if not participant:
                 raise ValueError("Enter a participant ID first (letters then digits, e.g. P07; never a name).")
