@@ -51,6 +51,7 @@ from lsa.sim.participants import (
     OBSERVER_FLOOR,
     ParticipantParams,
     SimulatedParticipant,
+    stick_gain,
     stick_noise,
 )
 
@@ -352,13 +353,25 @@ class BatchSharedAutonomy:
 
 # -- whole trials: the simulated participant of lsa.sim.participants in the kinematic world -------
 
-# Participant scalars: delay in frames, OU coefficients, noise scales, dead zone, answer threshold.
-Person = namedtuple("Person", "lag keep shock_gain direction_sd magnitude magnitude_sd dead_zone answer_confidence "
-                              "observer_floor")
+# Participant scalars: delay in frames, OU coefficients, noise scales, the fraction of vmax its intended
+# push commands, dead zone, answer threshold, the observer's Eq. 2 floor.
+Person = namedtuple("Person", "lag keep shock_gain direction_sd magnitude magnitude_sd meant_gain dead_zone "
+                              "answer_confidence observer_floor")
 # World scalars: the box the agent's centre stays in, goal radius, timeout, vmax.
 Arena = namedtuple("Arena", "lo_x lo_y hi_x hi_y goal_radius timeout vmax")
+# Positions in a frame row of the per-frame table (``lsa.data.logs.frame_columns`` plus the participant's columns):
+# the first column of each vector or per-goal group.
+Columns = namedtuple("Columns", "t lateness s a_h a_r a belief theta_star beta legibility sim_mode sim_observer")
 
 PUSH, RELEASE, CORRECT = (MODES.index(m) for m in ("push", "release", "correct"))
+
+
+def frame_layout(n_goals: int) -> tuple[list[str], Columns]:
+    """The engine's frame columns (2D) and where each field starts, from ``frame_columns``, once."""
+    columns = frame_columns(2, n_goals) + ["sim_mode"] + [f"sim_observer_{g}" for g in range(n_goals)]
+    first = {"s": "s_x", "a_h": "a_h_x", "a_r": "a_r_x", "a": "a_x", "belief": "belief_0",
+             "sim_observer": "sim_observer_0"}
+    return columns, Columns(*(columns.index(first.get(f, f)) for f in Columns._fields))
 
 
 @nb.njit(cache=True)
@@ -368,21 +381,82 @@ def _unit(x, y):
 
 
 @nb.njit(cache=True)
-def _trial(own, lam, pause, release_conf, correct_conf, noise, start, goals, sys_, norm_, judge_norm, obs_norm, local,
-           actions, person, arena, frames, summary, counts):
+def _perceive(t, o, seen, where, a, meant, s, goals, dt, lambda_e, obs_norm, actions, person, log_lik):
+    """``SimulatedParticipant.perceive``: queue c = a − m (the motion beyond the command it meant) with the
+    state it was seen in, and update the observer o with what it saw ``reaction_delay`` ago (Eqs. 4, 2)."""
+    lag = person.lag
+    if t >= 1:
+        k = (t - 1) % lag
+        seen[k, 0], seen[k, 1] = a[0] - meant[0], a[1] - meant[1]
+        where[k, 0], where[k, 1] = s[0] - dt * a[0], s[1] - dt * a[1]
+    if t >= lag:
+        k = (t - lag) % lag
+        if _norm(seen[k, 0], seen[k, 1]) > 1e-9:
+            for g in range(goals.shape[0]):
+                log_lik[g] = obs_norm.beta_r * _reward(seen[k, 0], seen[k, 1], where[k, 0], where[k, 1],
+                                                       goals[g, 0], goals[g, 1], dt, lambda_e) - _log_z(
+                    where[k, 0], where[k, 1], goals[g, 0], goals[g, 1], actions, obs_norm, dt, lambda_e)
+            _posterior(o, log_lik, person.observer_floor)
+
+
+@nb.njit(cache=True)
+def _decide(o, own, release_conf, correct_conf):
+    """``SimulatedParticipant.decide``: correct when another goal looks likely, release when its own does."""
+    rival = -math.inf
+    for g in range(o.shape[0]):
+        if g != own:
+            rival = max(rival, o[g])
+    return CORRECT if rival >= correct_conf else RELEASE if o[own] >= release_conf else PUSH
+
+
+@nb.njit(cache=True)
+def _stick(mode, own, o, s, goals, person, vmax, z, aim, a_h, meant):
+    """``SimulatedParticipant.stick`` after its decision, through the joystick's dead zone and vmax
+    (``lsa.study.joystick.apply_dead_zone``): writes a_H and the command it meant, m; returns the aim error."""
+    sx, sy = 0.0, 0.0
+    meant[0], meant[1] = 0.0, 0.0
+    if mode != RELEASE:
+        ux, uy = _unit(goals[own, 0] - s[0], goals[own, 1] - s[1])
+        if mode == CORRECT:
+            wrong, top = 0, -math.inf
+            for g in range(goals.shape[0]):
+                v = -1.0 if g == own else o[g]
+                if v > top:
+                    wrong, top = g, v
+            wx, wy = _unit(goals[wrong, 0] - s[0], goals[wrong, 1] - s[1])
+            sx, sy = _unit(ux + (ux - wx), uy + (uy - wy))
+            meant[0], meant[1] = vmax * sx, vmax * sy  # a full push: gain 1
+        else:
+            meant[0], meant[1] = vmax * person.meant_gain * ux, vmax * person.meant_gain * uy
+            aim = person.keep * aim + person.shock_gain * (person.direction_sd * z[0])
+            tan = math.tan(aim)
+            dx, dy = _unit(ux + tan * -uy, uy + tan * ux)
+            magnitude = min(max(person.magnitude + person.magnitude_sd * z[1], 0.0), 1.0)
+            sx, sy = magnitude * dx, magnitude * dy
+    deflection = _norm(sx, sy)
+    if deflection <= person.dead_zone:
+        a_h[0], a_h[1] = 0.0, 0.0
+    else:
+        gain = min(1.0, (deflection - person.dead_zone) / (1.0 - person.dead_zone))
+        a_h[0], a_h[1] = vmax * (sx / deflection * gain), vmax * (sy / deflection * gain)
+    return aim
+
+
+@nb.njit(cache=True)
+def _trial(own, lam, pause, release_conf, correct_conf, noise, start, goals, sys_, norm_, judge_norm, obs_norm,
+           local, actions, person, arena, cols, frames, summary, counts):
     """One §IV-A trial with a simulated participant, as ``run_session`` steps it with
     ``SimulatedParticipant`` in ``KinematicWorld``. Fills ``summary`` (frames, duration,
     effort, reached goal, θ* at pause, understood, inferred goal) and ``counts`` (frames
-    sure, correcting, pushing: the participant's experience); ``frames`` if it has rows."""
+    sure, correcting, pushing: the participant's experience); ``frames`` (columns at ``cols``) if it has rows."""
     n_goals = goals.shape[0]
     dt = sys_.dt
     s = start.copy()
     b = np.full(n_goals, 1.0 / n_goals)
     o = np.full(n_goals, 1.0 / n_goals)
-    lag = person.lag
-    seen = np.zeros((lag, 2))
-    where = np.zeros((lag, 2))
-    a_h, a, a_r = np.zeros(2), np.zeros(2), np.zeros(2)
+    seen = np.zeros((person.lag, 2))
+    where = np.zeros((person.lag, 2))
+    a_h, a, a_r, meant = np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(2)
     log_lik = np.empty(n_goals)
     gx, gy = goals[own, 0], goals[own, 1]
     d0 = _norm(gx - s[0], gy - s[1])
@@ -392,65 +466,28 @@ def _trial(own, lam, pause, release_conf, correct_conf, noise, start, goals, sys
     asked = False
     record = frames.shape[0] > 0
     while True:
-        # perceive, reaction_delay late: the robot's visible share of the last motion
-        if t >= 1:
-            k = (t - 1) % lag
-            seen[k, 0], seen[k, 1] = a[0] - a_h[0], a[1] - a_h[1]
-            where[k, 0], where[k, 1] = s[0] - dt * a[0], s[1] - dt * a[1]
-        if t >= lag:
-            k = (t - lag) % lag
-            if _norm(seen[k, 0], seen[k, 1]) > 1e-9:
-                for g in range(n_goals):
-                    log_lik[g] = obs_norm.beta_r * _reward(seen[k, 0], seen[k, 1], where[k, 0], where[k, 1],
-                                                           goals[g, 0], goals[g, 1], dt, sys_.lambda_e) - _log_z(
-                        where[k, 0], where[k, 1], goals[g, 0], goals[g, 1], actions, obs_norm, dt, sys_.lambda_e)
-                _posterior(o, log_lik, person.observer_floor)
-        # decide
-        rival = -math.inf
-        for g in range(n_goals):
-            if g != own:
-                rival = max(rival, o[g])
-        mode = CORRECT if rival >= correct_conf else RELEASE if o[own] >= release_conf else PUSH
-        # stick, then the joystick's dead zone and vmax
-        sx, sy = 0.0, 0.0
-        if mode != RELEASE:
-            ux, uy = _unit(gx - s[0], gy - s[1])
-            if mode == CORRECT:
-                wrong, top = 0, -math.inf
-                for g in range(n_goals):
-                    v = -1.0 if g == own else o[g]
-                    if v > top:
-                        wrong, top = g, v
-                wx, wy = _unit(goals[wrong, 0] - s[0], goals[wrong, 1] - s[1])
-                sx, sy = _unit(ux + (ux - wx), uy + (uy - wy))
-            else:
-                aim = person.keep * aim + person.shock_gain * (person.direction_sd * noise[pushes, 0])
-                tan = math.tan(aim)
-                dx, dy = _unit(ux + tan * -uy, uy + tan * ux)
-                magnitude = min(max(person.magnitude + person.magnitude_sd * noise[pushes, 1], 0.0), 1.0)
-                sx, sy = magnitude * dx, magnitude * dy
-                pushes += 1
-        deflection = _norm(sx, sy)
-        if deflection <= person.dead_zone:
-            a_h[0], a_h[1] = 0.0, 0.0
-        else:
-            gain = min(1.0, (deflection - person.dead_zone) / (1.0 - person.dead_zone))
-            a_h[0], a_h[1] = arena.vmax * (sx / deflection * gain), arena.vmax * (sy / deflection * gain)
+        _perceive(t, o, seen, where, a, meant, s, goals, dt, sys_.lambda_e, obs_norm, actions, person, log_lik)
+        mode = _decide(o, own, release_conf, correct_conf)
+        aim = _stick(mode, own, o, s, goals, person, arena.vmax, noise[pushes], aim, a_h, meant)
+        pushes += mode == PUSH
         if record:
             row = frames[t]
-            row[0], row[1], row[2], row[3], row[4], row[5] = time, 0.0, s[0], s[1], a_h[0], a_h[1]
+            row[cols.t], row[cols.lateness] = time, 0.0
+            for i in range(2):
+                row[cols.s + i], row[cols.a_h + i] = s[i], a_h[i]
             for g in range(n_goals):
-                row[10 + g] = b[g]
-                row[14 + n_goals + g] = o[g]
-            row[13 + n_goals] = mode
+                row[cols.belief + g] = b[g]
+                row[cols.sim_observer + g] = o[g]
+            row[cols.sim_mode] = mode
         counts[0] += o[own] >= release_conf
         counts[1] += mode == CORRECT
         counts[2] += mode != RELEASE
         # the robot's step (SharedAutonomy.step), then the world
         target, beta, leg, _, _ = _step(s, a_h, b, lam, goals, sys_, norm_, judge_norm, local, actions, a, a_r)
         if record:
-            row[6], row[7], row[8], row[9] = a_r[0], a_r[1], a[0], a[1]
-            row[10 + n_goals], row[11 + n_goals], row[12 + n_goals] = target, beta, leg
+            for i in range(2):
+                row[cols.a_r + i], row[cols.a + i] = a_r[i], a[i]
+            row[cols.theta_star], row[cols.beta], row[cols.legibility] = target, beta, leg
         effort += _norm(a_h[0], a_h[1])
         speed = _norm(a[0], a[1])
         vx, vy = (a[0] * (arena.vmax / speed), a[1] * (arena.vmax / speed)) if speed > arena.vmax else (a[0], a[1])
@@ -471,11 +508,11 @@ def _trial(own, lam, pause, release_conf, correct_conf, noise, start, goals, sys
             return
 
 
-def _trials(owns, lams, pauses, release_conf, correct_conf, noise, start, goals, sys_, norm_, judge_norm, obs_norm, local,
-            actions, person, arena, frames, summary, counts):
+def _trials(owns, lams, pauses, release_conf, correct_conf, noise, start, goals, sys_, norm_, judge_norm,
+            obs_norm, local, actions, person, arena, cols, frames, summary, counts):
     for i in nb.prange(owns.shape[0]):
         _trial(owns[i], lams[i], pauses[i], release_conf[i], correct_conf[i], noise[i], start, goals, sys_, norm_,
-               judge_norm, obs_norm, local, actions, person, arena, frames[i], summary[i], counts[i])
+               judge_norm, obs_norm, local, actions, person, arena, cols, frames[i], summary[i], counts[i])
 
 
 # Trials over all cores; and on one thread, for callers that parallelise themselves (lsa.sim.sweep's
@@ -554,20 +591,21 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
     obs_norm = make_normaliser(first.observer_model(preset), normaliser)
     keep = float(np.exp(-preset.dt / params.noise_time))
     person_scalars = Person(first.delay_frames(preset), keep, float(np.sqrt(1 - keep**2)), params.direction_sd,
-                            params.stick_magnitude, params.magnitude_sd, preset.dead_zone, params.answer_confidence,
-                            OBSERVER_FLOOR)
+                            params.stick_magnitude, params.magnitude_sd,
+                            stick_gain(params.stick_magnitude, preset.dead_zone), preset.dead_zone,
+                            params.answer_confidence, OBSERVER_FLOOR)
     lo = np.asarray(preset.workspace_lo, dtype=float) + preset.agent_radius
     hi = np.asarray(preset.workspace_hi, dtype=float) - preset.agent_radius
     arena = Arena(lo[0], lo[1], hi[0], hi[1], preset.goal_radius, preset.timeout, preset.vmax)
     noise = np.stack([stick_noise(p.seed, sp.trial, preset) for (_, p, _), sp in zip(people, specs, strict=True)])
-    columns = frame_columns(2, n_goals) + ["sim_mode"] + [f"sim_observer_{g}" for g in range(n_goals)]
+    columns, cols = frame_layout(n_goals)
     frame_store = np.zeros((n, noise.shape[1] if frames else 0, len(columns)))
     summary, counts = np.zeros((n, 7)), np.zeros((n, 3))
     _TRIALS[bool(parallel)](np.array([sp.goal for sp in specs]), system.lams, np.array([sp.pause for sp in specs]),
             np.array([p.release_confidence for _, p, _ in people]),
             np.array([p.correct_confidence for _, p, _ in people]), noise, preset.start_array(), system.goals,
-            system.system, system.normaliser, system.judge_normaliser, obs_norm, system.local, system.model.actions, person_scalars, arena,
-            frame_store, summary, counts)
+            system.system, system.normaliser, system.judge_normaliser, obs_norm, system.local, system.model.actions,
+            person_scalars, arena, cols, frame_store, summary, counts)
     rows = [_record(pid, person, session_seed, spec, summary[i], counts[i], preset.length_unit)
             for i, ((pid, person, session_seed), spec) in enumerate(zip(people, specs, strict=True))]
     trials = coerce_trials(pd.DataFrame(rows)[list(TRIAL_FIELDS)],

@@ -2,9 +2,15 @@
 
 The model, in the order it acts each control period:
 
-1. **Perception, delayed.** It sees the fused motion a and knows its own command a_H;
-   the robot's visible contribution is c = a − a_H (exactly a_R while it lets go).
-   It reacts to what it saw ``reaction_delay`` ago.
+1. **Perception, delayed.** It sees the fused motion a and knows the command it
+   *meant* to give, m (its push toward its goal without its own aiming and strength
+   noise, through the stick's dead zone); the robot's visible contribution is what
+   moved beyond that, c = a − m (exactly a_R while it lets go). It cannot know its own
+   noise: the part of a that the noise made, β(a_H − m), it reads as the robot's,
+   and so does the robot, whose belief that same noise moves (Eq. 2). Reading
+   c = a − a_H instead, with the noisy a_H it never perceives, would subtract its
+   noise, and its belief would move against the robot's. It reacts to what it saw
+   ``reaction_delay`` ago.
 2. **Observer filter.** A belief o(θ) over goals about where the *robot* is heading,
    updated with the kit's own Boltzmann model (Eq. 4) applied to c, at the
    participant's rationality ``observer_beta_r``. Ambiguous assistance (c small, or
@@ -69,6 +75,12 @@ MODES = ("push", "release", "correct")
 OBSERVER_FLOOR = 1e-4  # the observer never rules a goal out for good (the Eq. 2 floor of its belief)
 
 
+def stick_gain(deflection: float, dead_zone: float) -> float:
+    """The fraction of vmax a stick deflection commands through the radial dead zone
+    (as ``lsa.study.joystick.apply_dead_zone`` maps it: zero inside, rescaled above)."""
+    return 0.0 if deflection <= dead_zone else min(1.0, (deflection - dead_zone) / (1.0 - dead_zone))
+
+
 def stick_noise(seed: int, trial: int, preset) -> np.ndarray:
     """The standard-normal draws of one trial's pushing frames, ``(max frames, D)``:
     row k serves the k-th frame spent pushing, D − 1 aiming shocks then the magnitude."""
@@ -115,39 +127,48 @@ class SimulatedParticipant(Participant):
         self.noise = iter(stick_noise(self.seed, session.spec.trial, preset))
         self.log: dict[str, list] = {"sim_mode": [], **{f"sim_observer_{i}": [] for i in range(n)}}
         self.mode = "push"
+        self.meant = np.zeros(preset.dim)
 
-    def _perceive(self, trial: Trial) -> None:
+    def perceive(self, trial: Trial) -> None:
+        """Queue the robot's visible share of the last motion, c = a − m (m: the command it
+        meant, see the module doc), and update the observer with what it saw ``reaction_delay`` ago."""
         if trial.last is not None:
             rec = trial.last
-            self.delay.append((rec.action - rec.a_h, trial.state - trial.world.preset.dt * rec.action))
+            self.delay.append((rec.action - self.meant, trial.state - trial.world.preset.dt * rec.action))
         if len(self.delay) == self.delay.maxlen:
             seen, where = self.delay.popleft()
             if norm(seen) > 1e-9:
                 log_lik = self.observer.log_prob(seen, where, trial.system.goals)
                 self.o = update_belief_kernel(self.o, log_lik, OBSERVER_FLOOR)
 
-    def _decide(self, own: int) -> str:
+    def decide(self, own: int) -> str:
+        """The mode of this frame from the observer belief: correct, release or push."""
         others = np.delete(self.o, own)
         if others.size and others.max() >= self.correct_confidence:
             return "correct"
         return "release" if self.o[own] >= self.release_confidence else "push"
 
     def stick(self, trial: Trial) -> np.ndarray:
-        self._perceive(trial)
+        """Perceive, decide, then the stick deflection of this frame (before the dead zone)."""
+        self.perceive(trial)
         own, p = trial.true_goal, self.params
-        self.mode = self._decide(own)
+        self.mode = self.decide(own)
         self.log["sim_mode"].append(self.mode)
         for i, oi in enumerate(self.o):
             self.log[f"sim_observer_{i}"].append(float(oi))
+        preset = trial.world.preset
         if self.mode == "release":
-            return np.zeros(len(trial.state))
+            self.meant = np.zeros(len(trial.state))
+            return self.meant.copy()
         to_own = trial.direction_to_goal()
         if self.mode == "correct":
             wrong = int(np.argmax(np.where(np.arange(len(self.o)) == own, -1.0, self.o)))
             direction, magnitude = unit(to_own + (to_own - trial.direction_to(wrong))), 1.0
+            self.meant = preset.vmax * stick_gain(magnitude, preset.dead_zone) * direction
         else:
             z = next(self.noise)
-            direction = self._aim(to_own, trial.world.preset.dt, p.direction_sd * z[:-1])
+            self.meant = preset.vmax * stick_gain(p.stick_magnitude, preset.dead_zone) * to_own
+            direction = self._aim(to_own, preset.dt, p.direction_sd * z[:-1])
             magnitude = float(np.clip(p.stick_magnitude + p.magnitude_sd * z[-1], 0.0, 1.0))
         return magnitude * direction
 
