@@ -19,7 +19,7 @@ import pandas as pd
 from nbconvert.preprocessors import ExecutePreprocessor
 
 from lsa.data import paths
-from lsa.stats import paperdata, reported
+from lsa.stats import analysis, paperdata, reported
 from lsa.study import cohorts
 
 BUILD = paths.ROOT / "build" / "notebooks"
@@ -80,11 +80,19 @@ def synthetic_summary(name: str, title: str) -> list[str]:
         return []
     table = pd.read_csv(path)
     lines = [f"## {title}: SYNTHETIC cohort (simulated participants, not the paper's data)", "",
-             "| measure | test | contrast | statistic | p | p_corr | n |", "|---|---|---|---|---|---|---|"]
+             "| measure | test | contrast | means per condition | statistic | p | p_corr | n |",
+             "|---|---|---|---|---|---|---|---|"]
+    mean_cols = [c for c in table.columns if c.startswith("mean_")]
     for _, r in table.iterrows():
         contrast = r.get("contrast") if isinstance(r.get("contrast"), str) else ""
         p_corr = f"{r.p_corr:.4f}" if "p_corr" in r and pd.notna(r.get("p_corr")) else ""
-        lines.append(f"| {r.measure} | {r.test} | {contrast} | {r.statistic:.3f} | {r.p:.4g} | {p_corr} | {r.n:.0f} |")
+        means = " / ".join(f"{r[c]:.3g}" for c in mean_cols if pd.notna(r[c])) if r.test != "wilcoxon" else ""
+        lines.append(f"| {r.measure} | {r.test} | {contrast} | {means} | {r.statistic:.3f} | {r.p:.4g} | {p_corr} "
+                     f"| {r.n:.0f} |")
+    if table.measure.isin(list(analysis.PREDICTION_RULES)).any():
+        lines += ["", "Prediction accuracy is scored two ways: "
+                  + "; ".join(f"`{c}` against {why}" for c, (_, why) in analysis.PREDICTION_RULES.items())
+                  + ". The paper reports one number; the authors' script computed the second."]
     return lines + [""]
 
 

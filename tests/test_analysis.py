@@ -85,3 +85,18 @@ def test_correlations_match_scipy():
     assert table.loc["pearson", "statistic"] == pytest.approx(scipy.stats.pearsonr(t.intuitiveness, t.collaboration)[0])
     assert table.loc["spearman", "statistic"] == pytest.approx(scipy.stats.spearmanr(t.intuitiveness, t.collaboration)[0])
     assert (table.n == len(t)).all()
+
+
+def test_prediction_accuracy_is_scored_both_ways():
+    """Against θ* at the pause (the paper's wording) and against the participant's own goal (the authors' script)."""
+    base = dict(study="plane", participant="P01", phase=1, lam=0.0, understood=True, length_unit="px",
+                control_effort=1.0)
+    t = pd.DataFrame([{**base, "trial": 1, "true_goal": 1, "robot_goal_at_pause": 0, "inferred_goal_answer": 0},
+                      {**base, "trial": 2, "true_goal": 1, "robot_goal_at_pause": 1, "inferred_goal_answer": 1},
+                      {**base, "trial": 3, "true_goal": 0, "robot_goal_at_pause": 1, "inferred_goal_answer": 0},
+                      {**base, "trial": 4, "true_goal": 0, "robot_goal_at_pause": None, "inferred_goal_answer": None,
+                       "understood": None}])
+    d = analysis.add_derived_measures(t)
+    assert d.prediction_accuracy.tolist()[:3] == [1.0, 1.0, 0.0] and pd.isna(d.prediction_accuracy.iloc[3])
+    assert d.prediction_accuracy_own_goal.tolist()[:3] == [0.0, 1.0, 1.0] and pd.isna(d.prediction_accuracy_own_goal[3])
+    assert set(analysis.PREDICTION_RULES) <= set(analysis.PLANE_PHASE1_MEASURES)

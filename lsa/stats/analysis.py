@@ -41,19 +41,32 @@ P_METHOD_APPROX = "normal approx., continuity-corrected (ties or zeros, n > 13)"
 P_ALT_METHOD = "normal approx., no continuity correction"
 
 CR5_MEASURES = ("intuitiveness", "collaboration", "control_effort", "duration")
-PLANE_PHASE1_MEASURES = ("understanding_rate", "prediction_accuracy", "control_effort")
+PLANE_PHASE1_MEASURES = ("understanding_rate", "prediction_accuracy", "prediction_accuracy_own_goal", "control_effort")
+# The two rules for scoring the midpoint answer "which goal did the robot infer?": column -> what it is compared with.
+PREDICTION_RULES = {
+    "prediction_accuracy": ("robot_goal_at_pause", "θ* the robot held at the pause (the paper's wording, §IV-A)"),
+    "prediction_accuracy_own_goal": ("true_goal", "the participant's own goal (the authors' analyze_data.py)"),
+}
 PLANE_PHASE2_MEASURES = ("intuitiveness", "collaboration")
 # The paper reports CR5 effort in mm/s (the authors' unit); the kit logs the arm in metres.
 REPORT_SCALE = {"m": ("mm/s", 1000.0), "mm": ("mm/s", 1.0), "px": ("px/s", 1.0)}
 
 
 def add_derived_measures(trials: pd.DataFrame) -> pd.DataFrame:
-    """Add per-trial ``understanding_rate`` and ``prediction_accuracy`` (0/1, or NaN
-    where the trial had no midpoint questions) and report-unit control effort."""
+    """Add per-trial ``understanding_rate``, the prediction accuracy under both rules of
+    ``PREDICTION_RULES`` (0/1, or NaN where the trial had no midpoint questions) and
+    report-unit control effort.
+
+    ``prediction_accuracy`` scores the answer against θ* at the pause, as the paper words it;
+    ``prediction_accuracy_own_goal`` against the participant's own goal, as the authors'
+    analysis script does. They differ on trials where the robot held the wrong goal.
+    """
     out = trials.copy()
     out["understanding_rate"] = out["understood"].astype("Float64")
-    correct = out["inferred_goal_answer"] == out["robot_goal_at_pause"]
-    out["prediction_accuracy"] = correct.astype("Float64").where(out["inferred_goal_answer"].notna())
+    asked = out["inferred_goal_answer"].notna()
+    for column, (against, _) in PREDICTION_RULES.items():
+        correct = out["inferred_goal_answer"] == out[against]
+        out[column] = correct.astype("Float64").where(asked)
     units = out["length_unit"].unique()
     if len(units) != 1 or units[0] not in REPORT_SCALE:
         raise ValueError(f"trials mix or lack length units: {list(units)}")
