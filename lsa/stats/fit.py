@@ -1,0 +1,421 @@
+"""Maximum-likelihood user-model parameters (β_r, λ_e of Eqs. 4, 5) from logged frames.
+
+The paper says the user model's parameters "can alternatively be learned from
+demonstration data when available". Logged frames give (s, a_H, true goal θ_u).
+What the robot does with Eq. 4 is infer the goal (Eq. 2), so the fit maximises
+the likelihood of the true goal given each frame's input:
+
+    log P(θ_u | s, a_H) = ℓ(θ_u) − log Σ_θ exp ℓ(θ),   ℓ(θ) = β_r R(a_H, s, θ) − log Z(s, θ),
+
+the update of Eq. 2 from a uniform prior, one frame at a time. Idle frames
+(‖a_H‖ < ε) are left out, as the belief update leaves them out.
+
+Two forms of Eq. 4 (``ModelForm``):
+
+* **paper**: with the normaliser Z over the preset's action set, reward step
+  s + Δt·a (Eq. 5). λ_e enters only through Z, whose goal dependence is small
+  away from the goals, so it is weakly identified: its interval says so.
+* **authors**: the authors' code, without Z and with the velocity as a one-second
+  displacement, s + h·a with h = 1 s. Then
+  ℓ(θ) = β_r (‖θ − s‖ − ‖θ − s − h a‖) − β_r λ_e ‖a‖, and the last term is the
+  same for every goal: it cancels in the sum above, so λ_e is not identifiable
+  (``effort_cancels`` shows it numerically). Only β_r is fitted.
+
+Intervals are profile-likelihood 95 % intervals (the set where twice the
+log-likelihood drop stays below χ²₁(0.95) = 3.84). They treat frames as
+independent; consecutive frames of a trial are not, so on real logs they are
+narrower than a trial-level bootstrap would give. The held-out log-likelihood
+per frame (5 folds by trial) is the honest comparison.
+
+Command line::
+
+    python -m lsa.fit cr5 --data DIR --out FILE.csv
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import math
+
+import numba as nb
+import numpy as np
+import pandas as pd
+import scipy.optimize
+import scipy.special
+import scipy.stats
+
+from lsa.core.model import UserModel, action_grid, norm
+from lsa.core.presets import PAPER_CR5, StudyPreset
+
+CHI2_95 = float(scipy.stats.chi2.ppf(0.95, 1))  # 3.84: the profile-likelihood 95 % threshold (twice the drop)
+MIN_FRAMES = 30  # non-idle frames a participant needs before its parameters are fitted
+FOLDS = 5
+LOG_BETA_RANGE = 12.0  # search β_r within e^±12 of the model's current value
+LAMBDA_E_MAX = 10.0  # s: the λ_e search range is [0, LAMBDA_E_MAX]
+
+
+class FitError(ValueError):
+    """Data that cannot be fitted (e.g. too few non-idle frames), naming the participant."""
+
+
+@dataclass(frozen=True)
+class ModelForm:
+    """One form of Eq. 4 to fit, with the values the kit or the authors use today.
+
+    ``horizon`` (s) is the reward's step: s + horizon·a. ``normalised``: Z over ``actions``.
+    ``beta_r`` (1/length) and ``lambda_e`` (s) are the current values; ``eps`` the idle threshold.
+    """
+
+    name: str
+    horizon: float
+    normalised: bool
+    actions: np.ndarray
+    beta_r: float
+    lambda_e: float
+    eps: float
+    source: str
+
+    def model(self, beta_r: float, lambda_e: float) -> UserModel:
+        return UserModel(beta_r=beta_r, lambda_e=lambda_e, dt=self.horizon, actions=self.actions)
+
+
+def paper_form(preset: StudyPreset = PAPER_CR5) -> ModelForm:
+    """Eq. 4 as the paper writes it, with ``preset``'s action set, Δt and current β_r, λ_e."""
+    return ModelForm("paper", preset.dt, True, action_grid(preset.vmax, preset.dim, preset.n_directions,
+                                                           preset.n_speeds),
+                     preset.beta_r, preset.lambda_e, preset.eps, f"{preset.name}: Z, s + Δt·a")
+
+
+def authors_form(preset: StudyPreset = PAPER_CR5, length_per_mm: float = 1e-3) -> ModelForm:
+    """The authors' Eq. 4: no Z, s + 1 s·a, β_r = 0.1 /mm, λ_e = 1 (authors-code.md), in ``preset``'s unit."""
+    return ModelForm("authors", 1.0, False, action_grid(preset.vmax, preset.dim, 8, 1), 0.1 / length_per_mm, 1.0,
+                     0.01 * length_per_mm, "authors' code: no Z, s + 1 s·a, β_r = 0.1/mm")
+
+
+@dataclass(frozen=True)
+class Frames:
+    """Non-idle frames to fit: state, input, index of the true goal, trial key (for folds), participant."""
+
+    s: np.ndarray
+    a: np.ndarray
+    goal: np.ndarray
+    trial: np.ndarray
+    participant: np.ndarray
+
+    def __len__(self) -> int:
+        return self.goal.shape[0]
+
+    def subset(self, keep) -> Frames:
+        return Frames(self.s[keep], self.a[keep], self.goal[keep], self.trial[keep], self.participant[keep])
+
+
+def frames_to_fit(frames: pd.DataFrame, trials: pd.DataFrame, eps: float) -> Frames:
+    """The non-idle frames (‖a_H‖ ≥ ``eps``) of a frame table, each with its trial's true goal."""
+    axes = [c[-1] for c in frames.columns if c.startswith("s_")]
+    goals = trials.set_index(["participant", "trial"])["true_goal"]
+    key = pd.MultiIndex.from_arrays([frames["participant"], frames["trial"]])
+    missing = ~key.isin(goals.index)
+    if missing.any():
+        p, t = key[np.flatnonzero(missing)[0]]
+        raise FitError(f"participant {p} trial {t} has frames but no trial record (true goal unknown)")
+    a = frames[[f"a_h_{c}" for c in axes]].to_numpy(float)
+    moving = norm(a) >= eps
+    codes = pd.factorize(key)[0]
+    return Frames(frames[[f"s_{c}" for c in axes]].to_numpy(float)[moving], a[moving],
+                  goals.loc[key].to_numpy(int)[moving], codes[moving], frames["participant"].to_numpy()[moving])
+
+
+class GoalLikelihood:
+    """log P(θ_u | s, a_H) per frame for one form of Eq. 4 (see the module doc).
+
+    The progress terms do not depend on β_r or λ_e, so they are computed once;
+    each evaluation is then a few array operations.
+    """
+
+    def __init__(self, form: ModelForm, data: Frames, goals):
+        self.form, self.data = form, data
+        self.goals = np.asarray(goals, dtype=float)
+        self.model = form.model(1.0, 0.0)  # λ_e = 0: reward_kernel gives the progress alone
+        self.progress = self.model.reward_kernel(data.a, data.s, self.goals, norm(data.a))  # (N, G)
+        self.speed = norm(data.a)
+        if form.normalised:  # progress of every action of the set at every frame, (N, G, M)
+            self.action_progress = np.ascontiguousarray(np.moveaxis(self.model.reward_kernel(
+                form.actions, data.s[:, None, :], self.goals, self.model.action_speeds), 1, 2))
+
+    def log_normaliser(self, beta_r: float, lambda_e: float) -> np.ndarray:
+        """log Z(s, θ) of Eq. 4 at every frame, (N, G)."""
+        return _log_z(self.action_progress, self.model.action_speeds, beta_r, lambda_e)[0]
+
+    def per_frame(self, beta_r: float, lambda_e: float) -> np.ndarray:
+        return self._terms(beta_r, lambda_e, derivatives=False)
+
+    def total(self, beta_r: float, lambda_e: float) -> float:
+        return float(self.per_frame(beta_r, lambda_e).sum())
+
+    def score(self, beta_r: float, lambda_e: float) -> tuple[float, float, float]:
+        """The total log-likelihood and its first and second derivatives in β_r."""
+        return self._terms(beta_r, lambda_e, derivatives=True)
+
+    def _terms(self, beta_r, lambda_e, derivatives):
+        reward = self.progress - lambda_e * self.speed[:, None]
+        ell, d1, d2 = beta_r * reward, reward, np.zeros_like(reward)
+        if self.form.normalised:
+            log_z, mean, var = _log_z(self.action_progress, self.model.action_speeds, beta_r, lambda_e)
+            ell, d1, d2 = ell - log_z, d1 - mean, -var
+        log_p = ell - scipy.special.logsumexp(ell, axis=1, keepdims=True)
+        rows = np.arange(ell.shape[0]), self.data.goal
+        log_post = log_p[rows]
+        if not derivatives:
+            return log_post
+        p = np.exp(log_p)
+        mean_d1 = (p * d1).sum(axis=1)
+        grad = d1[rows] - mean_d1
+        hess = d2[rows] - (p * d2).sum(axis=1) - ((p * d1**2).sum(axis=1) - mean_d1**2)
+        return float(log_post.sum()), float(grad.sum()), float(hess.sum())
+
+
+@nb.njit(cache=True, fastmath=True)
+def _log_z(progress, speeds, beta_r, lambda_e):
+    """log Z(s, θ) of Eq. 4 (``UserModel.log_normaliser_kernel`` on progress computed once), with its first two
+    derivatives in β_r: E[r] and Var[r] of the reward r under π_H. ``progress`` is (N, G, M); returns (3, N, G)."""
+    n, g_count, m_count = progress.shape
+    out = np.empty((3, n, g_count))
+    r = np.empty(m_count)
+    for i in range(n):
+        for g in range(g_count):
+            top = -math.inf
+            for j in range(m_count):
+                r[j] = progress[i, g, j] - lambda_e * speeds[j]
+                top = max(top, beta_r * r[j])
+            acc, first, second = 0.0, 0.0, 0.0
+            for j in range(m_count):
+                w = math.exp(beta_r * r[j] - top)
+                acc += w
+                first += w * r[j]
+                second += w * r[j] * r[j]
+            mean = first / acc
+            out[0, i, g], out[1, i, g], out[2, i, g] = top + math.log(acc), mean, second / acc - mean * mean
+    return out
+
+
+def effort_cancels(form: ModelForm, data: Frames, goals, beta_r: float | None = None) -> float:
+    """Largest change in per-frame log P(θ_u | s, a_H) when λ_e goes from 0 to 10 s at β_r: zero up to
+    rounding for a form without Z (the effort term is the same for every goal), not for one with Z."""
+    like = GoalLikelihood(form, data, goals)
+    b = form.beta_r if beta_r is None else beta_r
+    return float(np.max(np.abs(like.per_frame(b, 0.0) - like.per_frame(b, LAMBDA_E_MAX))))
+
+
+@dataclass(frozen=True)
+class Estimate:
+    beta_r: float
+    beta_r_lo: float
+    beta_r_hi: float
+    lambda_e: float
+    lambda_e_lo: float
+    lambda_e_hi: float
+    loglik: float
+    converged: bool
+    note: str
+
+
+def _best_beta(like: GoalLikelihood, lambda_e: float, lo: float, hi: float):
+    """The best log β_r in [lo, hi]: trust-region Newton (scipy) on x = log β_r with the analytic
+    derivatives of ``GoalLikelihood.score``; returns (x, log-likelihood, converged)."""
+    cache = {}
+
+    def terms(x):
+        key = float(x[0])
+        if key not in cache:
+            b = np.exp(key)
+            ll, g, h = like.score(b, lambda_e)
+            cache[key] = (-ll, np.array([-b * g]), np.array([[-(b * b * h + b * g)]]))
+        return cache[key]
+
+    start = float(np.clip(np.log(like.form.beta_r), lo, hi))
+    res = scipy.optimize.minimize(lambda x: terms(x)[0], [start], jac=lambda x: terms(x)[1],
+                                  hess=lambda x: terms(x)[2], method="trust-exact", options={"gtol": 1e-6})
+    x = float(res.x[0])
+    if not lo <= x <= hi:  # the optimum lies beyond the search range: its edge is the best allowed value
+        x = float(np.clip(x, lo, hi))
+        return x, like.total(np.exp(x), lambda_e), False
+    # trust-exact stops short of gtol when the step shrinks below rounding; a zero-gradient point is still the optimum
+    ok = bool(res.success) or abs(float(terms(res.x)[1][0])) < 1e-6 * max(1.0, abs(float(res.fun)))
+    return x, -float(res.fun), ok
+
+
+def _beta_bound(like: GoalLikelihood, lambda_e: float, best_x: float, best_ll: float, edge: float):
+    """Where the log-likelihood in x = log β_r drops by CHI2_95 / 2 on the side of ``edge``: Newton
+    (scipy's root_scalar) from a step of the curvature's width; (edge, False) if it never does before edge."""
+    target = best_ll - CHI2_95 / 2
+
+    def gap(x):
+        b = np.exp(x)
+        ll, g, _ = like.score(b, lambda_e)
+        return ll - target, b * g
+
+    if gap(edge)[0] > 0:
+        return edge, False
+    b = np.exp(best_x)
+    _, g, h = like.score(b, lambda_e)
+    curvature = -(b * b * h + b * g)
+    step = np.sqrt(CHI2_95 / max(curvature, 1e-12))
+    start = best_x + np.sign(edge - best_x) * min(step, abs(edge - best_x))
+    res = scipy.optimize.root_scalar(gap, x0=start, fprime=True, method="newton", xtol=1e-9)
+    if res.converged and min(best_x, edge) <= res.root <= max(best_x, edge) and (res.root - best_x) * (edge - best_x) > 0:
+        return float(res.root), True
+    f = lambda x: like.total(np.exp(x), lambda_e)  # noqa: E731  (Newton strayed: bracket instead)
+    return _profile_bound(f, best_x, best_ll, edge)
+
+
+def _profile_bound(f, best_x, best_ll, edge) -> tuple[float, bool]:
+    """Where the profile log-likelihood f drops by CHI2_95 / 2 between best_x and edge; (edge, False) if it never does."""
+    gap = lambda x: f(x) - (best_ll - CHI2_95 / 2)  # noqa: E731
+    if gap(edge) > 0:
+        return edge, False
+    return float(scipy.optimize.brentq(gap, min(best_x, edge), max(best_x, edge), xtol=1e-7)), True
+
+
+def fit(form: ModelForm, data: Frames, goals, *, fit_lambda_e: bool = False, who: str = "pooled") -> Estimate:
+    """Maximum-likelihood β_r (and, with ``fit_lambda_e``, λ_e) with profile-likelihood 95 % intervals.
+
+    Without Z, λ_e cancels and keeps its current value (``fit_lambda_e`` is refused). With Z it is
+    weakly identified (see ``lambda_e_profile``); jointly it costs about 20 times a β_r fit. A fit whose
+    optimum sits on the search range's edge, or whose interval never closes, is reported in
+    ``converged`` and ``note``, never as NaN.
+    """
+    if len(data) < MIN_FRAMES:
+        raise FitError(f"participant {who}: {len(data)} non-idle frames, need at least {MIN_FRAMES}")
+    if fit_lambda_e and not form.normalised:
+        raise ValueError(f"λ_e cancels in the {form.name!r} form (no Z): it cannot be fitted")
+    like = GoalLikelihood(form, data, goals)
+    centre = np.log(form.beta_r)
+    lo, hi = centre - LOG_BETA_RANGE, centre + LOG_BETA_RANGE
+    notes = []
+    if fit_lambda_e:
+        res = scipy.optimize.minimize(lambda p: -like.total(np.exp(p[0]), p[1]), [centre, form.lambda_e],
+                                      method="L-BFGS-B", bounds=[(lo, hi), (0.0, LAMBDA_E_MAX)])
+        x, lam, ll, ok = float(res.x[0]), float(res.x[1]), -float(res.fun), bool(res.success)
+        if not ok:
+            notes.append(f"L-BFGS-B: {res.message}")
+        prof_b = lambda v: _best_lambda(like, np.exp(v))[1]  # noqa: E731
+        prof_l = lambda v: _best_beta(like, v, lo, hi)[1]  # noqa: E731
+        lam_lo, closed_lo = _profile_bound(prof_l, lam, ll, 0.0)
+        lam_hi, closed_hi = _profile_bound(prof_l, lam, ll, LAMBDA_E_MAX)
+        if not closed_lo and lam_lo == 0.0 and lam < 1e-9:
+            closed_lo = True  # the boundary value itself is the estimate
+        if not (closed_lo and closed_hi):
+            notes.append("λ_e interval reaches the search range [0, 10 s]: weakly identified")
+    else:
+        lam = form.lambda_e
+        x, ll, ok = _best_beta(like, lam, lo, hi)
+        if not ok:
+            notes.append("Newton (trust-exact) did not converge")
+        lam_lo, lam_hi = lam, lam
+        notes.append("λ_e cancels without Z: not fitted" if not form.normalised
+                     else f"λ_e fixed at {lam:g} s (weakly identified: lambda_e_profile)")
+    if min(x - lo, hi - x) < 1e-3:
+        ok = False
+        notes.append("β_r at the edge of its search range")
+    if fit_lambda_e:
+        b_lo, c_lo = _profile_bound(prof_b, x, ll, lo)
+        b_hi, c_hi = _profile_bound(prof_b, x, ll, hi)
+    else:
+        b_lo, c_lo = _beta_bound(like, lam, x, ll, lo)
+        b_hi, c_hi = _beta_bound(like, lam, x, ll, hi)
+    if not (c_lo and c_hi):
+        ok = False
+        notes.append("β_r interval open at the search range")
+    return Estimate(float(np.exp(x)), float(np.exp(b_lo)), float(np.exp(b_hi)), lam, lam_lo, lam_hi, ll, ok,
+                    "; ".join(notes))
+
+
+def _best_lambda(like: GoalLikelihood, beta_r: float):
+    res = scipy.optimize.minimize_scalar(lambda v: -like.total(beta_r, v), bounds=(0.0, LAMBDA_E_MAX),
+                                         method="bounded", options={"xatol": 1e-6})
+    return float(res.x), -float(res.fun)
+
+
+def lambda_e_profile(form: ModelForm, data: Frames, goals, values) -> pd.DataFrame:
+    """Profile log-likelihood of λ_e: at each value, β_r at its best. Columns lambda_e, beta_r, loglik, drop
+    (below the best value; the 95 % interval is where drop < CHI2_95 / 2 = 1.92)."""
+    like = GoalLikelihood(form, data, goals)
+    centre = np.log(form.beta_r)
+    rows = []
+    for v in values:
+        x, ll, _ = _best_beta(like, float(v), centre - LOG_BETA_RANGE, centre + LOG_BETA_RANGE)
+        rows.append({"lambda_e": float(v), "beta_r": float(np.exp(x)), "loglik": ll})
+    out = pd.DataFrame(rows)
+    return out.assign(drop=out.loglik.max() - out.loglik)
+
+
+def heldout_loglik(form: ModelForm, data: Frames, goals, folds: int = FOLDS, seed: int = 0) -> float:
+    """Mean log P(θ_u | s, a_H) per frame on held-out trials: fit on the other folds of trials, score each fold."""
+    trials = np.unique(data.trial)
+    if trials.size < folds:
+        raise FitError(f"{trials.size} trials with non-idle frames, need at least {folds} for {folds}-fold validation")
+    fold_of = dict(zip(np.random.default_rng(seed).permutation(trials), np.arange(trials.size) % folds, strict=True))
+    which = np.array([fold_of[t] for t in data.trial])
+    total = 0.0
+    for k in range(folds):
+        train, test = data.subset(which != k), data.subset(which == k)
+        est = _point(form, train, goals)
+        total += GoalLikelihood(form, test, goals).total(est[0], est[1])
+    return total / len(data)
+
+
+def _point(form: ModelForm, data: Frames, goals) -> tuple[float, float]:
+    like = GoalLikelihood(form, data, goals)
+    centre = np.log(form.beta_r)
+    x, _, _ = _best_beta(like, form.lambda_e, centre - LOG_BETA_RANGE, centre + LOG_BETA_RANGE)
+    return float(np.exp(x)), form.lambda_e
+
+
+def simulate_frames(form: ModelForm, goals, beta_r: float, lambda_e: float, n: int, seed: int, lo, hi) -> pd.DataFrame:
+    """SYNTHETIC frames for parameter recovery: states uniform in the box [lo, hi], a true goal per frame
+    uniform over ``goals``, and a_H drawn from Eq. 4 over the form's action set (its exact π_H there).
+    Returns a frame table and its trial table (each frame its own trial), as ``fit_table`` reads them."""
+    rng = np.random.default_rng(seed)
+    goals = np.asarray(goals, dtype=float)
+    s = rng.uniform(lo, hi, (n, goals.shape[1]))
+    goal = rng.integers(goals.shape[0], size=n)
+    model = form.model(beta_r, lambda_e)
+    reward = model.reward_kernel(form.actions, s[:, None, :], goals[goal][:, None, :], model.action_speeds)[..., 0]
+    p = np.exp(beta_r * reward - scipy.special.logsumexp(beta_r * reward, axis=1, keepdims=True))
+    pick = (p.cumsum(axis=1) < rng.uniform(size=(n, 1))).sum(axis=1)
+    a = form.actions[np.minimum(pick, len(form.actions) - 1)]
+    axes = "xyz"[: goals.shape[1]]
+    frames = pd.DataFrame({"participant": "S01", "trial": np.arange(1, n + 1),
+                           **{f"s_{c}": s[:, i] for i, c in enumerate(axes)},
+                           **{f"a_h_{c}": a[:, i] for i, c in enumerate(axes)}})
+    trials = pd.DataFrame({"participant": "S01", "trial": np.arange(1, n + 1), "true_goal": goal})
+    return frames, trials
+
+
+def fit_table(frames: pd.DataFrame, trials: pd.DataFrame, goals, forms, *, progress: bool = True) -> pd.DataFrame:
+    """One row per participant and form, plus a ``pooled`` row per form.
+
+    Columns: participant, model, beta_r, beta_r_lo, beta_r_hi, lambda_e, lambda_e_lo, lambda_e_hi, frames,
+    loglik_heldout (fitted values, 5 folds by trial), current_beta_r, current_lambda_e, loglik_current
+    (today's values on the same frames), loglik_chance (log 1/G), converged, note. Log-likelihoods are nats per frame.
+    """
+    from tqdm.auto import tqdm
+
+    rows = []
+    people = sorted(pd.unique(frames["participant"]))
+    jobs = [(f, p) for f in forms for p in [*people, "pooled"]]
+    for form, who in tqdm(jobs, desc="fitting", disable=not progress):
+        data = frames_to_fit(frames, trials, form.eps)
+        if who != "pooled":
+            data = data.subset(data.participant == who)
+        est = fit(form, data, goals, who=who)
+        current = GoalLikelihood(form, data, goals).total(form.beta_r, form.lambda_e) / len(data)
+        rows.append({"participant": who, "model": form.name, "beta_r": est.beta_r, "beta_r_lo": est.beta_r_lo,
+                     "beta_r_hi": est.beta_r_hi, "lambda_e": est.lambda_e, "lambda_e_lo": est.lambda_e_lo,
+                     "lambda_e_hi": est.lambda_e_hi, "frames": len(data),
+                     "loglik_heldout": heldout_loglik(form, data, goals), "current_beta_r": form.beta_r,
+                     "current_lambda_e": form.lambda_e, "loglik_current": current,
+                     "loglik_chance": -np.log(len(goals)), "converged": est.converged, "note": est.note,
+                     "source": form.source})
+    return pd.DataFrame(rows)

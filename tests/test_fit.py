@@ -1,0 +1,81 @@
+"""lsa.stats.fit: maximum-likelihood β_r of Eq. 4, its intervals, recovery on synthetic frames, the command."""
+
+import numpy as np
+import pytest
+
+import lsa
+from lsa import fit as fit_command
+from lsa.stats import fit, paperdata
+
+GOALS = np.asarray(paperdata.AUTHORS_GOALS)
+LO, HI = (0.45, -0.15, 0.32), (0.70, 0.10, 0.45)  # m: around the two goals, inside the CR5 box
+
+
+@pytest.fixture(scope="module")
+def small_paper_form():
+    # the paper's Eq. 4 with a coarser action set (the test's cost), the preset's Δt, β_r and λ_e
+    return fit.paper_form(lsa.PAPER_CR5.replace(n_directions=32, n_speeds=2))
+
+
+def _data(form, seed, n=300, beta_r=3000.0):
+    frames, trials = fit.simulate_frames(form, GOALS, beta_r, form.lambda_e, n, seed, LO, HI)
+    return fit.frames_to_fit(frames, trials, form.eps)
+
+
+def test_beta_r_is_recovered_inside_its_interval_in_at_least_90_percent_of_50_seeds(small_paper_form):
+    inside = []
+    for seed in range(50):
+        est = fit.fit(small_paper_form, _data(small_paper_form, seed), GOALS)
+        assert est.converged, est.note
+        inside.append(est.beta_r_lo <= 3000.0 <= est.beta_r_hi)
+    assert np.mean(inside) >= 0.9, f"covered in {np.mean(inside):.0%} of seeds"
+
+
+def test_the_interval_is_where_twice_the_drop_is_chi2(small_paper_form):
+    data = _data(small_paper_form, 1)
+    est = fit.fit(small_paper_form, data, GOALS)
+    like = fit.GoalLikelihood(small_paper_form, data, GOALS)
+    for bound in (est.beta_r_lo, est.beta_r_hi):
+        assert 2 * (est.loglik - like.total(bound, est.lambda_e)) == pytest.approx(fit.CHI2_95, abs=1e-4)
+    assert like.total(est.beta_r * 1.01, est.lambda_e) < est.loglik > like.total(est.beta_r / 1.01, est.lambda_e)
+
+
+def test_the_likelihood_is_eq_2_from_a_uniform_prior(small_paper_form):
+    data = _data(small_paper_form, 2, n=20)
+    like = fit.GoalLikelihood(small_paper_form, data, GOALS)
+    model = small_paper_form.model(2500.0, 0.02)
+    for i in range(len(data)):
+        b = lsa.update_belief([0.5, 0.5], model, data.a[i], data.s[i], GOALS, floor=0.0)
+        assert like.per_frame(2500.0, 0.02)[i] == pytest.approx(np.log(b[data.goal[i]]), abs=1e-10)
+
+
+def test_without_z_the_effort_weight_cancels_and_with_z_it_does_not(small_paper_form):
+    data = _data(small_paper_form, 3)
+    assert fit.effort_cancels(fit.authors_form(), data, GOALS) < 1e-12
+    assert fit.effort_cancels(small_paper_form, data, GOALS) > 1e-3
+    with pytest.raises(ValueError, match="cancels"):
+        fit.fit(fit.authors_form(), data, GOALS, fit_lambda_e=True)
+
+
+def test_too_few_frames_names_the_participant(small_paper_form):
+    with pytest.raises(fit.FitError, match="participant P07: 5 non-idle frames"):
+        fit.fit(small_paper_form, _data(small_paper_form, 4, n=5), GOALS, who="P07")
+
+
+def test_a_fit_on_its_search_edge_says_so():
+    # inputs straight at the true goal from far away: the likelihood keeps rising with β_r
+    form = fit.authors_form()
+    s = np.tile([0.30, -0.025, 0.50], (40, 1))
+    goal = np.arange(40) % 2
+    a = 0.05 * (GOALS[goal] - s) / np.linalg.norm(GOALS[goal] - s, axis=1, keepdims=True)
+    data = fit.Frames(s, a, goal, np.arange(40), np.full(40, "P01"))
+    est = fit.fit(form, data, GOALS)
+    assert not est.converged and "edge" in est.note and np.isfinite(est.beta_r)
+
+
+def test_the_command_refuses_a_folder_without_logs_in_one_line(tmp_path, capsys):
+    assert fit_command.main.__module__ == "lsa.fit"
+    from lsa import cli
+    assert cli.run(fit_command.main, ["cr5", "--data", str(tmp_path), "--out", str(tmp_path / "x.csv")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "no participant files" in err[0]
