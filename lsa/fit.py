@@ -5,10 +5,10 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-import numpy as np
+import pandas as pd
 
 from lsa import cli
-from lsa.stats import fit, paperdata
+from lsa.stats import fit, paperdata, replay
 
 
 def main(argv=None) -> int:
@@ -16,15 +16,18 @@ def main(argv=None) -> int:
     parser.add_argument("study", choices=["cr5"])
     parser.add_argument("--data", required=True, help="folder of the authors' published CR5 logs (P*.json)")
     parser.add_argument("--out", required=True, help="CSV file for the fitted parameters")
-    parser.add_argument("--models", default="authors,paper", help="comma-separated forms of Eq. 4: authors, paper")
+    parser.add_argument("--presets", default="authors_cr5,paper_cr5",
+                        help="comma-separated presets whose form of Eq. 4 is fitted (default: authors_cr5,paper_cr5)")
     args = parser.parse_args(argv)
-    forms = {"authors": fit.authors_form, "paper": fit.paper_form}
-    names = [m.strip() for m in args.models.split(",") if m.strip()]
-    unknown = [m for m in names if m not in forms]
-    if unknown or not names:
-        parser.error(f"--models: unknown form(s) {unknown or names}; choose from {', '.join(forms)}")
-    trials, frames = paperdata.read_cr5_study(args.data)
-    table = fit.fit_table(frames, trials, np.asarray(paperdata.AUTHORS_GOALS), [forms[m]() for m in names])
+    names = [m.strip() for m in args.presets.split(",") if m.strip()]
+    if not names:
+        parser.error("--presets: name at least one preset")
+    presets = [replay.at_geometry(replay.preset_named(n)) for n in names]  # the geometry the logs were recorded in
+    tables = []
+    for preset in presets:
+        trials, frames = paperdata.read_cr5_study(args.data, length_unit=preset.length_unit)
+        tables.append(fit.fit_table(frames, trials, preset.goals_array(), [fit.form_of(preset)]))
+    table = pd.concat(tables, ignore_index=True)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     table.to_csv(args.out, index=False, float_format="%.6g")
     print(f"wrote {len(table)} rows to {args.out}")

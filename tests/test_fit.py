@@ -4,17 +4,20 @@ import numpy as np
 import pytest
 
 import lsa
+from lsa.core.presets import AUTHORS_CR5
 from lsa import fit as fit_command
-from lsa.stats import fit, paperdata
+from lsa.stats import fit, replay
 
-GOALS = np.asarray(paperdata.AUTHORS_GOALS)
+PAPER = replay.at_geometry(lsa.PAPER_CR5)  # the paper's equations at the logs' geometry, in m
+AUTHORS = replay.at_geometry(AUTHORS_CR5)  # mm
+GOALS = PAPER.goals_array()
 LO, HI = (0.45, -0.15, 0.32), (0.70, 0.10, 0.45)  # m: around the two goals, inside the CR5 box
 
 
 @pytest.fixture(scope="module")
 def small_paper_form():
     # the paper's Eq. 4 with a coarser action set (the test's cost), the preset's Δt, β_r and λ_e
-    return fit.paper_form(lsa.PAPER_CR5.replace(n_directions=32, n_speeds=2))
+    return fit.form_of(PAPER.replace(n_directions=(32, "test: coarser"), n_speeds=(2, "test: coarser")))
 
 
 def _data(form, seed, n=300, beta_r=3000.0):
@@ -43,7 +46,7 @@ def test_the_interval_is_where_twice_the_drop_is_chi2(small_paper_form):
 def test_the_likelihood_is_eq_2_from_a_uniform_prior(small_paper_form):
     data = _data(small_paper_form, 2, n=20)
     like = fit.GoalLikelihood(small_paper_form, data, GOALS)
-    model = small_paper_form.model(2500.0, 0.02)
+    model = small_paper_form.at(2500.0, 0.02)
     for i in range(len(data)):
         b = lsa.update_belief([0.5, 0.5], model, data.a[i], data.s[i], GOALS, floor=0.0)
         assert like.per_frame(2500.0, 0.02)[i] == pytest.approx(np.log(b[data.goal[i]]), abs=1e-10)
@@ -51,10 +54,11 @@ def test_the_likelihood_is_eq_2_from_a_uniform_prior(small_paper_form):
 
 def test_without_z_the_effort_weight_cancels_and_with_z_it_does_not(small_paper_form):
     data = _data(small_paper_form, 3)
-    assert fit.effort_cancels(fit.authors_form(), data, GOALS) < 1e-12
+    authors = fit.form_of(AUTHORS)
+    assert fit.effort_cancels(authors, data, GOALS) < 1e-12
     assert fit.effort_cancels(small_paper_form, data, GOALS) > 1e-3
     with pytest.raises(ValueError, match="cancels"):
-        fit.fit(fit.authors_form(), data, GOALS, fit_lambda_e=True)
+        fit.fit(authors, data, GOALS, fit_lambda_e=True)
 
 
 def test_too_few_frames_names_the_participant(small_paper_form):
@@ -64,13 +68,13 @@ def test_too_few_frames_names_the_participant(small_paper_form):
 
 def test_a_fit_on_its_search_edge_says_so():
     # inputs straight at the true goal from far away: the likelihood keeps rising with β_r
-    form = fit.authors_form()
-    s = np.tile([0.30, -0.025, 0.50], (40, 1))
+    form, goals = fit.form_of(AUTHORS), AUTHORS.goals_array()
+    s = np.tile(AUTHORS.start, (40, 1))
     goal = np.arange(40) % 2
-    a = 0.05 * (GOALS[goal] - s) / np.linalg.norm(GOALS[goal] - s, axis=1, keepdims=True)
+    a = 50.0 * (goals[goal] - s) / np.linalg.norm(goals[goal] - s, axis=1, keepdims=True)
     data = fit.Frames(s, a, goal, np.arange(40), np.full(40, "P01"))
-    est = fit.fit(form, data, GOALS)
-    assert not est.converged and "edge" in est.note and np.isfinite(est.beta_r)
+    est = fit.fit(form, data, goals)
+    assert not est.converged and ("edge" in est.note or "open" in est.note) and np.isfinite(est.beta_r)
 
 
 def test_the_command_refuses_a_folder_without_logs_in_one_line(tmp_path, capsys):

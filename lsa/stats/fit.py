@@ -10,12 +10,12 @@ the likelihood of the true goal given each frame's input:
 the update of Eq. 2 from a uniform prior, one frame at a time. Idle frames
 (‖a_H‖ < ε) are left out, as the belief update leaves them out.
 
-Two forms of Eq. 4 (``ModelForm``):
+Two forms of Eq. 4 (``ModelForm``, read from a preset by ``form_of``):
 
-* **paper**: with the normaliser Z over the preset's action set, reward step
+* **paper** (PAPER_CR5): with the normaliser Z over the preset's action set, reward step
   s + Δt·a (Eq. 5). λ_e enters only through Z, whose goal dependence is small
   away from the goals, so it is weakly identified: its interval says so.
-* **authors**: the authors' code, without Z and with the velocity as a one-second
+* **authors** (AUTHORS_CR5): the authors' code, without Z and with the velocity as a one-second
   displacement, s + h·a with h = 1 s. Then
   ℓ(θ) = β_r (‖θ − s‖ − ‖θ − s − h a‖) − β_r λ_e ‖a‖, and the last term is the
   same for every goal: it cancels in the sum above, so λ_e is not identifiable
@@ -45,8 +45,9 @@ import scipy.optimize
 import scipy.special
 import scipy.stats
 
-from lsa.core.model import UserModel, action_grid, norm
-from lsa.core.presets import PAPER_CR5, StudyPreset
+from lsa.core.assist import user_model
+from lsa.core.model import UserModel, norm
+from lsa.core.presets import StudyPreset
 
 CHI2_95 = float(scipy.stats.chi2.ppf(0.95, 1))  # 3.84: the profile-likelihood 95 % threshold (twice the drop)
 MIN_FRAMES = 30  # non-idle frames a participant needs before its parameters are fitted
@@ -61,36 +62,48 @@ class FitError(ValueError):
 
 @dataclass(frozen=True)
 class ModelForm:
-    """One form of Eq. 4 to fit, with the values the kit or the authors use today.
+    """The form of Eq. 4 a preset uses, with its current β_r and λ_e (``form_of``).
 
-    ``horizon`` (s) is the reward's step: s + horizon·a. ``normalised``: Z over ``actions``.
-    ``beta_r`` (1/length) and ``lambda_e`` (s) are the current values; ``eps`` the idle threshold.
+    ``model`` is the preset's user model (``lsa.core.assist.user_model``): its reward horizon h
+    (s + h·a), its normaliser or none, its action set; ``eps`` the idle threshold, ``length_unit``
+    the unit the frames must be in.
     """
 
     name: str
-    horizon: float
-    normalised: bool
-    actions: np.ndarray
-    beta_r: float
-    lambda_e: float
+    model: UserModel
     eps: float
-    source: str
+    length_unit: str
 
-    def model(self, beta_r: float, lambda_e: float) -> UserModel:
-        return UserModel(beta_r=beta_r, lambda_e=lambda_e, dt=self.horizon, actions=self.actions)
+    @property
+    def normalised(self) -> bool:
+        return self.model.normalised
+
+    @property
+    def beta_r(self) -> float:
+        return self.model.beta_r
+
+    @property
+    def lambda_e(self) -> float:
+        return self.model.lambda_e
+
+    @property
+    def horizon(self) -> float:
+        return self.model.dt
+
+    @property
+    def source(self) -> str:
+        z = "Z over the action set" if self.normalised else "no Z"
+        return f"{self.name}: {z}, s + {self.horizon:.4g} s·a, current β_r = {self.beta_r:g} /{self.length_unit}"
+
+    def at(self, beta_r: float, lambda_e: float) -> UserModel:
+        """The same form at other parameter values."""
+        m = self.model
+        return UserModel(beta_r, lambda_e, m.dt, m.actions, normalised=m.normalised)
 
 
-def paper_form(preset: StudyPreset = PAPER_CR5) -> ModelForm:
-    """Eq. 4 as the paper writes it, with ``preset``'s action set, Δt and current β_r, λ_e."""
-    return ModelForm("paper", preset.dt, True, action_grid(preset.vmax, preset.dim, preset.n_directions,
-                                                           preset.n_speeds),
-                     preset.beta_r, preset.lambda_e, preset.eps, f"{preset.name}: Z, s + Δt·a")
-
-
-def authors_form(preset: StudyPreset = PAPER_CR5, length_per_mm: float = 1e-3) -> ModelForm:
-    """The authors' Eq. 4: no Z, s + 1 s·a, β_r = 0.1 /mm, λ_e = 1 (authors-code.md), in ``preset``'s unit."""
-    return ModelForm("authors", 1.0, False, action_grid(preset.vmax, preset.dim, 8, 1), 0.1 / length_per_mm, 1.0,
-                     0.01 * length_per_mm, "authors' code: no Z, s + 1 s·a, β_r = 0.1/mm")
+def form_of(preset: StudyPreset) -> ModelForm:
+    """The form of Eq. 4 ``preset`` uses (PAPER_*: Z and s + Δt·a; AUTHORS_*: no Z and s + 1 s·a)."""
+    return ModelForm(preset.name, user_model(preset), preset.eps, preset.length_unit)
 
 
 @dataclass(frozen=True)
@@ -136,12 +149,12 @@ class GoalLikelihood:
     def __init__(self, form: ModelForm, data: Frames, goals):
         self.form, self.data = form, data
         self.goals = np.asarray(goals, dtype=float)
-        self.model = form.model(1.0, 0.0)  # λ_e = 0: reward_kernel gives the progress alone
+        self.model = form.at(1.0, 0.0)  # λ_e = 0: reward_kernel gives the progress alone
         self.progress = self.model.reward_kernel(data.a, data.s, self.goals, norm(data.a))  # (N, G)
         self.speed = norm(data.a)
         if form.normalised:  # progress of every action of the set at every frame, (N, G, M)
             self.action_progress = np.ascontiguousarray(np.moveaxis(self.model.reward_kernel(
-                form.actions, data.s[:, None, :], self.goals, self.model.action_speeds), 1, 2))
+                self.model.actions, data.s[:, None, :], self.goals, self.model.action_speeds), 1, 2))
 
     def log_normaliser(self, beta_r: float, lambda_e: float) -> np.ndarray:
         """log Z(s, θ) of Eq. 4 at every frame, (N, G)."""
@@ -226,7 +239,7 @@ def _best_beta(like: GoalLikelihood, lambda_e: float, lo: float, hi: float):
     cache = {}
 
     def terms(x):
-        key = float(x[0])
+        key = float(np.clip(x[0], lo - 1.0, hi + 1.0))  # past the range only to see that the optimum lies beyond
         if key not in cache:
             b = np.exp(key)
             ll, g, h = like.score(b, lambda_e)
@@ -251,7 +264,7 @@ def _beta_bound(like: GoalLikelihood, lambda_e: float, best_x: float, best_ll: f
     target = best_ll - CHI2_95 / 2
 
     def gap(x):
-        b = np.exp(x)
+        b = np.exp(np.clip(x, min(best_x, edge) - 1.0, max(best_x, edge) + 1.0))
         ll, g, _ = like.score(b, lambda_e)
         return ll - target, b * g
 
@@ -380,11 +393,14 @@ def simulate_frames(form: ModelForm, goals, beta_r: float, lambda_e: float, n: i
     goals = np.asarray(goals, dtype=float)
     s = rng.uniform(lo, hi, (n, goals.shape[1]))
     goal = rng.integers(goals.shape[0], size=n)
-    model = form.model(beta_r, lambda_e)
-    reward = model.reward_kernel(form.actions, s[:, None, :], goals[goal][:, None, :], model.action_speeds)[..., 0]
+    model = form.at(beta_r, lambda_e)
+    if model.actions is None:
+        raise ValueError(f"{form.name}: simulating Eq. 4 needs its action set (the form has no Z)")
+    reward = model.reward_kernel(model.actions, s[:, None, :], goals, model.action_speeds)  # (N, M, G)
+    reward = np.take_along_axis(reward, goal[:, None, None], axis=2)[..., 0]
     p = np.exp(beta_r * reward - scipy.special.logsumexp(beta_r * reward, axis=1, keepdims=True))
     pick = (p.cumsum(axis=1) < rng.uniform(size=(n, 1))).sum(axis=1)
-    a = form.actions[np.minimum(pick, len(form.actions) - 1)]
+    a = model.actions[np.minimum(pick, len(model.actions) - 1)]
     axes = "xyz"[: goals.shape[1]]
     frames = pd.DataFrame({"participant": "S01", "trial": np.arange(1, n + 1),
                            **{f"s_{c}": s[:, i] for i, c in enumerate(axes)},
