@@ -71,6 +71,7 @@ class ParticipantParams:
         return parameter_table(self)
 
 
+HAND_SET = ParticipantParams()  # the hand-set defaults by name: the cohorts made before any fit used these
 MODES = ("push", "release", "correct")
 OBSERVER_FLOOR = 1e-4  # the observer never rules a goal out for good (the Eq. 2 floor of its belief)
 
