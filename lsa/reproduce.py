@@ -25,7 +25,7 @@ from lsa.study import cohorts
 BUILD = paths.ROOT / "build" / "notebooks"
 # What each notebook reads that may be absent, and how to get it.
 NEEDS = {name: ("the authors' published CR5 logs", paperdata.default_data_dir, "make fetch-paper-data")
-         for name in ("06-cr5-analysis.ipynb", "09-paper-and-code.ipynb")}
+         for name in ("06-cr5-analysis.ipynb", "09-paper-and-code.ipynb", "10-learning-from-logs.ipynb")}
 
 
 def run_notebook(path: Path) -> float:

@@ -136,7 +136,7 @@ def simulate_trials(params: ParticipantParams, preset: StudyPreset, protocol: pd
                     progress=None) -> tuple[pd.DataFrame, pd.DataFrame]:
     """SYNTHETIC trials of ``protocol`` (rows: participant, trial, lam, true_goal) by fitted participants in
     ``preset``'s kinematic world; one participant per protocol participant, seeded from ``seed``.
-    Returns (trials with duration and control_effort, frames with participant, trial, t, idle)."""
+    Returns (trials with duration and control_effort, frames with participant, trial, t, speed ‖a_H‖, idle)."""
     rows, frames = [], []
     people = {p: SimulatedParticipant(seed * 1000 + 500 + k, params)
               for k, p in enumerate(pd.unique(protocol.participant))}
@@ -154,7 +154,7 @@ def simulate_trials(params: ParticipantParams, preset: StudyPreset, protocol: pd
                      "true_goal": spec.true_goal, "duration": trial.time, "control_effort": control_effort(a_h),
                      "reached": trial.reached, "synthetic": True})
         frames.append(pd.DataFrame({"participant": spec.participant, "trial": spec.trial, "t": f.t,
-                                    "idle": norm(a_h) < preset.eps}))
+                                    "speed": norm(a_h), "idle": norm(a_h) < preset.eps}))
         if progress is not None:
             progress.update()
     return pd.DataFrame(rows), pd.concat(frames, ignore_index=True)
@@ -195,35 +195,40 @@ def split(participants, n_train: int = 10, seed: int = 0) -> tuple[list, list]:
 
 
 def fit_and_check(trials: pd.DataFrame, frames: pd.DataFrame, preset: StudyPreset = AUTHORS_CR5,
-                  n_train: int = 10, seed: int = 0, progress: bool = True) -> dict:
+                  n_train: int = 10, seed: int = 0, progress: bool = True, check_trials: int | None = None) -> dict:
     """Item 4 end to end: replay, fit on ``n_train`` participants, simulate the others' protocol, compare.
 
     ``trials``, ``frames``: the published CR5 logs in ``preset``'s unit (``read_cr5_study(length_unit=...)``).
+    ``check_trials`` limits the check to the first trials of each held-out participant (a quick look).
     Returns params (fitted), table (what was fitted), train/test IDs, check (KS table; SYNTHETIC vs real),
     the simulated trials and frames, and the behaviour frames of the replay.
     """
     from tqdm.auto import tqdm
 
     train, test = split(trials.participant.unique(), n_train, seed)
-    bar = tqdm(total=len(pd.unique(frames.participant)) + int(trials.participant.isin(test).sum()),
-               desc="fitted participant", disable=not progress)
+    held = trials[trials.participant.isin(test)]
+    if check_trials is not None:
+        held = held.groupby("participant").head(int(check_trials))
+    protocol = held[["participant", "trial", "lam", "true_goal"]]
+    bar = tqdm(total=len(pd.unique(frames.participant)) + 2 * len(protocol), desc="fitted participant",
+               disable=not progress)
     parts = []
     for pid, f in frames.groupby("participant", sort=True):
         parts.append(behaviour_frames(f, trials[trials.participant == pid], preset))
         bar.update()
     beh = pd.concat(parts, ignore_index=True)
     params, table = fit_behaviour(beh[beh.participant.isin(train)], preset)
-    protocol = trials[trials.participant.isin(test)][["participant", "trial", "lam", "true_goal"]]
-    bar.total += len(protocol)
     sim_trials, sim_frames = simulate_trials(params, preset, protocol, seed, progress=bar)
     hand_trials, hand_frames = simulate_trials(HAND_SET, preset, protocol, seed, progress=bar)
     bar.close()
-    real, real_frames = trials[trials.participant.isin(test)], frames[frames.participant.isin(test)]
+    keys = pd.MultiIndex.from_frame(protocol[["participant", "trial"]])
+    real = held
+    real_frames = frames[pd.MultiIndex.from_frame(frames[["participant", "trial"]]).isin(keys)]
     checked = pd.concat([check(real, real_frames, sim_trials, sim_frames).assign(participant_model="fitted"),
                          check(real, real_frames, hand_trials, hand_frames).assign(participant_model="hand-set")],
                         ignore_index=True)
     return {"params": params, "table": table, "train": train, "test": test, "behaviour": beh, "check": checked,
-            "sim_trials": sim_trials, "sim_frames": sim_frames}
+            "sim_trials": sim_trials, "sim_frames": sim_frames, "real_trials": real, "real_frames": real_frames}
 
 
 def cohort_changes(trials: pd.DataFrame, measures=("control_effort", "duration")) -> pd.DataFrame:
@@ -246,3 +251,46 @@ def cr5_cohort(params: ParticipantParams, preset: StudyPreset, protocol: pd.Data
         sim, _ = simulate_trials(params, preset, protocol, seed, progress=bar)
     sim["control_effort"] *= length_factor(preset.length_unit, "mm")
     return cohort_changes(sim).assign(preset=preset.name, data="synthetic")
+
+
+def comparison(params: ParticipantParams, *, cr5_participants: int = 15, plane_participants: int = 20,
+               seed: int = 2026, progress: bool = True) -> pd.DataFrame:
+    """SYNTHETIC cohorts of ``params`` against the paper's numbers, untuned: CR5 (the §V-A protocol) under
+    AUTHORS_CR5 and PAPER_CR5, and the 2D study (§IV-A Phase 1, batched engine) under PAPER_2D, out of sample.
+
+    Rows: study, preset, measure, lam, synthetic (mean over participants), paper (the reported value, or NaN
+    where the paper prints none), and the change from the lowest λ in % for both.
+    """
+    from lsa.core.presets import PAPER_2D, PAPER_CR5
+    from lsa.data.protocol import cr5_protocol
+    from lsa.sim.batch import simulate_plane_study
+    from lsa.stats import analysis, reported
+
+    rows = []
+    ref = reported.CR5.set_index("measure")
+    for preset in (AUTHORS_CR5, PAPER_CR5):
+        protocol = pd.DataFrame([{"participant": f"S{k + 1:02d}", "trial": sp.trial, "lam": sp.lam,
+                                  "true_goal": sp.goal}
+                                 for k in range(cr5_participants) for sp in cr5_protocol(seed * 1000 + k, preset)])
+        for r in cr5_cohort(params, preset, protocol, seed, progress).itertuples():
+            paper = ref.loc[r.measure, "mean_0" if r.lam == 0 else "mean_1"]
+            rows.append({"study": "cr5", "preset": preset.name, "measure": r.measure, "lam": r.lam,
+                         "synthetic": r.mean, "paper": paper, "synthetic_change_pct": r.change_pct,
+                         "paper_change_pct": 100 * (paper / ref.loc[r.measure, "mean_0"] - 1)})
+    run = simulate_plane_study(PAPER_2D, participants=plane_participants, seed=seed, params=params, phases=(1,))
+    derived = analysis.add_derived_measures(run.trials)
+    measures = ["understanding_rate", "prediction_accuracy", "prediction_accuracy_own_goal", "control_effort"]
+    means = analysis.per_participant(derived, measures).groupby(["measure", "lam"]).value.mean()
+    printed = reported.PLANE.set_index("measure")
+    for m in measures:
+        base = means[(m, 0.0)]
+        for lam in (0.0, 5.0, 10.0):
+            key = "prediction_accuracy" if m.startswith("prediction") else m
+            text = printed.loc[key, f"lam_{lam:g}"] if key in printed.index else ""
+            paper = float(text.rstrip(" %")) / 100 if text.endswith("%") else np.nan
+            change = -reported.PLANE_EFFORT_REDUCTION_PCT if m == "control_effort" and lam > 0 else np.nan
+            rows.append({"study": "plane", "preset": PAPER_2D.name, "measure": m, "lam": lam,
+                         "synthetic": means[(m, lam)], "paper": paper,
+                         "synthetic_change_pct": 100 * (means[(m, lam)] / base - 1) if base else np.nan,
+                         "paper_change_pct": 0.0 if m == "control_effort" and lam == 0 else change})
+    return pd.DataFrame(rows).assign(data="synthetic", participant_model="fitted to the CR5 logs")
