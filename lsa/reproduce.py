@@ -96,6 +96,22 @@ def synthetic_summary(name: str, title: str) -> list[str]:
     return lines + [""]
 
 
+def fitted_summary() -> list[str]:
+    """The untuned cohorts of the participant fitted to the CR5 logs (notebook 08), beside the paper's numbers."""
+    path = paths.tables_dir() / "fitted_cohorts_synthetic.csv"
+    if not path.exists():
+        return []
+    table = pd.read_csv(path)
+    lines = ["## Participant fitted to the CR5 logs: SYNTHETIC cohorts, untuned (notebooks 08, 10)", "",
+             "| study | preset | measure | λ | synthetic | paper | change (synthetic) | change (paper) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in table.itertuples():
+        show = lambda v, f: "" if pd.isna(v) else format(v, f)  # noqa: E731
+        lines.append(f"| {r.study} | {r.preset} | {r.measure} | {r.lam:g} | {r.synthetic:.3g} | {show(r.paper, '.3g')} | "
+                     f"{show(r.synthetic_change_pct, '+.0f')} % | {show(r.paper_change_pct, '+.0f')} % |")
+    return lines + ["", "Why they differ: notebook 08, section \"A participant fitted to the real CR5 participants\".", ""]
+
+
 def main() -> int:
     notebooks = sorted((paths.ROOT / "notebooks").glob("*.ipynb"))
     missing, timings = [], []
@@ -121,6 +137,7 @@ def main() -> int:
         summary += replay_summary()
     summary += synthetic_summary("plane", "2D study (§IV-B)")
     summary += synthetic_summary("cr5", "CR5 study (§V-B)")
+    summary += fitted_summary()
     if missing:
         summary += ["## Not reproduced", ""] + [f"- {m}" for m in missing] + [""]
     out = paths.tables_dir() / "summary.md"
