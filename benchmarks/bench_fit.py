@@ -1,0 +1,46 @@
+"""Speed of ``lsa.stats.fit`` and ``lsa.sim.fitted`` on the published CR5 logs, against a plain reference
+measured in the same run: one evaluation of the core's ``UserModel.log_normaliser`` (Eq. 4's Z) on every
+non-idle frame, the sum every likelihood evaluation of the paper's form needs.
+
+1. β_r of the authors' form (no Z) and of the paper's form (Z over 585 actions), pooled, with intervals.
+   Aim: under 5 s on 2 cores.
+2. The fitted participant end to end (replay, fit on 10, simulate and check the other 5, fitted and
+   hand-set). Aim: under 2 minutes.
+
+    LSA_CR5_DATA=../shared/paper-data/cr5-study .venv/bin/python benchmarks/bench_fit.py
+"""
+
+import time
+
+from lsa.core.presets import AUTHORS_CR5, PAPER_CR5
+from lsa.sim import fitted
+from lsa.stats import fit, paperdata, replay
+
+
+def timed(fn):
+    start = time.perf_counter()
+    out = fn()
+    return out, time.perf_counter() - start
+
+
+def main():
+    for base in (AUTHORS_CR5, PAPER_CR5):
+        preset = replay.at_geometry(base)
+        form = fit.form_of(preset)
+        trials, frames = paperdata.read_cr5_study(length_unit=preset.length_unit)
+        data = fit.frames_to_fit(frames, trials, form.eps)
+        goals = preset.goals_array()
+        fit.fit(form, data.subset(slice(0, 50)), goals)  # compile the kernels outside the timing
+        paper_model = fit.form_of(replay.at_geometry(PAPER_CR5)).model
+        scale = 1e-3 if preset.length_unit == "mm" else 1.0  # the reference runs in the paper preset's metres
+        _, reference = timed(lambda: paper_model.log_normaliser(data.s * scale, goals * scale))
+        est, seconds = timed(lambda: fit.fit(form, data, goals))
+        print(f"{preset.name}: β_r = {est.beta_r:.4g} [{est.beta_r_lo:.4g}, {est.beta_r_hi:.4g}] on {len(data)} frames "
+              f"in {seconds:.2f} s = {seconds / reference:.2f} × one core log Z pass ({reference:.2f} s); aim < 5 s")
+    trials, frames = paperdata.read_cr5_study(length_unit="mm")
+    _, seconds = timed(lambda: fitted.fit_and_check(trials, frames, progress=False))
+    print(f"fitted participant end to end: {seconds:.1f} s; aim < 120 s")
+
+
+if __name__ == "__main__":
+    main()
