@@ -11,6 +11,7 @@ non-idle frame, the sum every likelihood evaluation of the paper's form needs.
 """
 
 import time
+from functools import partial
 
 from lsa.core.presets import AUTHORS_CR5, PAPER_CR5
 from lsa.sim import fitted
@@ -33,8 +34,8 @@ def main():
         fit.fit(form, data.subset(slice(0, 50)), goals)  # compile the kernels outside the timing
         paper_model = fit.form_of(replay.at_geometry(PAPER_CR5)).model
         scale = 1e-3 if preset.length_unit == "mm" else 1.0  # the reference runs in the paper preset's metres
-        _, reference = timed(lambda: paper_model.log_normaliser(data.s * scale, goals * scale))
-        est, seconds = timed(lambda: fit.fit(form, data, goals))
+        _, reference = timed(partial(paper_model.log_normaliser, data.s * scale, goals * scale))
+        est, seconds = timed(partial(fit.fit, form, data, goals))
         print(f"{preset.name}: β_r = {est.beta_r:.4g} [{est.beta_r_lo:.4g}, {est.beta_r_hi:.4g}] on {len(data)} frames "
               f"in {seconds:.2f} s = {seconds / reference:.2f} × one core log Z pass ({reference:.2f} s); aim < 5 s")
     trials, frames = paperdata.read_cr5_study(length_unit="mm")

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
 from lsa import cli
 from lsa.stats.analysis import cr5_report, load_study_trials, plane_report
@@ -21,10 +20,7 @@ def main(argv=None) -> int:
     table = (cr5_report if args.study == "cr5" else plane_report)(trials)
     if trials["synthetic"].any():
         table.insert(0, "data", "synthetic")
-    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    table.to_csv(args.out, index=False, float_format="%.6g")
-    print(f"wrote {len(table)} rows to {args.out}")
-    return 0
+    return cli.write_table(table, args.out)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
 import pandas as pd
 
@@ -28,10 +27,7 @@ def main(argv=None) -> int:
         trials, frames = paperdata.read_cr5_study(args.data, length_unit=preset.length_unit)
         tables.append(fit.fit_table(frames, trials, preset.goals_array(), [fit.form_of(preset)]))
     table = pd.concat(tables, ignore_index=True)
-    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    table.to_csv(args.out, index=False, float_format="%.6g")
-    print(f"wrote {len(table)} rows to {args.out}")
-    return 0
+    return cli.write_table(table, args.out)
 
 
 if __name__ == "__main__":

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 import lsa
-from lsa.core.presets import AUTHORS_CR5
 from lsa import fit as fit_command
+from lsa.core.presets import AUTHORS_CR5
 from lsa.stats import fit, replay
 
 PAPER = replay.at_geometry(lsa.PAPER_CR5)  # the paper's equations at the logs' geometry, in m

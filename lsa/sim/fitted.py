@@ -36,7 +36,13 @@ from lsa.core.assist import SharedAutonomy
 from lsa.core.measures import control_effort
 from lsa.core.model import norm, update_belief_kernel
 from lsa.core.presets import AUTHORS_CR5, StudyPreset, length_factor
-from lsa.sim.participants import HAND_SET, OBSERVER_FLOOR, ParticipantParams, SimulatedParticipant, stick_gain
+from lsa.sim.participants import (
+    HAND_SET,
+    OBSERVER_FLOOR,
+    ParticipantParams,
+    SimulatedParticipant,
+    stick_gain,
+)
 from lsa.sim.trial import Trial
 from lsa.sim.worlds import KinematicWorld
 

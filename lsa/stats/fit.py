@@ -34,9 +34,8 @@ Command line::
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import math
+from dataclasses import dataclass
 
 import numba as nb
 import numpy as np
