@@ -141,7 +141,8 @@ def test_compiled_kernels_name_the_specification_they_mirror():
 
     from lsa.sim import batch
 
-    for kernel in (batch._reward, batch._log_z, batch._posterior, batch._step):
+    for kernel in (batch._reward, batch._log_z, batch._posterior, batch._step, batch._perceive, batch._decide,
+                   batch._stick):
         name = re.search(r"Mirrors ``([\w.]+)``", kernel.__doc__).group(1)
         module, _, attr = name.rpartition(".")
         try:

@@ -2,12 +2,10 @@
 
 import os
 
-import numpy as np
 import pandas as pd
 import pytest
 from conftest import cr5_data_dir
 
-import lsa
 from lsa.core.presets import AUTHORS_CR5
 from lsa.sim import fitted
 from lsa.sim.participants import HAND_SET, ParticipantParams
@@ -23,13 +21,6 @@ def test_hand_set_defaults_stay_available_by_name():
     assert fitted.FITTED_CR5 != HAND_SET
     assert {k for k in ParticipantParams.__dataclass_fields__
             if getattr(fitted.FITTED_CR5, k) != getattr(HAND_SET, k)} <= set(fitted.FITTED_FIELDS)
-
-
-def test_stick_velocity_follows_the_presets_mapping():
-    radial = fitted.stick_velocity(np.array([0.6, 0.0, 0.0]), lsa.PAPER_CR5)
-    assert radial == pytest.approx([lsa.PAPER_CR5.vmax * 0.5 / 0.9, 0, 0])  # rescaled above the 0.1 dead zone
-    axes = fitted.stick_velocity(np.array([0.6, 0.1, 0.0]), AUTHORS_CR5)  # 0.15 per axis, not rescaled
-    assert axes == pytest.approx([30.0, 0.0, 0.0])
 
 
 def test_simulated_trials_are_synthetic_and_seeded():

@@ -51,9 +51,9 @@ from lsa.sim.participants import (
     OBSERVER_FLOOR,
     ParticipantParams,
     SimulatedParticipant,
-    stick_gain,
     stick_noise,
 )
+from lsa.sim.stick import apply_dead_zone
 
 TABLE_SIZE = 4096  # points over 1/d; at the 2D preset the measured error is 5.5e-14 nats
 TABLE_TOLERANCE = 1e-9  # nats: largest log Z error a table may have (|Δ Eq. 7| <= 2x, |Δ log b| <= 2x per step)
@@ -382,7 +382,7 @@ def _unit(x, y):
 
 @nb.njit(cache=True)
 def _perceive(t, o, seen, where, a, meant, s, goals, dt, lambda_e, obs_norm, actions, person, log_lik):
-    """``SimulatedParticipant.perceive``: queue c = a − m (the motion beyond the command it meant) with the
+    """Mirrors ``lsa.sim.participants.SimulatedParticipant.perceive``: queue c = a − m (the motion beyond the command it meant) with the
     state it was seen in, and update the observer o with what it saw ``reaction_delay`` ago (Eqs. 4, 2)."""
     lag = person.lag
     if t >= 1:
@@ -401,7 +401,7 @@ def _perceive(t, o, seen, where, a, meant, s, goals, dt, lambda_e, obs_norm, act
 
 @nb.njit(cache=True)
 def _decide(o, own, release_conf, correct_conf):
-    """``SimulatedParticipant.decide``: correct when another goal looks likely, release when its own does."""
+    """Mirrors ``lsa.sim.participants.SimulatedParticipant.decide``: correct when another goal looks likely, release when its own does."""
     rival = -math.inf
     for g in range(o.shape[0]):
         if g != own:
@@ -411,8 +411,8 @@ def _decide(o, own, release_conf, correct_conf):
 
 @nb.njit(cache=True)
 def _stick(mode, own, o, s, goals, person, vmax, z, aim, a_h, meant):
-    """``SimulatedParticipant.stick`` after its decision, through the joystick's dead zone and vmax
-    (``lsa.study.joystick.apply_dead_zone``): writes a_H and the command it meant, m; returns the aim error."""
+    """Mirrors ``lsa.sim.participants.SimulatedParticipant.stick`` after its decision, through the radial dead zone
+    and vmax (``lsa.sim.stick.user_input``): writes a_H and the command it meant, m; returns the aim error."""
     sx, sy = 0.0, 0.0
     meant[0], meant[1] = 0.0, 0.0
     if mode != RELEASE:
@@ -592,7 +592,8 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
     keep = float(np.exp(-preset.dt / params.noise_time))
     person_scalars = Person(first.delay_frames(preset), keep, float(np.sqrt(1 - keep**2)), params.direction_sd,
                             params.stick_magnitude, params.magnitude_sd,
-                            stick_gain(params.stick_magnitude, preset.dead_zone), preset.dead_zone,
+                            float(np.linalg.norm(apply_dead_zone([params.stick_magnitude, 0.0], preset.dead_zone))),
+                            preset.dead_zone,
                             params.answer_confidence, OBSERVER_FLOOR)
     lo = np.asarray(preset.workspace_lo, dtype=float) + preset.agent_radius
     hi = np.asarray(preset.workspace_hi, dtype=float) - preset.agent_radius

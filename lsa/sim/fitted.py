@@ -41,8 +41,8 @@ from lsa.sim.participants import (
     OBSERVER_FLOOR,
     ParticipantParams,
     SimulatedParticipant,
-    stick_gain,
 )
+from lsa.sim.stick import user_input
 from lsa.sim.trial import Trial
 from lsa.sim.worlds import KinematicWorld
 
@@ -129,15 +129,6 @@ def fit_behaviour(beh: pd.DataFrame, preset: StudyPreset = AUTHORS_CR5, base: Pa
     return replace(base, **values), table
 
 
-def stick_velocity(deflection: np.ndarray, preset: StudyPreset) -> np.ndarray:
-    """The commanded velocity of a stick deflection under ``preset``'s stick mapping: radial dead zone
-    rescaled above (the kit's joystick), or the authors' per-axis dead zone, not rescaled."""
-    if preset.stick_mapping == "per-axis":
-        return preset.vmax * np.where(np.abs(deflection) > preset.dead_zone, deflection, 0.0)
-    mag = float(norm(deflection))
-    return preset.vmax * stick_gain(mag, preset.dead_zone) * deflection / max(mag, 1e-12)
-
-
 def simulate_trials(params: ParticipantParams, preset: StudyPreset, protocol: pd.DataFrame, seed: int = 2026,
                     progress=None) -> tuple[pd.DataFrame, pd.DataFrame]:
     """SYNTHETIC trials of ``protocol`` (rows: participant, trial, lam, true_goal) by fitted participants in
@@ -153,7 +144,7 @@ def simulate_trials(params: ParticipantParams, preset: StudyPreset, protocol: pd
         person.begin(SimpleNamespace(design=SimpleNamespace(preset=preset), spec=SimpleNamespace(trial=spec.trial)),
                      trial)
         while not trial.done:
-            trial.step(stick_velocity(person.stick(trial), preset))
+            trial.step(user_input(person.stick(trial), preset))
         f = trial.frames()
         a_h = f[[c for c in f.columns if c.startswith("a_h_")]].to_numpy()
         rows.append({"participant": spec.participant, "trial": spec.trial, "lam": spec.lam,

@@ -47,6 +47,7 @@ from lsa.core.legibility import cone_frame
 from lsa.core.model import UserModel, action_grid, norm, update_belief_kernel
 from lsa.core.presets import documented, parameter_table
 from lsa.data.protocol import Participant
+from lsa.sim.stick import user_input
 from lsa.sim.trial import Trial, unit
 
 
@@ -74,12 +75,6 @@ class ParticipantParams:
 HAND_SET = ParticipantParams()  # the hand-set defaults by name: the cohorts made before any fit used these
 MODES = ("push", "release", "correct")
 OBSERVER_FLOOR = 1e-4  # the observer never rules a goal out for good (the Eq. 2 floor of its belief)
-
-
-def stick_gain(deflection: float, dead_zone: float) -> float:
-    """The fraction of vmax a stick deflection commands through the radial dead zone
-    (as ``lsa.study.joystick.apply_dead_zone`` maps it: zero inside, rescaled above)."""
-    return 0.0 if deflection <= dead_zone else min(1.0, (deflection - dead_zone) / (1.0 - dead_zone))
 
 
 def stick_noise(seed: int, trial: int, preset) -> np.ndarray:
@@ -165,10 +160,10 @@ class SimulatedParticipant(Participant):
         if self.mode == "correct":
             wrong = int(np.argmax(np.where(np.arange(len(self.o)) == own, -1.0, self.o)))
             direction, magnitude = unit(to_own + (to_own - trial.direction_to(wrong))), 1.0
-            self.meant = preset.vmax * stick_gain(magnitude, preset.dead_zone) * direction
+            self.meant = user_input(magnitude * direction, preset)
         else:
             z = next(self.noise)
-            self.meant = preset.vmax * stick_gain(p.stick_magnitude, preset.dead_zone) * to_own
+            self.meant = user_input(p.stick_magnitude * to_own, preset)
             direction = self._aim(to_own, preset.dt, p.direction_sd * z[:-1])
             magnitude = float(np.clip(p.stick_magnitude + p.magnitude_sd * z[-1], 0.0, 1.0))
         return magnitude * direction
