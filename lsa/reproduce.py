@@ -21,13 +21,13 @@ from nbconvert.preprocessors import ExecutePreprocessor
 from lsa import cli
 from lsa.data import paths
 from lsa.notebooks import local_kernel
-from lsa.stats import paperdata, reported
+from lsa.stats import analysis, paperdata, reported
 from lsa.study import cohorts
 
 BUILD = paths.ROOT / "build" / "notebooks"
 # What each notebook reads that may be absent, and how to get it.
 NEEDS = {name: ("the authors' published CR5 logs", paperdata.default_data_dir, "make fetch-paper-data")
-         for name in ("06-cr5-analysis.ipynb", "09-paper-and-code.ipynb")}
+         for name in ("06-cr5-analysis.ipynb", "09-paper-and-code.ipynb", "10-learning-from-logs.ipynb")}
 
 
 def run_notebook(path: Path) -> float:
@@ -83,12 +83,36 @@ def synthetic_summary(name: str, title: str) -> list[str]:
         return []
     table = pd.read_csv(path)
     lines = [f"## {title}: SYNTHETIC cohort (simulated participants, not the paper's data)", "",
-             "| measure | test | contrast | statistic | p | p_corr | n |", "|---|---|---|---|---|---|---|"]
+             "| measure | test | contrast | means per condition | statistic | p | p_corr | n |",
+             "|---|---|---|---|---|---|---|---|"]
+    mean_cols = [c for c in table.columns if c.startswith("mean_")]
     for _, r in table.iterrows():
         contrast = r.get("contrast") if isinstance(r.get("contrast"), str) else ""
         p_corr = f"{r.p_corr:.4f}" if "p_corr" in r and pd.notna(r.get("p_corr")) else ""
-        lines.append(f"| {r.measure} | {r.test} | {contrast} | {r.statistic:.3f} | {r.p:.4g} | {p_corr} | {r.n:.0f} |")
+        means = " / ".join(f"{r[c]:.3g}" for c in mean_cols if pd.notna(r[c])) if r.test != "wilcoxon" else ""
+        lines.append(f"| {r.measure} | {r.test} | {contrast} | {means} | {r.statistic:.3f} | {r.p:.4g} | {p_corr} "
+                     f"| {r.n:.0f} |")
+    if table.measure.isin(list(analysis.PREDICTION_RULES)).any():
+        lines += ["", "Prediction accuracy is scored two ways: "
+                  + "; ".join(f"`{c}` against {why}" for c, (_, why) in analysis.PREDICTION_RULES.items())
+                  + ". The paper reports one number; the authors' script computed the second."]
     return lines + [""]
+
+
+def fitted_summary() -> list[str]:
+    """The untuned cohorts of the participant fitted to the CR5 logs (notebook 08), beside the paper's numbers."""
+    path = paths.tables_dir() / "fitted_cohorts_synthetic.csv"
+    if not path.exists():
+        return []
+    table = pd.read_csv(path)
+    lines = ["## Participant fitted to the CR5 logs: SYNTHETIC cohorts, untuned (notebooks 08, 10)", "",
+             "| study | preset | measure | λ | synthetic | paper | change (synthetic) | change (paper) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in table.itertuples():
+        show = lambda v, f: "" if pd.isna(v) else format(v, f)  # noqa: E731
+        lines.append(f"| {r.study} | {r.preset} | {r.measure} | {r.lam:g} | {r.synthetic:.3g} | {show(r.paper, '.3g')} | "
+                     f"{show(r.synthetic_change_pct, '+.0f')} % | {show(r.paper_change_pct, '+.0f')} % |")
+    return lines + ["", "Why they differ: notebook 08, section \"A participant fitted to the real CR5 participants\".", ""]
 
 
 def main(argv=None) -> int:
@@ -117,6 +141,7 @@ def main(argv=None) -> int:
         summary += replay_summary()
     summary += synthetic_summary("plane", "2D study (§IV-B)")
     summary += synthetic_summary("cr5", "CR5 study (§V-B)")
+    summary += fitted_summary()
     if missing:
         summary += ["## Not reproduced", ""] + [f"- {m}" for m in missing] + [""]
     out = paths.tables_dir() / "summary.md"
