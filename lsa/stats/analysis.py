@@ -32,7 +32,7 @@ import pandas as pd
 import pingouin as pg
 import scipy.stats
 
-from lsa.data import logs
+from lsa.data import collect, logs
 from lsa.stats import paperdata
 
 P_METHOD_EXACT = "exact"
@@ -203,3 +203,13 @@ def load_study_trials(study: str, data, include=(), allow_modified: bool = False
         return trials
     trials = logs.load_trials(data, include=include)
     return trials[trials.study == study]
+
+
+def dataset_label(trials: pd.DataFrame, folder) -> tuple[bool, str | None]:
+    """What tables and figures must say about the data: (synthetic, dataset name).
+
+    Synthetic when any trial came from a simulated participant; the name is that of a
+    dataset collected by ``lsa.collect`` (``folder`` is the dataset or its study folder),
+    else None.
+    """
+    return bool(trials["synthetic"].any()), collect.dataset_name(folder)

@@ -3,11 +3,13 @@
 ``save`` writes PNG and PDF without timestamps or version strings, so a rerun
 with the locked environment rewrites identical files. Figures drawn from
 synthetic cohorts must say so: pass ``synthetic=True`` and the title and file
-name carry the label.
+name carry the label. Figures of a collected dataset (``lsa.collect``) pass its name
+as ``dataset``, which the title and file name carry in the same way.
 """
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import matplotlib
@@ -34,8 +36,10 @@ def style() -> None:
                          "pdf.fonttype": 42})
 
 
-def save(fig, name: str, folder="figures", *, synthetic: bool = False) -> list[Path]:
+def save(fig, name: str, folder="figures", *, synthetic: bool = False, dataset: str | None = None) -> list[Path]:
     """Write ``name``.png and .pdf into ``folder`` with deterministic bytes."""
+    if dataset:
+        name = f"{name}_{re.sub(r'[^A-Za-z0-9._-]+', '-', dataset)}"
     if synthetic and "synthetic" not in name:
         name = f"{name}_synthetic"
     folder = Path(folder)
@@ -47,8 +51,9 @@ def save(fig, name: str, folder="figures", *, synthetic: bool = False) -> list[P
     return paths
 
 
-def title(text: str, synthetic: bool) -> str:
-    return f"{text}\n{SYNTHETIC_TAG}" if synthetic else text
+def title(text: str, synthetic: bool, dataset: str | None = None) -> str:
+    lines = [text, f"dataset: {dataset}" if dataset else "", SYNTHETIC_TAG if synthetic else ""]
+    return "\n".join(line for line in lines if line)
 
 
 def stars(p: float) -> str:
@@ -134,7 +139,7 @@ def _correlation_panel(ax, trials: pd.DataFrame, study: str, tests: pd.DataFrame
     ax.legend(loc="lower right", fontsize=7)
 
 
-def cr5_results(trials: pd.DataFrame, tests: pd.DataFrame, synthetic: bool = False):
+def cr5_results(trials: pd.DataFrame, tests: pd.DataFrame, synthetic: bool = False, dataset: str | None = None):
     """`fig:robot_results`: (a) intuitiveness (b) collaboration (c) correlation
     (d) control effort (e) duration, per-participant means with Wilcoxon stars."""
     t = add_derived_measures(trials)
@@ -148,11 +153,11 @@ def cr5_results(trials: pd.DataFrame, tests: pd.DataFrame, synthetic: bool = Fal
         else:
             _condition_panel(ax, long, panel[0], "cr5", panel[1], tests)
         ax.set_title(f"({'abcde'[k]})", loc="left", fontsize=10)
-    fig.suptitle(title("CR5 study results (λ ∈ {0, 1})", synthetic), fontsize=11)
+    fig.suptitle(title("CR5 study results (λ ∈ {0, 1})", synthetic, dataset), fontsize=11)
     return fig
 
 
-def plane_results(trials: pd.DataFrame, tests: pd.DataFrame, synthetic: bool = False):
+def plane_results(trials: pd.DataFrame, tests: pd.DataFrame, synthetic: bool = False, dataset: str | None = None):
     """`fig:compact_results`: (a) understanding rate (b) prediction accuracy
     (c) rating correlation (Phase 2) (d) control effort (Phase 1)."""
     t = add_derived_measures(trials)
@@ -165,7 +170,7 @@ def plane_results(trials: pd.DataFrame, tests: pd.DataFrame, synthetic: bool = F
     _condition_panel(axes[3], long, "control_effort", "plane", "control effort (px/s, Eq. 14)", tests)
     for k, ax in enumerate(axes):
         ax.set_title(f"({'abcd'[k]})", loc="left", fontsize=10)
-    fig.suptitle(title("2D study results (λ ∈ {0, 5, 10})", synthetic), fontsize=11)
+    fig.suptitle(title("2D study results (λ ∈ {0, 5, 10})", synthetic, dataset), fontsize=11)
     return fig
 
 

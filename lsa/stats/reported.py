@@ -32,3 +32,51 @@ PLANE_CORRELATION = {"pearson": 0.66, "spearman": 0.66}
 
 #: §V-B compares: "more modest than the simulation study's 47 %" effort reduction.
 PLANE_EFFORT_REDUCTION_PCT = 47
+
+
+def _pct(mean: float, sd: float) -> str:  # the paper prints rates without their SD
+    return f"{100 * mean:.1f} %"
+
+
+def _mean_sd(mean: float, sd: float) -> str:
+    return f"{mean:.2f} ± {sd:.2f}"
+
+
+def _p(p: float) -> str:
+    return "n/a" if pd.isna(p) else "< 0.001" if p < 0.001 else f"{p:.3f}"
+
+
+def beside_paper(study: str, tests: pd.DataFrame) -> pd.DataFrame:
+    """The kit's results (``lsa.stats.analysis`` report of ``study``) beside the paper's, one row
+    per measure, formatted as the paper prints them: ``paper ...`` and ``kit ...`` columns."""
+    if study == "cr5":
+        kit = tests[tests.test == "wilcoxon"].set_index("measure")
+        rows = [{"measure": ref.measure,
+                 "paper λ=0": _mean_sd(ref.mean_0, ref.sd_0), "kit λ=0": _mean_sd(*kit.loc[ref.measure, ["mean_0", "sd_0"]]),
+                 "paper λ=1": _mean_sd(ref.mean_1, ref.sd_1), "kit λ=1": _mean_sd(*kit.loc[ref.measure, ["mean_1", "sd_1"]]),
+                 "paper W": ref.statistic, "kit W": kit.loc[ref.measure, "statistic"],
+                 "paper p": ref.p, "kit p": _p(kit.loc[ref.measure, "p"])}
+                for ref in CR5.itertuples() if ref.measure in kit.index]
+        return pd.DataFrame(rows)
+    if study != "plane":
+        raise ValueError(f"no reported numbers for study {study!r}")
+    friedman = tests[tests.test == "friedman"].set_index("measure")
+    posthoc = tests[tests.test == "wilcoxon"].reindex(columns=["measure", "contrast", "p_corr"])
+    posthoc = posthoc.set_index(["measure", "contrast"])
+    rows = []
+    for _, ref in PLANE.iterrows():
+        if ref.measure not in friedman.index:
+            continue
+        kit = friedman.loc[ref.measure]
+        fmt = _pct if ref.measure.endswith(("_rate", "_accuracy")) else _mean_sd
+        row = {"measure": ref.measure, "paper χ²(2)": ref.chi2, "kit χ²(2)": round(float(kit.statistic), 2),
+               "kit p": _p(kit.p)}
+        for lam in ("0", "5", "10"):
+            row[f"paper λ={lam}"] = ref[f"lam_{lam}"]
+            row[f"kit λ={lam}"] = fmt(kit[f"mean_{lam}"], kit[f"sd_{lam}"])
+        for a, b in (("0", "5"), ("0", "10"), ("5", "10")):
+            key = (ref.measure, f"{a} vs {b}")
+            row[f"paper p_corr {a} vs {b}"] = ref[f"p_corr {a} vs {b}"]
+            row[f"kit p_corr {a} vs {b}"] = _p(posthoc.loc[key, "p_corr"]) if key in posthoc.index else "(no post hoc)"
+        rows.append(row)
+    return pd.DataFrame(rows)

@@ -1,0 +1,204 @@
+"""Export and collect: a class's sessions, exported as zips on their machines, merged into one
+dataset and analysed under its name, with every duplicate, mismatch and name refused."""
+
+from __future__ import annotations
+
+import io
+import json
+import shutil
+import zipfile
+
+import pandas as pd
+import pytest
+
+from lsa import analysis as analysis_cmd
+from lsa import cli, study
+from lsa import collect as collect_cmd
+from lsa.data import collect, export, logs
+
+IDS = ("P01", "P02", "P03")
+
+
+class Student(study.ScriptedParticipant):
+    """The scripted stand-in with its own stick strength and λ-dependent ratings, so that
+    sessions differ as people's do (the plain script logs identical trials for everyone)."""
+
+    def __init__(self, gain: float):
+        self.gain = gain
+
+    def stick(self, trial):
+        return self.gain * super().stick(trial)
+
+    def rate(self, trial):
+        score = 3 + int(trial.system.policy.lam * self.gain) // 2
+        return min(score, 10), min(score + 1, 10)
+
+
+def record_session(root, pid, k, synthetic=False):
+    """A tiny protocol (1 trial per condition, then the 3 rated ones) on one 'machine'."""
+    session = study.StudySession(study.PLANE, root, pid, seed=100 + k, per_condition=1, synthetic=synthetic)
+    study.run_session(session, Student(0.7 + 0.1 * k))
+    return session.logger.folder
+
+
+@pytest.fixture(scope="module")
+def machines(tmp_path_factory):
+    """Three participants, each recorded on their own machine and exported as a zip."""
+    base = tmp_path_factory.mktemp("class")
+    folders, zips = {}, {}
+    for k, pid in enumerate(IDS):
+        folders[pid] = record_session(base / f"laptop{k}", pid, k)
+        zips[pid] = base / export.archive_name("plane", pid)
+        zips[pid].write_bytes(export.export_session(folders[pid], "plane", pid))
+    return {"base": base, "folders": folders, "zips": zips}
+
+
+def run(module, argv, capsys):
+    """A command as the shell runs it: exit status and the stderr lines."""
+    status = cli.run(module.main, [str(a) for a in argv])
+    err = capsys.readouterr().err.strip().splitlines()
+    return status, err
+
+
+def tree(folder):
+    return {p.relative_to(folder): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def test_export_is_the_completed_session_with_checksums_and_stable_bytes(machines, tmp_path):
+    folder = machines["folders"]["P01"]
+    copy = tmp_path / "plane" / "P01"
+    shutil.copytree(folder, copy)
+    (copy / "trial-007-frames.csv").write_text("t\n0\n")  # an interrupted trial: frames, no record
+    (copy / ".trial-007.json.x.tmp").write_text("{")  # a write in progress
+    data = export.export_session(copy, "plane", "P01")
+    assert data == export.export_session(folder, "plane", "P01") == machines["zips"]["P01"].read_bytes()
+    with zipfile.ZipFile(io.BytesIO(data)) as zf:
+        manifest = json.loads(zf.read(export.MANIFEST))
+        names = set(zf.namelist()) - {export.MANIFEST}
+        assert names == {f"plane/P01/{p.name}" for p in folder.iterdir()}
+        assert all(export.sha256(zf.read(n)) == manifest["files"][n] for n in names)
+    assert manifest["trials"] == 6 and manifest["participant"] == "P01" and manifest["study"] == "plane"
+    (copy / "backup").mkdir()
+    with pytest.raises(logs.LogError, match="backup: not a file the trial logger writes"):
+        export.export_session(copy, "plane", "P01")
+
+
+def test_zips_collect_into_one_dataset_that_analyses_under_its_name(machines, tmp_path, capsys):
+    out = tmp_path / "class-2026"
+    status, err = run(collect_cmd, [*machines["zips"].values(), "--study", "plane", "--out", out], capsys)
+    assert status == 0, err
+    merged = logs.load_trials(out)
+    originals = pd.concat([logs.load_trials(f) for f in machines["folders"].values()], ignore_index=True)
+    key = ["participant", "trial"]
+    pd.testing.assert_frame_equal(merged.sort_values(key, ignore_index=True),
+                                  originals.sort_values(key, ignore_index=True))
+    for pid, folder in machines["folders"].items():  # every byte arrived
+        assert tree(out / "plane" / pid) == tree(folder)
+    manifest = json.loads((out / collect.COLLECTION).read_text())
+    assert manifest["name"] == "class-2026" and not manifest["synthetic"]
+    assert sorted(manifest["participants"]) == list(IDS)
+    assert "laptop" not in (out / collect.COLLECTION).read_text()  # no machine or person is named
+
+    tests, beside, figs = tmp_path / "tests.csv", tmp_path / "paper.csv", tmp_path / "figs"
+    status, err = run(analysis_cmd, ["plane", "--data", out, "--out", tests, "--paper", beside,
+                                     "--figures", figs], capsys)
+    assert status == 0, err
+    table = pd.read_csv(tests)
+    assert set(table["data"]) == {"class-2026"} and table[table.test == "friedman"].n.eq(3).all()
+    paper = pd.read_csv(beside)
+    assert {"paper λ=0", "kit λ=0", "paper χ²(2)", "kit χ²(2)"} <= set(paper.columns)
+    assert paper.set_index("measure").loc["understanding_rate", "paper λ=0"] == "38.0 %"
+    assert sorted(p.name for p in figs.iterdir()) == ["plane_results_class-2026.pdf", "plane_results_class-2026.png"]
+    assert not any("synthetic" in p.read_text() for p in (tests, beside))
+
+
+def test_collecting_again_counts_nothing_twice_and_adds_only_the_new(machines, tmp_path, capsys):
+    out = tmp_path / "ds"
+    first = [machines["zips"]["P01"], machines["folders"]["P02"]]
+    assert run(collect_cmd, [*first, "--study", "plane", "--out", out], capsys)[0] == 0
+    before = tree(out / "plane")
+    # the same two again, plus P03 from its machine's log root
+    again = [*first, machines["folders"]["P03"].parent.parent]
+    assert run(collect_cmd, [*again, "--study", "plane", "--out", out], capsys)[0] == 0
+    after = tree(out / "plane")
+    assert {k: v for k, v in after.items() if k.parts[0] != "P03"} == before
+    assert logs.load_trials(out).groupby("participant").size().to_dict() == {pid: 6 for pid in IDS}
+
+
+def edited_zip(src, dst, change):
+    """Rewrite an export with ``change(name, data) -> data`` applied, manifest untouched."""
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w") as zout:
+        for info in zin.infolist():
+            zout.writestr(info, change(info.filename, zin.read(info)))
+    return dst
+
+
+def copy_as(folder, dest, pid, edit_records: bool):
+    """A participant folder copied under another ID, records edited to match or not."""
+    dest = dest / "plane" / pid
+    shutil.copytree(folder, dest)
+    if edit_records:
+        for rec in dest.glob("trial-*[0-9].json"):
+            data = json.loads(rec.read_text())
+            rec.write_text(json.dumps({**data, "participant": pid}, indent=1))
+    return dest.parent.parent
+
+
+def refusals(machines, tmp):
+    z, f = machines["zips"], machines["folders"]
+    yield "twice", [z["P01"], f["P01"]], "participant P01 comes from both"
+    yield "edited after export", [edited_zip(z["P02"], tmp / "e.zip", lambda n, d: d.replace(b'"duration": ', b'"duration": 1') if n.endswith("trial-002.json") else d)], "does not match its sha256"
+    yield "a name", [copy_as(f["P01"], tmp / "n", "Alice", False)], "'Alice' must look like P07"
+    yield "copied, records say P01", [z["P02"], copy_as(f["P01"], tmp / "c", "P09", False)], "participant is 'P01' but the file says 'P09'"
+    yield "copied and edited", [z["P01"], copy_as(f["P01"], tmp / "d", "P09", True)], "is the same trial as"
+    gap = copy_as(f["P03"], tmp / "g", "P03", False)
+    for p in (gap / "plane" / "P03").glob("trial-003*"):
+        p.unlink()
+    yield "a lost trial", [gap], "trial(s) [3] missing"
+    stray = copy_as(f["P03"], tmp / "s", "P03", False)
+    (stray / "plane" / "P03" / "trial-001 (copy).json").write_bytes((f["P03"] / "trial-001.json").read_bytes())
+    yield "a stray copy", [stray], "not a file the trial logger writes"
+    renumbered = copy_as(f["P03"], tmp / "r", "P03", False)
+    rec = renumbered / "plane" / "P03" / "trial-002.json"
+    rec.write_text(rec.read_text().replace('"trial": 2', '"trial": 5'))
+    yield "name and content disagree", [renumbered], "trial is 5 but the file says 2"
+    yield "no manifest", [_without_manifest(z["P01"], tmp / "m.zip")], "no lsa-export.json"
+    synthetic = tmp / "syn"
+    record_session(synthetic, "S01", 7, synthetic=True)
+    yield "synthetic with real", [z["P01"], synthetic], "is synthetic (simulated participants) and"
+
+
+def _without_manifest(src, dst):
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dst, "w") as zout:
+        for info in zin.infolist():
+            if info.filename != export.MANIFEST:
+                zout.writestr(info, zin.read(info))
+    return dst
+
+
+def test_duplicates_mismatches_and_names_are_refused_in_one_line_and_nothing_is_written(machines, tmp_path, capsys):
+    seen = []
+    for what, sources, message in refusals(machines, tmp_path):
+        out = tmp_path / f"out-{len(seen)}"
+        status, err = run(collect_cmd, [*sources, "--study", "plane", "--out", out], capsys)
+        assert status == cli.BAD_INPUT and len(err) == 1 and err[0].startswith("error: "), (what, err)
+        assert message in err[0], (what, err[0])
+        assert not out.exists(), f"{what}: a refused collect left {out}"
+        seen.append(what)
+    assert len(seen) == 10
+
+
+def test_a_dataset_is_never_overwritten_by_a_different_copy(machines, tmp_path, capsys):
+    out = tmp_path / "ds"
+    assert run(collect_cmd, [machines["zips"]["P01"], "--study", "plane", "--out", out], capsys)[0] == 0
+    before = tree(out)
+    other = record_session(tmp_path / "elsewhere", "P01", 5)  # another person given the same ID
+    status, err = run(collect_cmd, [other.parent.parent, "--study", "plane", "--out", out], capsys)
+    assert status == cli.BAD_INPUT and "differs from the one already in" in err[0]
+    assert tree(out) == before
+    status, err = run(collect_cmd, [machines["zips"]["P02"], "--study", "plane", "--out", out, "--name", "x"], capsys)
+    assert status == cli.BAD_INPUT and "is the dataset 'ds', not 'x'" in err[0]
+    (tmp_path / "busy").mkdir()
+    (tmp_path / "busy" / "notes.txt").write_text("mine")
+    status, err = run(collect_cmd, [machines["zips"]["P02"], "--study", "plane", "--out", tmp_path / "busy"], capsys)
+    assert status == cli.BAD_INPUT and "holds no collection.json" in err[0]
