@@ -21,6 +21,7 @@ import sys
 import tempfile
 import time
 import urllib.request
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -314,6 +315,17 @@ def test_plane_study_in_the_browser(browser, lab):
     page.screenshot(path=shots / "05b-my-session.png")
     rows = own.locator("tbody tr")
     assert rows.count() == 1 and "P801" in rows.first.inner_text()
+    # "Export my session": one click, and the zip arrives through the browser's download
+    export_button = page.locator(".lsa-study-export")
+    export_button.scroll_into_view_if_needed()
+    with page.expect_download(timeout=30_000) as download:
+        export_button.click()
+    page.screenshot(path=shots / "05c-exported.png")
+    arrived = shots / download.value.suggested_filename
+    download.value.save_as(arrived)
+    assert arrived.name == "lsa-plane-P801.zip"
+    with zipfile.ZipFile(arrived) as zf:
+        assert zf.read("plane/P801/trial-001.json") == record.read_bytes()
     page.context.close()
 
 

@@ -30,6 +30,7 @@ from lsa.data import logs, paths
 from lsa.data.protocol import Participant
 from lsa.sim.trial import Trial
 from lsa.study import joystick as js
+from lsa.study.download import ExportButton
 from lsa.study.session import StudyDesign, StudySession, run_session
 
 GOAL_COLOURS = ("#6a4c93", "#1982c4", "#8ac926", "#ff924c")
@@ -448,9 +449,10 @@ class StudyApp:
         self.ratings = w.VBox([self.r_intuitive, self.r_collab, self.r_submit], layout={"display": "none"})
         self.begin.on_click(lambda _: self.start(self.participant.value.strip(), resume=self.resume.value))
         self.form = w.HBox([self.participant, self.resume, self.buttons])
+        self.export = ExportButton(lambda: self.session)
         self.widget = w.VBox([self.form, self.message, self.saved,
                               w.HBox([self.view.widget, w.VBox([self.go, self.questions, self.ratings,
-                                                                 *input_widgets])])])
+                                                                 *input_widgets])]), self.export.widget])
         for widget, name in ((self.view.widget, "lsa-study-view"), (self.participant, "lsa-study-id"),
                              (self.resume, "lsa-study-resume"), (self.begin, "lsa-study-begin"),
                              (self.go, "lsa-study-go"), (self.message, "lsa-study-message"),
