@@ -202,3 +202,14 @@ def test_a_dataset_is_never_overwritten_by_a_different_copy(machines, tmp_path, 
     (tmp_path / "busy" / "notes.txt").write_text("mine")
     status, err = run(collect_cmd, [machines["zips"]["P02"], "--study", "plane", "--out", tmp_path / "busy"], capsys)
     assert status == cli.BAD_INPUT and "holds no collection.json" in err[0]
+
+
+def test_a_live_session_with_a_fresh_seed_loads_and_collects(tmp_path, capsys):
+    """A live session draws its seed from entropy; each trial's seed (seed * 1000 + trial) must
+    still be an int64, or the loader and the collect step cannot type the records."""
+    for k in range(3):
+        session = study.StudySession(study.PLANE, tmp_path / "live", f"P2{k}", per_condition=1)
+        study.run_session(session, Student(1.0 + 0.1 * k), max_trials=1)
+    assert logs.load_trials(tmp_path / "live")["seed"].notna().all()
+    status, err = run(collect_cmd, [tmp_path / "live", "--study", "plane", "--out", tmp_path / "ds"], capsys)
+    assert status == 0, err

@@ -189,6 +189,10 @@ def validate(session: Session) -> pd.DataFrame:
 
 
 def _check_values(rec: dict, origin: str) -> None:
+    for key, (dtype, _) in TRIAL_FIELDS.items():
+        v = rec[key]
+        if dtype == "Int64" and v is not None and not (isinstance(v, int) and -2**63 <= v < 2**63):
+            raise LogError(f"{origin}: {key} is {v!r}, expected a 64-bit integer or null")
     for key in RATINGS:
         v = rec[key]
         if v is not None and not (isinstance(v, int) and not isinstance(v, bool) and 1 <= v <= 10):
