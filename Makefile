@@ -11,7 +11,7 @@ NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 LSA_CR5_DATA ?= $(abspath $(firstword $(wildcard data/external/cr5-study ../shared/paper-data/cr5-study)))
 export LSA_CR5_DATA
 
-.PHONY: help setup test lint notebooks lab study lock data reproduce fetch-paper-data bench clean
+.PHONY: help setup test lint notebooks lab study lock data reproduce book fetch-paper-data bench clean hub-proxy hub test-hub
 
 help: ## list every target
 	@grep -E '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-18s %s\n", $$1, $$2}'
@@ -32,8 +32,8 @@ lock: ## regenerate environment.lock (hashed pins) from pyproject.toml
 lint: $(STAMP) ## ruff over lsa, tests, benchmarks and notebooks
 	$(VENV)/bin/ruff check lsa tests benchmarks notebooks
 
-test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval
-	$(PY) -m pytest -q -p no:cacheprovider --doctest-modules lsa tests
+test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval (the class server: make test-hub)
+	$(PY) -m pytest -q -p no:cacheprovider --doctest-modules --ignore=tests/test_hub.py lsa tests
 	LSA_FAST=1 LSA_HEADLESS=1 LSA_OUT=$$(mktemp -d) $(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env notebooks
 
 notebooks: $(STAMP) ## re-execute notebooks (fast mode) and store the key-number outputs nbval checks
@@ -55,6 +55,9 @@ data: $(STAMP) ## simulate the SYNTHETIC cohorts into data/raw/synthetic (skips 
 reproduce: $(STAMP) ## rerun every notebook, write figures/ and tables, print where they are
 	LSA_HEADLESS=1 $(PY) -m lsa.reproduce
 
+book: $(STAMP) ## the executed notebooks (from make reproduce) as a static site: build/book/index.html
+	$(PY) -m lsa.book --notebooks build/notebooks --out build/book
+
 fetch-paper-data: $(STAMP) ## download the authors' CR5 logs (pinned commit, sha256-checked) into data/external/
 	$(PY) -m lsa.fetch --dest data/external/cr5-study
 
@@ -62,6 +65,21 @@ bench: $(STAMP) ## speed benchmarks: the kit against plain references, same run
 	$(PY) benchmarks/bench_step.py
 	$(PY) benchmarks/bench_batch.py
 	$(PY) benchmarks/bench_arm.py
+
+HUB_PROXY := deploy/node_modules/.bin/configurable-http-proxy
+
+hub-proxy: $(HUB_PROXY) ## install JupyterHub's proxy (configurable-http-proxy, pinned in deploy/package-lock.json) with npm
+
+$(HUB_PROXY): deploy/package.json deploy/package-lock.json
+	@command -v npm >/dev/null || { echo "make hub-proxy needs node and npm (Debian: apt-get install nodejs npm)"; exit 1; }
+	npm ci --prefix deploy --no-audit --no-fund
+	@test -x $@ && touch -h $@
+
+hub: $(STAMP) $(HUB_PROXY) ## run the class server: JupyterHub, one server and kernel per student (deploy/README.md)
+	$(VENV)/bin/jupyterhub -f deploy/jupyterhub_config.py
+
+test-hub: $(STAMP) $(HUB_PROXY) ## the class server's test: JupyterHub, two students in headless Chromium, both logs collected
+	$(PY) -m pytest -q -p no:cacheprovider tests/test_hub.py
 
 clean: ## remove derived files (never data/raw: logged trials are kept)
 	rm -rf build *.egg-info .pytest_cache .ruff_cache data/processed

@@ -71,7 +71,7 @@ def _artifacts(work: Path) -> Path:
     return folder
 
 
-def _free_port() -> int:
+def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
@@ -87,7 +87,7 @@ def running_lab():
     (settings / "notification.jupyterlab-settings").write_text(
         json.dumps({"fetchNews": "false", "checkForUpdates": False}))
     artifacts = _artifacts(work)
-    port, token = _free_port(), secrets.token_hex(16)
+    port, token = free_port(), secrets.token_hex(16)
     env = {k: v for k, v in os.environ.items() if k not in ("LSA_HEADLESS", "LSA_FAST")}
     # fast mode keeps notebook 07's checks and sweep small; outputs go to the temporary folder
     env.update(LSA_FAST="1", LSA_OUT=str(work / "out"))
@@ -146,6 +146,11 @@ def _open(browser, lab, notebook: str):
     # a fresh workspace per notebook, so JupyterLab restores no other tab behind it
     workspace = notebook.split("-")[0]
     page.goto(f"{lab['url']}/lab/workspaces/{workspace}/tree/{notebook}?reset&token={lab['token']}")
+    return run_all(page)
+
+
+def run_all(page):
+    """Wait for the notebook open in ``page`` to be ready, then run all its cells."""
     page.wait_for_function("window.jupyterapp && document.querySelector('.jp-Notebook')", timeout=120_000)
     page.wait_for_function(
         "document.querySelector('.jp-Notebook-ExecutionIndicator')?.dataset.status === 'idle'", timeout=120_000)
@@ -223,6 +228,39 @@ def _hold_until(page, key: str, done, seconds: float = 60.0) -> bool:
         return bool(done())
     finally:
         page.keyboard.up(key)
+
+
+def play_study_trial(page, participant: str, record: Path, shots: Path, prefix: str = "") -> dict:
+    """A participant's first study trial, as a student plays it: ID, Begin, Start trial, the
+    right arrow to the midpoint pause, Yes and Goal 1 clicked, on to the goal. Returns the
+    trial record once it is on disk."""
+    page.locator(".lsa-study-id input").fill(participant)
+    page.locator(".lsa-study-begin").click()
+    page.locator(".lsa-study-go").click()
+    page.locator(".lsa-study-view .lsa-keys-pad:focus").wait_for(timeout=10_000)
+    submit = page.locator(".lsa-q-submit")
+    assert _hold_until(page, "ArrowRight", submit.is_visible, 30.0), "the trial never reached its pause"
+    page.screenshot(path=shots / f"{prefix}04-midpoint-questions.png")
+    page.locator(".lsa-q-understood button", has_text="Yes").click()
+    page.locator(".lsa-q-goal button", has_text="Goal 1").click()
+    page.locator(".lsa-q-submit:enabled").wait_for(timeout=5_000)
+    submit.click()
+    page.locator(".lsa-study-view .lsa-keys-pad:focus").wait_for(timeout=10_000)
+    assert _hold_until(page, "ArrowRight", record.exists), f"the finished trial was not logged to {record}"
+    page.screenshot(path=shots / f"{prefix}05-trial-logged.png")
+    return json.loads(record.read_text())
+
+
+def export_session(page, shots: Path, prefix: str = "") -> Path:
+    """Click "Export my session" and return the zip the browser downloaded."""
+    button = page.locator(".lsa-study-export")
+    button.scroll_into_view_if_needed()
+    with page.expect_download(timeout=30_000) as download:
+        button.click()
+    page.screenshot(path=shots / f"{prefix}05c-exported.png")
+    arrived = shots / f"{prefix}{download.value.suggested_filename}"
+    download.value.save_as(arrived)
+    return arrived
 
 
 def test_plane_study_in_the_browser(browser, lab):
@@ -316,13 +354,7 @@ def test_plane_study_in_the_browser(browser, lab):
     rows = own.locator("tbody tr")
     assert rows.count() == 1 and "P801" in rows.first.inner_text()
     # "Export my session": one click, and the zip arrives through the browser's download
-    export_button = page.locator(".lsa-study-export")
-    export_button.scroll_into_view_if_needed()
-    with page.expect_download(timeout=30_000) as download:
-        export_button.click()
-    page.screenshot(path=shots / "05c-exported.png")
-    arrived = shots / download.value.suggested_filename
-    download.value.save_as(arrived)
+    arrived = export_session(page, shots)
     assert arrived.name == "lsa-plane-P801.zip"
     with zipfile.ZipFile(arrived) as zf:
         assert zf.read("plane/P801/trial-001.json") == record.read_bytes()
@@ -415,7 +447,7 @@ def test_what_if_redraws_within_a_second_of_slider_release(browser, lab):
 @contextlib.contextmanager
 def running_study(study: str, root: Path):
     """``python -m lsa.serve`` (what ``make study`` runs) on a free port, the short protocol."""
-    port = _free_port()
+    port = free_port()
     log = root.parent / f"voila-{study}.log"
     env = {k: v for k, v in os.environ.items() if k not in ("LSA_HEADLESS", "LSA_FAST")}
     server = subprocess.Popen([sys.executable, "-m", "lsa.serve", "--study", study, "--root", str(root),

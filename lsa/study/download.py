@@ -39,7 +39,7 @@ class ExportButton:
 
     def __init__(self, session: Callable[[], object]):
         self.session = session
-        self.button = w.Button(description="Export my session", icon="download", layout={"width": "auto"},
+        self.button = w.Button(description="Export my session", icon="download", layout={"width": "max-content"},
                                tooltip="download your logged trials as a zip, to hand in")
         self.link = w.HTML()
         self.script = w.Output(layout={"display": "none"})
