@@ -176,7 +176,7 @@ def plane_results(trials: pd.DataFrame, tests: pd.DataFrame, synthetic: bool = F
 
 def trajectories(frames: pd.DataFrame, trials: pd.DataFrame, goals, participant: str, study: str,
                  axes=("x", "y"), goal_radius: float | None = None, ax=None, synthetic: bool = False,
-                 scale: float = 1.0, unit: str = "", screen: bool = False, start=None):
+                 scale: float = 1.0, unit: str = "", screen: bool = False, start=None, dataset: str | None = None):
     """Example trajectories of one participant across conditions, on the study's goals.
     ``screen=True`` draws y downward, as the 2D study's participants saw it."""
     ax = ax or plt.subplots(figsize=(6, 4.2))[1]
@@ -207,5 +207,5 @@ def trajectories(frames: pd.DataFrame, trials: pd.DataFrame, goals, participant:
     if screen:
         ax.invert_yaxis()
     ax.legend(fontsize=7, loc="best")
-    ax.set_title(title(f"{participant}: example trajectories", synthetic), fontsize=9)
+    ax.set_title(title(f"{participant}: example trajectories", synthetic, dataset), fontsize=9)
     return ax.figure
