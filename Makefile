@@ -32,7 +32,7 @@ lock: ## regenerate environment.lock (hashed pins) from pyproject.toml
 lint: $(STAMP) ## ruff over lsa, tests, benchmarks and notebooks
 	$(VENV)/bin/ruff check lsa tests benchmarks notebooks
 
-test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval (the class server: make test-hub)
+test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval (the class server has its own: test-hub)
 	$(PY) -m pytest -q -p no:cacheprovider --doctest-modules --ignore=tests/test_hub.py lsa tests
 	LSA_FAST=1 LSA_HEADLESS=1 LSA_OUT=$$(mktemp -d) $(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env notebooks
 
