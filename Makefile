@@ -55,7 +55,7 @@ data: $(STAMP) ## simulate the SYNTHETIC cohorts into data/raw/synthetic (skips 
 reproduce: $(STAMP) ## rerun every notebook, write figures/ and tables, print where they are
 	LSA_HEADLESS=1 $(PY) -m lsa.reproduce
 
-book: $(STAMP) ## the executed notebooks (from make reproduce) as a static site: build/book/index.html
+book: $(STAMP) ## the notebooks reproduce executed (build/notebooks) as a static site: build/book/index.html
 	$(PY) -m lsa.book --notebooks build/notebooks --out build/book
 
 fetch-paper-data: $(STAMP) ## download the authors' CR5 logs (pinned commit, sha256-checked) into data/external/
