@@ -148,7 +148,7 @@ def refusals(machines, tmp):
     z, f = machines["zips"], machines["folders"]
     yield "twice", [z["P01"], f["P01"]], "participant P01 comes from both"
     yield "edited after export", [edited_zip(z["P02"], tmp / "e.zip", lambda n, d: d.replace(b'"duration": ', b'"duration": 1') if n.endswith("trial-002.json") else d)], "does not match its sha256"
-    yield "a name", [copy_as(f["P01"], tmp / "n", "Alice", False)], "'Alice' must look like P07"
+    yield "a name", [copy_as(f["P01"], tmp / "n", "Alice", False)], "participant ID 'Alice' must"
     yield "copied, records say P01", [z["P02"], copy_as(f["P01"], tmp / "c", "P09", False)], "participant is 'P01' but the file says 'P09'"
     yield "copied and edited", [z["P01"], copy_as(f["P01"], tmp / "d", "P09", True)], "is the same trial as"
     gap = copy_as(f["P03"], tmp / "g", "P03", False)
@@ -163,9 +163,21 @@ def refusals(machines, tmp):
     rec.write_text(rec.read_text().replace('"trial": 2', '"trial": 5'))
     yield "name and content disagree", [renumbered], "trial is 5 but the file says 2"
     yield "no manifest", [_without_manifest(z["P01"], tmp / "m.zip")], "no lsa-export.json"
+    yield "a path out of the dataset", [_escaping_zip(tmp / "x.zip")], "participant ID '../../escape' must"
     synthetic = tmp / "syn"
     record_session(synthetic, "S01", 7, synthetic=True)
     yield "synthetic with real", [z["P01"], synthetic], "is synthetic (simulated participants) and"
+
+
+def _escaping_zip(dst):
+    """A well-formed export whose participant would be a path outside the dataset."""
+    name, data = "plane/../../escape/session.json", b'{"seed": 1}'
+    manifest = {"format": export.FORMAT, "study": "plane", "participant": "../../escape", "trials": 0,
+                "files": {name: export.sha256(data)}}
+    with zipfile.ZipFile(dst, "w") as zf:
+        zf.writestr(export.MANIFEST, json.dumps(manifest))
+        zf.writestr(name, data)
+    return dst
 
 
 def _without_manifest(src, dst):
@@ -185,7 +197,7 @@ def test_duplicates_mismatches_and_names_are_refused_in_one_line_and_nothing_is_
         assert message in err[0], (what, err[0])
         assert not out.exists(), f"{what}: a refused collect left {out}"
         seen.append(what)
-    assert len(seen) == 10
+    assert len(seen) == 11
 
 
 def test_a_dataset_is_never_overwritten_by_a_different_copy(machines, tmp_path, capsys):

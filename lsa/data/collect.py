@@ -36,7 +36,7 @@ import pandas as pd
 from filelock import FileLock, Timeout
 
 from lsa.data import __version__
-from lsa.data.export import FORMAT, MANIFEST, RECORD, SESSION_FILE, session_files, sha256
+from lsa.data.export import FORMAT, FRAMES, MANIFEST, RECORD, SESSION_FILE, session_files, sha256
 from lsa.data.logs import TRIAL_FIELDS, LogError, check_participant_id, coerce_trials, write_atomic
 
 COLLECTION = "collection.json"
@@ -52,6 +52,7 @@ class Session:
     source: str  # for messages only; never written to the dataset
     study: str
     participant: str
+    folder: Path  # the participant folder on disk (a zip's is unpacked into a staging folder)
     files: dict[str, bytes] = field(repr=False)
 
     @property
@@ -88,8 +89,9 @@ class Result:
     synthetic: bool
 
 
-def read_zip(path) -> Session:
-    """The session inside an exported zip, every file checked against its manifest."""
+def read_zip(path, staging) -> Session:
+    """The session inside an exported zip, every file checked against its manifest, then
+    unpacked below ``staging`` (a fresh folder) as ``<study>/<participant>/``."""
     path = Path(path)
     try:
         with zipfile.ZipFile(path) as zf:
@@ -106,6 +108,12 @@ def read_zip(path) -> Session:
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
         raise LogError(f"{path}: {MANIFEST} is not a {FORMAT} manifest")
     study, pid, listed = manifest.get("study"), manifest.get("participant"), manifest.get("files")
+    if study not in STUDIES:  # both become folder names: nothing else may
+        raise LogError(f"{path}: unknown study {study!r} in {MANIFEST}")
+    try:
+        check_participant_id(pid)
+    except ValueError as exc:
+        raise LogError(f"{path}: {exc}") from None
     prefix = f"{study}/{pid}/"
     if not isinstance(listed, dict) or set(listed) != set(members):
         extra = sorted(set(members) - set(listed or {}))
@@ -114,12 +122,16 @@ def read_zip(path) -> Session:
     files = {}
     for name, data in members.items():
         short = name.removeprefix(prefix)
-        if not name.startswith(prefix) or "/" in short:
-            raise LogError(f"{path}: member {name!r} is outside {prefix}")
+        if not name.startswith(prefix) or not (short == SESSION_FILE or RECORD.match(short) or FRAMES.match(short)):
+            raise LogError(f"{path}: member {name!r} is not a file the logger writes in {prefix}")
         if sha256(data) != listed[name]:
             raise LogError(f"{path}: {name} does not match its sha256 in {MANIFEST} (changed after export)")
         files[short] = data
-    return Session(str(path), str(study), str(pid), files)
+    folder = Path(staging) / str(study) / str(pid)
+    folder.mkdir(parents=True)
+    for short, data in files.items():
+        (folder / short).write_bytes(data)
+    return Session(str(path), str(study), str(pid), folder, files)
 
 
 def find_sessions(folder, study: str) -> tuple[list[Session], list[str]]:
@@ -134,7 +146,7 @@ def find_sessions(folder, study: str) -> tuple[list[Session], list[str]]:
         if here.parent.name != study:
             notes.append(f"{here}: a {here.parent.name} session, not {study}: skipped")
             continue
-        found.append(Session(str(here), study, here.name, session_files(here)))
+        found.append(Session(str(here), study, here.name, here, session_files(here)))
     for record in sorted(folder.rglob("trial-*.json")):
         if not (record.parent / SESSION_FILE).exists():
             raise LogError(f"{record}: a trial record in a folder without {SESSION_FILE}; "
@@ -227,7 +239,7 @@ def _existing(out: Path, study: str) -> list[Session]:
     base = out / study
     if not base.is_dir():
         return []
-    return [Session(f"{out} (already collected)", study, p.name, session_files(p))
+    return [Session(f"{out} (already collected)", study, p.name, p, session_files(p))
             for p in sorted(base.iterdir()) if p.is_dir() and not p.name.startswith(".")]
 
 
@@ -311,8 +323,16 @@ def _collect(sources, study, out, name, manifest_path) -> Result:
     name = name or previous.get("name") or out.resolve().name
     if previous and previous["name"] != name:
         raise LogError(f"{out} is the dataset {previous['name']!r}, not {name!r}")
+    staging = Path(tempfile.mkdtemp(prefix=".staging-", dir=out))
+    try:
+        return _merge(sources, study, out, name, manifest_path, staging)
+    finally:
+        shutil.rmtree(staging)
+
+
+def _merge(sources, study, out, name, manifest_path, staging) -> Result:
     new, notes = [], []
-    for src in map(Path, sources):
+    for k, src in enumerate(map(Path, sources)):
         if src.resolve().is_relative_to(out.resolve()):
             raise LogError(f"{src} is inside the dataset {out}; give the class's sessions, not the dataset")
         if src.is_dir():
@@ -320,7 +340,7 @@ def _collect(sources, study, out, name, manifest_path) -> Result:
             new += found
             notes += skipped
         elif src.is_file() and src.suffix == ".zip":
-            s = read_zip(src)
+            s = read_zip(src, staging / str(k))
             if s.study != study:
                 notes.append(f"{src}: a {s.study} session, not {study}: skipped")
                 continue
