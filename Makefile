@@ -73,7 +73,7 @@ hub-proxy: $(HUB_PROXY) ## install JupyterHub's proxy (configurable-http-proxy, 
 $(HUB_PROXY): deploy/package.json deploy/package-lock.json
 	@command -v npm >/dev/null || { echo "make hub-proxy needs node and npm (Debian: apt-get install nodejs npm)"; exit 1; }
 	npm ci --prefix deploy --no-audit --no-fund
-	@test -x $@ && touch -h $@
+	@test -x $@ && touch $@
 
 hub: $(STAMP) $(HUB_PROXY) ## run the class server: JupyterHub, one server and kernel per student (deploy/README.md)
 	$(VENV)/bin/jupyterhub -f deploy/jupyterhub_config.py
