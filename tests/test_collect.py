@@ -5,11 +5,13 @@ from __future__ import annotations
 
 import io
 import json
+import os
 import shutil
 import zipfile
 
 import pandas as pd
 import pytest
+from conftest import cr5_data_dir
 
 from lsa import analysis as analysis_cmd
 from lsa import cli, study
@@ -225,3 +227,17 @@ def test_a_live_session_with_a_fresh_seed_loads_and_collects(tmp_path, capsys):
     assert logs.load_trials(tmp_path / "live")["seed"].notna().all()
     status, err = run(collect_cmd, [tmp_path / "live", "--study", "plane", "--out", tmp_path / "ds"], capsys)
     assert status == 0, err
+
+
+@pytest.mark.skipif(cr5_data_dir() is None and not os.environ.get("CI"),
+                    reason="published CR5 logs not found (set LSA_CR5_DATA)")
+def test_beside_the_paper_the_published_cr5_logs_print_the_paper_numbers(tmp_path, capsys):
+    """The side-by-side table is checked where the answer is known: §V-B from the authors' logs."""
+    tests, beside = tmp_path / "tests.csv", tmp_path / "paper.csv"
+    status, err = run(analysis_cmd, ["cr5", "--data", cr5_data_dir(), "--out", tests, "--paper", beside], capsys)
+    assert status == 0, err
+    table = pd.read_csv(beside, dtype=str)
+    assert len(table) == 4 and "data" not in table  # the authors' logs: no dataset name, not synthetic
+    for column in ("λ=0", "λ=1", "p"):
+        assert table[f"paper {column}"].tolist() == table[f"kit {column}"].tolist()
+    assert table["paper W"].astype(float).tolist() == table["kit W"].astype(float).tolist()
