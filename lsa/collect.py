@@ -20,8 +20,11 @@ def main(argv=None) -> int:
     parser.add_argument("--study", required=True, choices=STUDIES)
     parser.add_argument("--out", required=True, help="the dataset folder (new, or collected before: adds to it)")
     parser.add_argument("--name", help="the dataset's name in tables and figures (default: the folder's name)")
+    parser.add_argument("--include", action="append", default=[], metavar="PATH",
+                        help="a source (zip or participant folder) to take as it is, e.g. an unfinished "
+                             "session (repeatable); refused by default")
     args = parser.parse_args(argv)
-    result = collect(args.sources, args.study, args.out, args.name)
+    result = collect(args.sources, args.study, args.out, args.name, include=args.include)
     for note in result.skipped:
         print(f"note: {note}")
     if result.already:

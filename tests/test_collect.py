@@ -63,25 +63,27 @@ def run(module, argv, capsys):
 
 
 def tree(folder):
-    return {p.relative_to(folder): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+    """Every file below ``folder`` but the hidden ones (the writer's lock)."""
+    return {p.relative_to(folder): p.read_bytes() for p in sorted(folder.rglob("*"))
+            if p.is_file() and not any(part.startswith(".") for part in p.relative_to(folder).parts)}
 
 
 def test_export_is_the_completed_session_with_checksums_and_stable_bytes(machines, tmp_path):
     folder = machines["folders"]["P01"]
     copy = tmp_path / "plane" / "P01"
     shutil.copytree(folder, copy)
-    (copy / "trial-007-frames.csv").write_text("t\n0\n")  # an interrupted trial: frames, no record
+    (copy / ".trial-007-frames.csv.interrupted-1234").write_text("t\n0\n")  # set aside by the writer
     (copy / ".trial-007.json.x.tmp").write_text("{")  # a write in progress
     data = export.export_session(copy, "plane", "P01")
     assert data == export.export_session(folder, "plane", "P01") == machines["zips"]["P01"].read_bytes()
     with zipfile.ZipFile(io.BytesIO(data)) as zf:
         manifest = json.loads(zf.read(export.MANIFEST))
         names = set(zf.namelist()) - {export.MANIFEST}
-        assert names == {f"plane/P01/{p.name}" for p in folder.iterdir()}
+        assert names == {f"plane/P01/{p}" for p in tree(folder)}
         assert all(export.sha256(zf.read(n)) == manifest["files"][n] for n in names)
     assert manifest["trials"] == 6 and manifest["participant"] == "P01" and manifest["study"] == "plane"
     (copy / "backup").mkdir()
-    with pytest.raises(logs.LogError, match="backup: not a file the trial logger writes"):
+    with pytest.raises(logs.LogError, match="backup: a folder that is not part of the log layout"):
         export.export_session(copy, "plane", "P01")
 
 
@@ -96,10 +98,10 @@ def test_zips_collect_into_one_dataset_that_analyses_under_its_name(machines, tm
                                   originals.sort_values(key, ignore_index=True))
     for pid, folder in machines["folders"].items():  # every byte arrived
         assert tree(out / "plane" / pid) == tree(folder)
-    manifest = json.loads((out / collect.COLLECTION).read_text())
+    manifest = json.loads((out / collect.DESCRIPTOR).read_text())["lsa_dataset"]
     assert manifest["name"] == "class-2026" and not manifest["synthetic"]
     assert sorted(manifest["participants"]) == list(IDS)
-    assert "laptop" not in (out / collect.COLLECTION).read_text()  # no machine or person is named
+    assert "laptop" not in (out / collect.DESCRIPTOR).read_text()  # no machine or person is named
 
     tests, beside, figs = tmp_path / "tests.csv", tmp_path / "paper.csv", tmp_path / "figs"
     status, err = run(analysis_cmd, ["plane", "--data", out, "--out", tests, "--paper", beside,
@@ -136,13 +138,14 @@ def edited_zip(src, dst, change):
 
 
 def copy_as(folder, dest, pid, edit_records: bool):
-    """A participant folder copied under another ID, records edited to match or not."""
+    """A participant folder copied under another ID, records edited to match (checksums too) or not."""
     dest = dest / "plane" / pid
     shutil.copytree(folder, dest)
     if edit_records:
         for rec in dest.glob("trial-*[0-9].json"):
-            data = json.loads(rec.read_text())
-            rec.write_text(json.dumps({**data, "participant": pid}, indent=1))
+            data = {**json.loads(rec.read_text()), "participant": pid}
+            data["record_sha256"] = logs.record_checksum(data)  # a careful forger recomputes it
+            rec.write_text(json.dumps(data, indent=1))
     return dest.parent.parent
 
 
@@ -150,20 +153,21 @@ def refusals(machines, tmp):
     z, f = machines["zips"], machines["folders"]
     yield "twice", [z["P01"], f["P01"]], "participant P01 comes from both"
     yield "edited after export", [edited_zip(z["P02"], tmp / "e.zip", lambda n, d: d.replace(b'"duration": ', b'"duration": 1') if n.endswith("trial-002.json") else d)], "does not match its sha256"
-    yield "a name", [copy_as(f["P01"], tmp / "n", "Alice", False)], "participant ID 'Alice' must"
-    yield "copied, records say P01", [z["P02"], copy_as(f["P01"], tmp / "c", "P09", False)], "participant is 'P01' but the file says 'P09'"
+    yield "a name", [copy_as(f["P01"], tmp / "n", "Alice", False)], "Alice: a folder whose name is not a participant ID"
+    yield "copied, records say P01", [z["P02"], copy_as(f["P01"], tmp / "c", "P09", False)], "participant 'P01' in a folder named 'P09'"
     yield "copied and edited", [z["P01"], copy_as(f["P01"], tmp / "d", "P09", True)], "is the same trial as"
     gap = copy_as(f["P03"], tmp / "g", "P03", False)
     for p in (gap / "plane" / "P03").glob("trial-003*"):
         p.unlink()
-    yield "a lost trial", [gap], "trial(s) [3] missing"
+    yield "a lost trial", [gap], "trial 3 is missing"
     stray = copy_as(f["P03"], tmp / "s", "P03", False)
     (stray / "plane" / "P03" / "trial-001 (copy).json").write_bytes((f["P03"] / "trial-001.json").read_bytes())
-    yield "a stray copy", [stray], "not a file the trial logger writes"
+    yield "a stray copy", [stray], "a file that is not part of the log layout"
     renumbered = copy_as(f["P03"], tmp / "r", "P03", False)
     rec = renumbered / "plane" / "P03" / "trial-002.json"
-    rec.write_text(rec.read_text().replace('"trial": 2', '"trial": 5'))
-    yield "name and content disagree", [renumbered], "trial is 5 but the file says 2"
+    data = {**json.loads(rec.read_text()), "trial": 5}
+    rec.write_text(json.dumps({**data, "record_sha256": logs.record_checksum(data)}, indent=1))
+    yield "name and content disagree", [renumbered], "the file name disagrees with its content (trial 5)"
     yield "no manifest", [_without_manifest(z["P01"], tmp / "m.zip")], "no lsa-export.json"
     yield "a path out of the dataset", [_escaping_zip(tmp / "x.zip")], "participant ID '../../escape' must"
     synthetic = tmp / "syn"
@@ -215,15 +219,15 @@ def test_a_dataset_is_never_overwritten_by_a_different_copy(machines, tmp_path, 
     (tmp_path / "busy").mkdir()
     (tmp_path / "busy" / "notes.txt").write_text("mine")
     status, err = run(collect_cmd, [machines["zips"]["P02"], "--study", "plane", "--out", tmp_path / "busy"], capsys)
-    assert status == cli.BAD_INPUT and "holds no collection.json" in err[0]
+    assert status == cli.BAD_INPUT and "holds no datapackage.json" in err[0]
 
 
 def test_a_live_session_with_a_fresh_seed_loads_and_collects(tmp_path, capsys):
     """A live session draws its seed from entropy; each trial's seed (seed * 1000 + trial) must
     still be an int64, or the loader and the collect step cannot type the records."""
-    for k in range(3):
+    for k in range(2):
         session = study.StudySession(study.PLANE, tmp_path / "live", f"P2{k}", per_condition=1)
-        study.run_session(session, Student(1.0 + 0.1 * k), max_trials=1)
+        study.run_session(session, Student(1.0 + 0.1 * k))
     assert logs.load_trials(tmp_path / "live")["seed"].notna().all()
     status, err = run(collect_cmd, [tmp_path / "live", "--study", "plane", "--out", tmp_path / "ds"], capsys)
     assert status == 0, err

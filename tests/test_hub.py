@@ -118,12 +118,16 @@ def test_two_students_on_the_class_server_and_the_teacher_collects_both(tmp_path
         own = root / "home" / user / "lsa-logs" / "plane"
         assert sorted(p.name for p in own.iterdir()) == [pid]
 
+    spaces = sorted((root / "home").glob("*/lsa-logs"))
+    # each student played 1 of 18 trials: an unfinished session, which collect takes only when named
+    unfinished = [f for space in spaces for f in (space / "plane").iterdir()] + list(zips.values())
+
     def collect(*sources, out):
+        include = [a for f in unfinished for a in ("--include", str(f))]
         return subprocess.run([sys.executable, "-m", "lsa.collect", *map(str, sources), "--study", "plane",
-                               "--out", str(out)], capture_output=True, text=True,
+                               "--out", str(out), *include], capture_output=True, text=True,
                               env={**os.environ, "PYTHONPATH": str(ROOT)})
 
-    spaces = sorted((root / "home").glob("*/lsa-logs"))
     done = collect(*spaces, out=tmp_path / "class-data")
     assert done.returncode == 0, done.stderr
     collected = tmp_path / "class-data" / "plane"
@@ -134,5 +138,9 @@ def test_two_students_on_the_class_server_and_the_teacher_collects_both(tmp_path
         ours = tmp_path / "from-zips" / "plane" / pid
         assert {p.name: p.read_bytes() for p in ours.iterdir()} == \
                {p.name: p.read_bytes() for p in (collected / pid).iterdir()}
+    refused = subprocess.run([sys.executable, "-m", "lsa.collect", *map(str, spaces), "--study", "plane", "--out",
+                              str(tmp_path / "strict")], capture_output=True, text=True,
+                             env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert refused.returncode == 2 and "unfinished" in refused.stderr
     twice = collect(*spaces, *zips.values(), out=tmp_path / "twice")
     assert twice.returncode == 2 and "comes from both" in twice.stderr and len(twice.stderr.splitlines()) == 1

@@ -4,34 +4,33 @@ The archive holds the participant folder as the logger wrote it
 (``<study>/<participant>/session.json``, ``trial-NNN.json``, ``trial-NNN-frames.csv``)
 and ``lsa-export.json``, which names the study and participant and gives every
 file's sha256, so the collect step (``lsa.data.collect``) can tell a damaged or
-edited copy from the original. Only completed trials go in: a frames file whose
-record was never written belongs to an interrupted trial, and hidden files
-(a write in progress, a lock) are the logger's own. The same folder always gives
-the same bytes (fixed timestamps, sorted members).
+edited copy from the original. Only completed trials go in, validated as the loader
+validates them; hidden files (the writer's lock, temporaries, interrupted frames it set
+aside) are the logger's own. The same folder always gives the same bytes (fixed
+timestamps, sorted members).
 """
 
 from __future__ import annotations
 
-import hashlib
 import io
 import json
-import re
 import zipfile
 from pathlib import Path
 
 from lsa.data import __version__
-from lsa.data.logs import LogError, check_participant_id
+from lsa.data.logs import (
+    RECORD_NAME,
+    SESSION_FILE,
+    SYNTHETIC_MARKER,
+    LogError,
+    check_participant_id,
+    read_participant,
+    sha256,
+)
 
 MANIFEST = "lsa-export.json"
 FORMAT = "lsa-session-export/1"
-SESSION_FILE = "session.json"
-RECORD = re.compile(r"^trial-(\d{3,})\.json$")
-FRAMES = re.compile(r"^trial-(\d{3,})-frames\.csv$")
 _EPOCH = (1980, 1, 1, 0, 0, 0)  # zip's earliest date: no wall clock in the bytes
-
-
-def sha256(data: bytes) -> str:
-    return hashlib.sha256(data).hexdigest()
 
 
 def archive_name(study: str, participant: str) -> str:
@@ -39,36 +38,33 @@ def archive_name(study: str, participant: str) -> str:
     return f"lsa-{study}-{check_participant_id(participant)}.zip"
 
 
-def session_files(folder) -> dict[str, bytes]:
+def session_files(folder, study: str) -> dict[str, bytes]:
     """The files of a participant folder that make up its completed trials, by name.
 
-    Raises LogError for a file or folder the logger never writes (a stray copy, a
-    nested backup): an export carries the session and nothing else.
+    Every trial is validated as the loader validates it (``read_participant``), but an
+    unfinished session is taken as it is: a participant may hand in what they did. A file
+    or folder the logger never writes (a stray copy, a nested backup) is refused.
     """
     folder = Path(folder)
     if not folder.is_dir():
         raise LogError(f"{folder}: no such participant folder")
-    names = {}
-    for path in sorted(folder.iterdir()):
-        if path.name.startswith("."):
-            continue  # the logger's temporary and lock files
-        if path.is_dir() or not (path.name == SESSION_FILE or RECORD.match(path.name) or FRAMES.match(path.name)):
-            raise LogError(f"{path}: not a file the trial logger writes; move it out of the participant folder")
-        names[path.name] = path
-    completed = {m.group(1) for n in names if (m := RECORD.match(n))}
-    keep = {n: p for n, p in names.items() if not (m := FRAMES.match(n)) or m.group(1) in completed}
-    return {n: p.read_bytes() for n, p in keep.items()}
+    if not (folder / SESSION_FILE).is_file():
+        raise LogError(f"{folder}: no {SESSION_FILE}; is this a participant folder of a study session?")
+    trials = read_participant(folder, study=study, include=[folder])
+    paths = [folder / SESSION_FILE, *[p for f in trials for p in (f.path, f.frames)]]
+    paths += [folder / SYNTHETIC_MARKER] if (folder / SYNTHETIC_MARKER).exists() else []
+    return {p.name: p.read_bytes() for p in sorted(paths)}
 
 
 def export_session(folder, study: str, participant: str) -> bytes:
     """Zip the participant folder ``folder`` (logged for ``study``, ``participant``)."""
     check_participant_id(participant)
-    files = session_files(folder)
-    if SESSION_FILE not in files:
-        raise LogError(f"{folder}: no {SESSION_FILE}; is this a participant folder of a study session?")
+    if Path(folder).name != participant:
+        raise LogError(f"{folder}: not the folder of participant {participant}")
+    files = session_files(folder, study)
     members = {f"{study}/{participant}/{name}": data for name, data in sorted(files.items())}
     manifest = {"format": FORMAT, "study": study, "participant": participant,
-                "trials": sum(1 for n in files if RECORD.match(n)), "exported_by": f"lsa {__version__}",
+                "trials": sum(1 for n in files if RECORD_NAME.fullmatch(n)), "exported_by": f"lsa {__version__}",
                 "files": {name: sha256(data) for name, data in members.items()}}
     buf = io.BytesIO()
     with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as zf:
