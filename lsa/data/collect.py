@@ -320,11 +320,20 @@ def _merge(sources, study, out, name, include, included, staging) -> Result:
     included |= {s.participant for s in add if s.included}
     everyone = _existing(out, study, included)
     synthetic = any(s.synthetic for s in everyone)
-    package = datapackage(out, include=[out / study / p for p in sorted(included)])
+    aside = out / f".{DESCRIPTOR}.previous"  # datapackage() describes a tree without a descriptor
+    if (out / DESCRIPTOR).exists():
+        os.replace(out / DESCRIPTOR, aside)
+    try:
+        package = datapackage(out, include=[out / study / p for p in sorted(included)])
+    except BaseException:
+        if aside.exists():
+            os.replace(aside, out / DESCRIPTOR)
+        raise
     package["lsa_dataset"] = {"name": name, "study": study, "synthetic": synthetic,
                               "collected_by": f"lsa {__version__}", "included": sorted(included),
                               "participants": {s.participant: len(s.trials) for s in everyone}}
     package["title"] = f"{name}: lsa {study} study sessions" + (" (SYNTHETIC)" if synthetic else "")
     write_atomic(out / DESCRIPTOR, lambda fh: json.dump(package, fh, indent=1), overwrite=True)
+    aside.unlink(missing_ok=True)
     return Result(name, study, out, [s.participant for s in add], already, notes, len(everyone),
                   sum(len(s.trials) for s in everyone), synthetic)
