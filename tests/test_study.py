@@ -119,7 +119,7 @@ def test_a_fresh_seed_still_fits_the_logs_int64(tmp_path):
     # each trial logs seed * 1000 + trial: a fresh session seed must leave room for that
     session = study.StudySession(study.PLANE, tmp_path, "P11", per_condition=1)
     study.run_session(session, study.ScriptedParticipant(), max_trials=1)
-    trials = logs.load_trials(tmp_path)
+    trials = logs.load_trials(tmp_path, include=[tmp_path / "plane" / "P11"])  # one trial of six: unfinished
     assert session.seed < 2**32 and int(trials.seed.iloc[0]) == session.seed * 1000 + 1
 
 
