@@ -599,7 +599,7 @@ class StudyApp:
         if folder is None or not any(folder.glob("trial-*[0-9].json")):
             return Markdown("*No trials of yours yet.* Enter an ID in the form above, press **Begin session**, play "
                             "a trial to its end, then run this cell again.")
-        trials = logs.load_trials(folder)
+        trials = logs.load_trials(folder, include=[folder])  # a session in progress is unfinished by design
         shown = ["participant", "trial", "phase", "lam", "true_goal", "reached_goal", "duration", "understood",
                  "inferred_goal_answer", "intuitiveness", "collaboration", "synthetic"]
         return trials[[c for c in shown if c in trials]].sort_values("trial").reset_index(drop=True)
