@@ -15,9 +15,12 @@ def main(argv=None) -> int:
     parser.add_argument("--data", required=True, type=Path, help="folder of P*.json (and Scores_P*.xlsx) files")
     parser.add_argument("--preset", default="authors_cr5", help="paper_cr5, authors_cr5, ...")
     parser.add_argument("--out", required=True, type=Path, help="CSV file: one row per trial")
+    parser.add_argument("--allow-modified", action="store_true",
+                        help="replay a changed or partial copy of the published logs (one warning line)")
     args = parser.parse_args(argv)
     preset = replay.preset_named(args.preset)
-    trials, frames = paperdata.read_cr5_study(args.data, length_unit=preset.length_unit)
+    trials, frames = paperdata.read_cr5_study(args.data, length_unit=preset.length_unit,
+                                              allow_modified=args.allow_modified)
     table = replay.replay(trials, frames, preset)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     table.to_csv(args.out, index=False, float_format="%.6g")

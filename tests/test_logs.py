@@ -76,8 +76,9 @@ def test_a_second_writer_is_refused_naming_the_folder(tmp_path):
         first.write(_record(), _frames())
 
 
-def _racer(root, name, n, out):
+def _racer(root, name, n, out, start):
     """Write ``n`` trials into P01, opening the participant afresh for each (as two notebooks would)."""
+    start.wait()  # both begin together, however long each process took to start
     refused = []
     written = 0
     while written < n:
@@ -97,7 +98,8 @@ def _racer(root, name, n, out):
 def test_two_processes_writing_one_participant_never_mix_records_and_frames(tmp_path):
     ctx = multiprocessing.get_context("spawn")
     out = ctx.Queue()
-    procs = [ctx.Process(target=_racer, args=(tmp_path, name, 60, out)) for name in ("A", "B")]
+    start = ctx.Barrier(2)
+    procs = [ctx.Process(target=_racer, args=(tmp_path, name, 60, out, start)) for name in ("A", "B")]
     for p in procs:
         p.start()
     results = dict(out.get(timeout=120) for _ in procs)

@@ -136,8 +136,11 @@ def test_command_writes_the_table(tmp_path):
     for path in (first, DATA / f"Scores_{first.stem}.xlsx"):
         (folder / path.name).write_bytes(path.read_bytes())
     out = tmp_path / "r.csv"
-    done = _run("cr5", "--data", str(folder), "--preset", "authors_cr5", "--out", str(out))
+    refused = _run("cr5", "--data", str(folder), "--preset", "authors_cr5", "--out", str(out))
+    assert refused.returncode == 2 and "--allow-modified" in refused.stderr  # one published participant of 15
+    done = _run("cr5", "--data", str(folder), "--preset", "authors_cr5", "--out", str(out), "--allow-modified")
     assert done.returncode == 0, done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1 and done.stderr.startswith("warning:")
     assert "trials off by more than 1e-9: 0 of 10" in done.stdout
     header = out.read_text().splitlines()[0]
     assert header == "participant,round,lam,frames,belief_err,beta_err,a_r_err,action_err"

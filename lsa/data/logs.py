@@ -245,6 +245,14 @@ def participant_folder(root, study: str, participant: str) -> Path:
     return Path(root) / check_study(study) / check_participant_id(participant)
 
 
+def completed_trials(folder: Path) -> list[int]:
+    """The trial numbers whose records a participant folder holds (read only: no lock is taken)."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        return []
+    return sorted(int(m.group(1)) for p in folder.iterdir() if (m := RECORD_NAME.fullmatch(p.name)))
+
+
 class TrialLogger:
     """Writes one participant's trials under ``<root>/<study>/<participant>/``.
 
@@ -293,9 +301,7 @@ class TrialLogger:
         self.close()
 
     def completed_trials(self) -> list[int]:
-        if not self.folder.is_dir():
-            return []
-        return sorted(int(m.group(1)) for p in self.folder.iterdir() if (m := RECORD_NAME.fullmatch(p.name)))
+        return completed_trials(self.folder)
 
     @property
     def next_trial(self) -> int:

@@ -474,7 +474,8 @@ class StudyApp:
         self.message.value = f"<b style='color:#b00'>{text}</b>"
 
     def _taken(self, participant: str) -> str:
-        done = logs.TrialLogger(self.root, self.design.name, participant, resume=True).completed_trials()
+        # read only, without the writer's lock: another app may still hold this participant
+        done = logs.completed_trials(Path(self.root) / self.design.name / participant)
         return (f"ID {participant} already has {len(done)} saved trial(s). Tick “resume this participant” to "
                 f"continue at trial {max(done) + 1}, or enter a new ID.")
 
