@@ -1,5 +1,10 @@
-"""lsa.sim.engine against the numpy specification: each step to 1e-12, each suite trial frame by frame."""
+"""lsa.sim.engine against the numpy specification: each step to 1e-12, each suite trial frame by frame.
 
+The PAPER presets look ahead h_q = 0.1 s (2D) / 0.05 s (CR5) in Eq. 9 and judge Eq. 7 over 1 s, neither the
+control period; the ``belief horizon`` cases also move Eq. 5's h_reward off the control period.
+"""
+
+import dataclasses
 import math
 
 import numpy as np
@@ -25,10 +30,32 @@ def _random_steps(scenario, n, seed):
     return states, a_h, beliefs / beliefs.sum(axis=1, keepdims=True), rng.choice([0.0, 1.0, 5.0, 10.0], n)
 
 
+def _horizons(scenario, **horizons):
+    """``scenario`` on its preset with other Eq. 5 / 7 / 9 horizons."""
+    return dataclasses.replace(scenario, preset=scenario.preset.replace(**horizons))
+
+
+def _nontrivial(preset):
+    """The horizons the test runs are not the control period (else it could not tell them apart)."""
+    assert preset.h_q != preset.dt and preset.h_legibility not in (preset.dt, preset.h_reward), preset.name
+    return preset
+
+
+def test_the_paper_presets_horizons_are_not_the_control_period():
+    for preset in (lsa.PAPER_2D, lsa.PAPER_CR5):
+        _nontrivial(preset)
+        engine.check_preset(preset)
+
+
 @pytest.mark.parametrize("scenario, kind", [
     (scenarios.many_goals(5, "paper", 2), "exact"), (scenarios.many_goals(20, "spread", 2), "table"),
-    (scenarios.clutter(4, 0, 3), "exact"), (scenarios.collinear(1.0, 3), "exact")])
+    (scenarios.clutter(4, 0, 3), "exact"), (scenarios.collinear(1.0, 3), "exact"),
+    (_horizons(scenarios.many_goals(3, "paper", 2), reward_horizon=0.1), "table"),  # belief horizon
+    (_horizons(scenarios.many_goals(3, "paper", 3), reward_horizon=0.2, legibility_horizon=None), "exact")],
+    ids=lambda x: x if isinstance(x, str) else f"{x.name}-h{x.preset.h_reward:.3g}")
 def test_each_step_of_every_method_matches_the_numpy_kit(scenario, kind):
+    if scenario.preset.legibility_horizon is not None:
+        _nontrivial(scenario.preset)
     states, a_h, beliefs, lams = _random_steps(scenario, 50, 1)
     methods = [baselines.METHODS[i % len(baselines.METHODS)] for i in range(len(lams))]
     after = beliefs.copy()
@@ -46,10 +73,11 @@ def test_each_step_of_every_method_matches_the_numpy_kit(scenario, kind):
             assert abs(out["beta"][i] - rec.beta) < 1e-12
 
 
-@pytest.mark.parametrize("scenario", [scenarios.confident_wrong(0.4, 0.9, 2), scenarios.many_goals(3, "paper", 3)],
-                         ids=lambda s: s.name)
+@pytest.mark.parametrize("scenario", [scenarios.confident_wrong(0.4, 0.9, 2), scenarios.many_goals(3, "paper", 3),
+                                      _horizons(scenarios.collinear(1.0, 2), reward_horizon=0.1)],  # belief horizon
+                         ids=lambda s: f"{s.name}-h{s.preset.h_reward:.3g}")
 def test_each_suite_trial_matches_run_trial_frame_by_frame(scenario):
-    preset = scenario.preset
+    preset = _nontrivial(scenario.preset)
     rows = [(m, 5.0, SimulatedParticipant(seed=40 + i), i + 1, suite.trial_goal(scenario, 2, i, 1))
             for i, m in enumerate(baselines.METHODS)]
     summary, store = engine.Engine(preset, "exact").trials(scenario, rows, frames=True)
@@ -68,9 +96,8 @@ def test_each_suite_trial_matches_run_trial_frame_by_frame(scenario):
 
 
 def test_options_it_does_not_follow_are_refused_by_name():
-    engine.check_preset(lsa.PAPER_CR5)
-    for option, value in (("update_order", "update-then-act"), ("normaliser", "none"), ("q_horizon", 0.1),
-                          ("stick_mapping", "per-axis")):
+    for option, value in (("update_order", "update-then-act"), ("normaliser", "none"), ("floor_kind", "additive"),
+                          ("stick_mapping", "per-axis"), ("wait_for_input", True)):
         with pytest.raises(ValueError, match=f"does not follow {option}="):
             engine.Engine(lsa.PAPER_2D.replace(**{option: value}))
     with pytest.raises(ValueError, match="does not follow normaliser='none'"):

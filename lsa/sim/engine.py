@@ -21,9 +21,14 @@ Serial for small N: below ``PARALLEL_FROM`` trials a batch runs on one thread (a
 thread pool costs more than it gives at a handful of trials), and sweep workers
 always run one thread each.
 
-Preset options: the engine follows what ``lsa.sim.batch`` follows (``FOLLOWS``) and the
-horizons of Eqs. 5, 7 and 9 at the control period; any other value is refused with the
-option's name (``check_preset``), never silently run as something else.
+Horizons, as ``SharedAutonomy.from_preset`` builds them: Eq. 5's Δt in the belief is
+``h_reward``, Eq. 7 judges a candidate with the judge model (Δt ``h_legibility``, β_r scaled by
+h_reward / h_legibility, ``UserModel.scaled``, with its own normaliser) and Eq. 9 looks ahead
+``h_q``; the world, the participant and the suite's outside observer step at the control period.
+
+Preset options: the engine follows the horizons above and what ``lsa.sim.batch`` follows
+(``FOLLOWS``); any other value is refused with the option's name (``check_preset``), never
+silently run as something else.
 """
 
 from __future__ import annotations
@@ -35,9 +40,10 @@ import numba as nb
 import numpy as np
 
 from lsa.core.assist import SharedAutonomy
+from lsa.core.model import UserModel, action_grid
 from lsa.core.presets import StudyPreset
 from lsa.sim.baselines import Hindsight
-from lsa.sim.batch import FOLLOWS, exact_normaliser, make_normaliser
+from lsa.sim.batch import FOLLOWS, exact_normaliser, make_normaliser, system_scalars
 from lsa.sim.kernels import argmax_kernel, catmull_rom_kernel, posterior_kernel
 from lsa.sim.participants import OBSERVER_FLOOR, SimulatedParticipant, stick_noise
 
@@ -48,9 +54,10 @@ PARALLEL_FROM = 64
 TINY = float(np.finfo(float).tiny)
 PUSH, RELEASE, CORRECT = 0, 1, 2
 
-# System scalars (Eqs. 2, 4, 5, 8, 10-13, the world), one tuple for the kernels.
+# System scalars (Eqs. 2, 4, 5, 8, 10-13, the world), one tuple for the kernels: dt is the control period,
+# h_reward Eq. 5's Δt in the belief, h_judge and beta_judge Eq. 7's, h_q Eq. 9's look-ahead (lsa.sim.batch.System).
 Params = namedtuple("Params", "beta_r lambda_e dt q_unit beta_base beta_min b_thresh d_min d_max eps floor vmax "
-                              "goal_radius timeout observer_sure max_changes")
+                              "goal_radius timeout observer_sure max_changes h_reward h_judge beta_judge h_q")
 # Participant scalars (lsa.sim.participants.SimulatedParticipant).
 Person = namedtuple("Person", "lag keep shock_gain direction_sd magnitude magnitude_sd dead_zone observer_floor")
 # Suite measures written per trial, in this order.
@@ -60,26 +67,30 @@ SUMMARY = ("frames", "t_theta_right", "t_observer_80", "control_effort", "durati
 
 
 def check_preset(preset: StudyPreset) -> None:
-    """Refuse, by name, a preset option the engine does not follow: those ``lsa.sim.batch`` follows
-    (``FOLLOWS``), and the horizons of Eqs. 5, 7 and 9 at the control period only."""
+    """Refuse, by name, a preset option the engine does not follow: it follows the horizons of
+    Eqs. 5, 7 and 9 and what ``lsa.sim.batch`` follows (``FOLLOWS``)."""
     if preset.dim not in (2, 3):
         raise ValueError(f"the engine runs 2D and 3D states, {preset.name!r} is {preset.dim}-D")
     for option, followed in FOLLOWS.items():
         if getattr(preset, option) not in followed:
             raise ValueError(f"the engine does not follow {option}={getattr(preset, option)!r} of {preset.name!r} "
                              f"(it follows {followed}); use lsa.sim.suite.run_trial (the per-step kit)")
-    for option, horizon in (("reward_horizon", preset.h_reward), ("legibility_horizon", preset.h_legibility),
-                            ("q_horizon", preset.h_q)):
-        if horizon != preset.dt:
-            raise ValueError(f"the engine does not follow {option}={getattr(preset, option)!r} of {preset.name!r} "
-                             "(it follows the control period only); use lsa.sim.suite.run_trial (the per-step kit)")
 
 
 def params(preset: StudyPreset, observer_sure: float, max_changes: int) -> Params:
     """The preset's scalars and the suite's two measure thresholds (``lsa.sim.suite``)."""
+    sys_ = system_scalars(preset)
     return Params(preset.beta_r, preset.lambda_e, preset.dt, preset.q_unit, preset.beta_base, preset.beta_min,
                   preset.b_thresh, preset.d_min, preset.d_max, preset.eps, preset.belief_floor, preset.vmax,
-                  preset.goal_radius, preset.timeout, observer_sure, max_changes)
+                  preset.goal_radius, preset.timeout, observer_sure, max_changes, sys_.h_reward, sys_.h_judge,
+                  sys_.beta_judge, sys_.h_q)
+
+
+def ideal_observer(preset: StudyPreset) -> UserModel:
+    """The suite's outside observer (``lsa.sim.suite.observer_time``): the robot's Eq. 4 model at the
+    control period, reading the fused motion only."""
+    return UserModel(preset.beta_r, preset.lambda_e, preset.dt,
+                     action_grid(preset.vmax, preset.dim, preset.n_directions, preset.n_speeds))
 
 
 def engine_normaliser(model, kind: str, dim: int):
@@ -191,16 +202,22 @@ def _legibility(log_prob, target):
 
 
 @nb.njit(cache=True)
-def step_kernel(method, s, a_h, b, lam, goals, p, norm_, local, actions, speeds, hop, out_a, out_a_r, log_z, before):
+def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, actions, speeds, hop, out_a, out_a_r,
+                log_z, judge_log_z, before):
     """One step of an ``lsa.sim.baselines`` method for one trial: ``SharedAutonomy.step``
     (Eqs. 2, 4, 5, 7-13; ``LegiblePolicy.evaluate_kernel``, ``Authority.beta_kernel``,
     ``Authority.blend_kernel``, ``update_belief_kernel``) with the method's ``fuse``.
-    Updates b in place, fills ``log_z`` (Eq. 4 at s) and ``before`` (‖θ − s‖) per goal; returns θ*, β, L(a_R),
-    d, updated."""
+    ``norm_`` is the belief's normaliser (Δt h_reward), ``judge_norm`` that of Eq. 7's judge (h_judge).
+    Updates b in place, fills ``log_z`` (Eq. 4 at s, the belief's model), ``judge_log_z`` (the judge's, when its
+    horizon differs) and ``before`` (‖θ − s‖) per goal; returns θ*, β, L(a_R), d, updated."""
     n_goals, dim = goals.shape
+    judged = p.h_judge != p.h_reward  # SharedAutonomy.from_preset: the judge is the belief's model otherwise
     for g in range(n_goals):
         before[g] = _dist(goals[g], s)
-        log_z[g] = _log_z(s, goals[g], before[g], actions, speeds, norm_, p.dt, p.lambda_e)
+        log_z[g] = _log_z(s, goals[g], before[g], actions, speeds, norm_, p.h_reward, p.lambda_e)
+        if judged:
+            judge_log_z[g] = _log_z(s, goals[g], before[g], actions, speeds, judge_norm, p.h_judge, p.lambda_e)
+    jlz = judge_log_z if judged else log_z
     target = argmax_kernel(b)
     goal = goals[target]
     dist = before[target]
@@ -220,10 +237,10 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, local, actions, speeds,
                 acc += local[k, e] * frame[e, d]
             c[d] = acc
         speed = _length(c)
-        _log_probs(c, speed, s, goals, before, log_z, p.beta_r, p.dt, p.lambda_e, log_prob)
+        _log_probs(c, speed, s, goals, before, jlz, p.beta_judge, p.h_judge, p.lambda_e, log_prob)
         leg = _legibility(log_prob, target)
         for d in range(dim):
-            after[d] = s[d] + p.dt * c[d]
+            after[d] = s[d] + p.h_q * c[d]
         score = lam * leg + -_dist(goal, after) / p.q_unit  # Eq. 9 in Eq. 8
         if score > best_score:
             best_score, best_leg = score, leg
@@ -266,21 +283,23 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, local, actions, speeds,
         scale = p.vmax / speed if speed > p.vmax else 1.0
         for d in range(dim):
             out_a[d] = c[d] * scale
-        _log_probs(out_a_r, _length(out_a_r), s, goals, before, log_z, p.beta_r, p.dt, p.lambda_e, log_prob)
+        # Hindsight.fuse scores its a_R with the belief's model (Assistance.model), not the judge
+        _log_probs(out_a_r, _length(out_a_r), s, goals, before, log_z, p.beta_r, p.h_reward, p.lambda_e, log_prob)
         best_leg, beta = _legibility(log_prob, target), math.nan
     if updated:  # Eq. 2 after acting
-        _log_probs(a_h, _length(a_h), s, goals, before, log_z, p.beta_r, p.dt, p.lambda_e, log_prob)
+        _log_probs(a_h, _length(a_h), s, goals, before, log_z, p.beta_r, p.h_reward, p.lambda_e, log_prob)
         posterior_kernel(b, log_prob, p.floor)
     return target, beta, best_leg, dist, updated
 
 
-def _step_all(methods, states, a_h, beliefs, lams, goals, p, norm_, local, actions, speeds, hop,
+def _step_all(methods, states, a_h, beliefs, lams, goals, p, norm_, judge_norm, local, actions, speeds, hop,
               out_a, out_a_r, out_target, out_beta, out_leg, out_dist, out_updated):
     for i in nb.prange(states.shape[0]):
-        log_z, before = np.empty(goals.shape[0]), np.empty(goals.shape[0])
+        n_goals = goals.shape[0]
+        log_z, judge_log_z, before = np.empty(n_goals), np.empty(n_goals), np.empty(n_goals)
         out_target[i], out_beta[i], out_leg[i], out_dist[i], out_updated[i] = step_kernel(
-            methods[i], states[i], a_h[i], beliefs[i], lams[i], goals, p, norm_, local, actions, speeds, hop,
-            out_a[i], out_a_r[i], log_z, before)
+            methods[i], states[i], a_h[i], beliefs[i], lams[i], goals, p, norm_, judge_norm, local, actions, speeds,
+            hop, out_a[i], out_a_r[i], log_z, judge_log_z, before)
 
 
 # N steps over all cores, or on one thread (small N; sweep workers).
@@ -307,11 +326,12 @@ def _theta_seen(theta, prev_theta, own, time, since_switch, right_since, at_stre
 
 @nb.njit(cache=True)
 def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_conf, correct_conf, noise, start,
-                 goals, lo, hi, p, norm_, obs_norm, obs_beta_r, local, actions, speeds, hop, person, frames,
-                 summary):
+                 goals, lo, hi, p, norm_, judge_norm, ideal_norm, obs_norm, obs_beta_r, local, actions, speeds, hop,
+                 person, frames, summary):
     """One trial of ``lsa.sim.suite.run_trial``: ``SimulatedParticipant`` (perceive, decide, stick,
     ``_aim``), the switch and display of the scenario, ``lsa.sim.stick.user_input`` (radial), ``step_kernel``,
-    ``KinematicWorld``; measures as ``trial_measures`` / ``observer_time`` / ``override_measures``."""
+    ``KinematicWorld``; measures as ``trial_measures`` / ``observer_time`` / ``override_measures``.
+    ``ideal_norm``: the outside observer's normaliser (``ideal_observer``, at the control period)."""
     n_goals, dim = goals.shape
     dt = p.dt
     s = start.copy()
@@ -327,7 +347,8 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
     frame_r = np.empty((dim, dim))
     aim_err = np.zeros(dim - 1)
     log_lik = np.empty(n_goals)
-    log_z, before = np.empty(n_goals), np.empty(n_goals)
+    log_z, judge_log_z, before = np.empty(n_goals), np.empty(n_goals), np.empty(n_goals)
+    ideal_log_z = np.empty(n_goals)
     obs_before = np.empty(n_goals)
     obs_log_z = np.empty(n_goals)
     aim = own if decoy < 0 else decoy
@@ -430,8 +451,8 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
                 row[2 + d], row[2 + dim + d] = s[d], a_h[d]
             for g in range(n_goals):
                 row[2 + 4 * dim + g] = b[g]
-        target, beta, leg, _, _ = step_kernel(method, s, a_h, b, lam, goals, p, norm_, local, actions, speeds, hop,
-                                              a, a_r, log_z, before)
+        target, beta, leg, _, _ = step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, actions,
+                                              speeds, hop, a, a_r, log_z, judge_log_z, before)
         if record:
             for d in range(dim):
                 row[2 + 2 * dim + d], row[2 + 3 * dim + d] = a_r[d], a[d]
@@ -443,8 +464,13 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
         if switch_frame >= 0 and _dist(goals[decoy], s) < p.goal_radius and _dist(goals[own], s) >= p.goal_radius:
             decoy_entered = True
         speed = _length(a)
-        if speed > 1e-9 and math.isnan(t_obs):  # observer_time: the robot's Eq. 4 on the fused motion
-            _log_probs(a, speed, s, goals, before, log_z, p.beta_r, dt, p.lambda_e, log_lik)
+        if speed > 1e-9 and math.isnan(t_obs):  # observer_time: the robot's Eq. 4, at dt, on the fused motion
+            if p.h_reward == dt:
+                ideal_log_z[:] = log_z
+            else:
+                for g in range(n_goals):
+                    ideal_log_z[g] = _log_z(s, goals[g], before[g], actions, speeds, ideal_norm, dt, p.lambda_e)
+            _log_probs(a, speed, s, goals, before, ideal_log_z, p.beta_r, dt, p.lambda_e, log_lik)
             posterior_kernel(w, log_lik, p.floor)
             if w[own] >= p.observer_sure:
                 t_obs = (t + 1) * dt
@@ -486,11 +512,12 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
 
 
 def _trials(methods, displays, owns, decoys, moments, confidences, lams, release_conf, correct_conf, noise, start,
-            goals, lo, hi, p, norm_, obs_norm, obs_beta_r, local, actions, speeds, hop, person, frames, summary):
+            goals, lo, hi, p, norm_, judge_norm, ideal_norm, obs_norm, obs_beta_r, local, actions, speeds, hop, person,
+            frames, summary):
     for i in nb.prange(owns.shape[0]):
         trial_kernel(methods[i], displays[i], owns[i], decoys[i], moments[i], confidences[i], lams[i],
-                     release_conf[i], correct_conf[i], noise[i], start, goals, lo, hi, p, norm_, obs_norm, obs_beta_r,
-                     local, actions, speeds, hop, person, frames[i], summary[i])
+                     release_conf[i], correct_conf[i], noise[i], start, goals, lo, hi, p, norm_, judge_norm,
+                     ideal_norm, obs_norm, obs_beta_r, local, actions, speeds, hop, person, frames[i], summary[i])
 
 
 _TRIALS = {True: nb.njit(cache=True, parallel=True)(_trials), False: nb.njit(cache=True)(_trials)}
@@ -517,6 +544,7 @@ class Engine:
         self.preset, self.kind = preset, kind
         self.goals, self.model = spec.goals, spec.model
         self.norm = engine_normaliser(self.model, kind, preset.dim)
+        self.judge_norm = engine_normaliser(spec.policy.model, kind, preset.dim)  # Eq. 7's judge
         self.p = params(preset, observer_sure, max_changes)
         self.local = spec.policy.local_candidates
         self.speeds = self.model.action_speeds
@@ -531,7 +559,8 @@ class Engine:
         out = dict(action=np.empty((n, dim)), a_r=np.empty((n, dim)), theta_star=np.empty(n, np.int64),
                    beta=np.empty(n), legibility=np.empty(n), distance=np.empty(n), updated=np.empty(n, np.bool_))
         _STEPS[bool(parallel)](codes, np.ascontiguousarray(states, dtype=float), np.ascontiguousarray(a_h, dtype=float), beliefs,
-                  np.asarray(lams, dtype=float), self.goals, self.p, self.norm, self.local, self.model.actions,
+                  np.asarray(lams, dtype=float), self.goals, self.p, self.norm, self.judge_norm, self.local,
+                  self.model.actions,
                   self.speeds, self.hop, out["action"], out["a_r"], out["theta_star"], out["beta"],
                   out["legibility"], out["distance"], out["updated"])
         return out
@@ -554,6 +583,7 @@ class Engine:
                         pp.stick_magnitude, pp.magnitude_sd, preset.dead_zone, OBSERVER_FLOOR)
         observer = first.observer_model(preset)
         obs_norm = engine_normaliser(observer, self.kind, preset.dim)
+        ideal_norm = engine_normaliser(ideal_observer(preset), self.kind, preset.dim)
         switch = scenario.switch
         n = len(rows)
         noise = np.stack([stick_noise(q.seed, k, preset) for (_, _, q, k, _) in rows])
@@ -569,6 +599,6 @@ class Engine:
             np.full(n, 0.0 if switch is None else switch.moment), np.full(n, 1.0 if switch is None else switch.confidence),
             np.array([r[1] for r in rows], dtype=float), np.array([q.release_confidence for q in people]),
             np.array([q.correct_confidence for q in people]), noise, preset.start_array(), self.goals, lo, hi, self.p,
-            self.norm, obs_norm, observer.beta_r, self.local, self.model.actions, self.speeds, self.hop, person,
+            self.norm, self.judge_norm, ideal_norm, obs_norm, observer.beta_r, self.local, self.model.actions, self.speeds, self.hop, person,
             store, summary)
         return (summary, store) if frames else summary

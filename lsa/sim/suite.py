@@ -42,11 +42,11 @@ import numpy as np
 import pandas as pd
 
 from lsa.core.measures import control_effort
-from lsa.core.model import UserModel, action_grid, norm, update_belief_kernel
+from lsa.core.model import norm, update_belief_kernel
 from lsa.data.logs import frame_columns
 from lsa.data.protocol import Participant
 from lsa.sim import baselines, scenarios
-from lsa.sim.engine import SUMMARY, Engine, check_preset
+from lsa.sim.engine import SUMMARY, Engine, check_preset, ideal_observer
 from lsa.sim.participants import SimulatedParticipant
 from lsa.sim.scenarios import Scenario
 from lsa.sim.stick import user_input
@@ -143,12 +143,6 @@ def trial_measures(table: pd.DataFrame, scenario: Scenario, goal: int, *, final_
         "oscillating": bool(np.count_nonzero(np.diff(theta)) > OSCILLATION_CHANGES),
         "hit_wall": bool(np.any(path <= lo + 1e-9) or np.any(path >= hi - 1e-9)),
     }
-
-
-def ideal_observer(preset) -> UserModel:
-    """The outside observer: the robot's own Eq. 4 model, reading the fused motion only."""
-    return UserModel(preset.beta_r, preset.lambda_e, preset.dt,
-                     action_grid(preset.vmax, preset.dim, preset.n_directions, preset.n_speeds))
 
 
 def observer_time(s: np.ndarray, a: np.ndarray, scenario: Scenario, goal: int) -> float:
