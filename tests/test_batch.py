@@ -139,10 +139,10 @@ def test_compiled_kernels_name_the_specification_they_mirror():
     import importlib
     import re
 
-    from lsa.sim import batch
+    from lsa.sim import batch, kernels
 
-    for kernel in (batch._reward, batch._log_z, batch._posterior, batch._step, batch._perceive, batch._decide,
-                   batch._stick):
+    for kernel in (kernels.progress_kernel, kernels.reward_kernel, kernels.log_z_kernel, kernels.posterior_kernel,
+                   batch._step, batch._perceive, batch._decide, batch._stick):
         name = re.search(r"Mirrors ``([\w.]+)``", kernel.__doc__).group(1)
         module, _, attr = name.rpartition(".")
         try:

@@ -45,7 +45,9 @@ from lsa.data.logs import TRIAL_FIELDS, coerce_trials, frame_columns
 from lsa.data.protocol import plane_protocol
 from lsa.sim.kernels import argmax_kernel as _argmax
 from lsa.sim.kernels import catmull_rom_kernel as _interpolate
+from lsa.sim.kernels import log_z_kernel as _log_z
 from lsa.sim.kernels import posterior_kernel as _posterior
+from lsa.sim.kernels import progress_kernel as _progress
 from lsa.sim.participants import (
     MODES,
     OBSERVER_FLOOR,
@@ -177,50 +179,21 @@ def _norm(x, y):
 
 
 @nb.njit(cache=True)
-def _reward(ax, ay, sx, sy, gx, gy, dt, lambda_e):
-    """Eq. 5. Mirrors ``lsa.core.model.UserModel.reward_kernel`` (the same stable form of the progress)."""
-    rx, ry = gx - sx, gy - sy
-    before = _norm(rx, ry)
-    speed = _norm(ax, ay)
-    gain = 2.0 * dt * (ax * rx + ay * ry) - (dt * speed) ** 2
-    after = math.sqrt(max(before * before - gain, 0.0))
-    return gain / max(before + after, TINY) - lambda_e * speed
-
-
-@nb.njit(cache=True)
-def _log_z(sx, sy, gx, gy, actions, norm_, dt, lambda_e):
-    """Eq. 4's log Z(s, θ). Mirrors ``lsa.core.model.UserModel.log_normaliser_kernel``: tabulated far out,
-    else a streaming logsumexp."""
-    beta_r, table, w_step, d_exact = norm_
-    d = _norm(gx - sx, gy - sy)
-    if d >= d_exact:
-        return _interpolate(table, 1.0 / d / w_step)
-    m, acc = -math.inf, 0.0
-    for j in range(actions.shape[0]):
-        x = beta_r * _reward(actions[j, 0], actions[j, 1], sx, sy, gx, gy, dt, lambda_e)
-        if x > m:
-            acc, m = acc * math.exp(m - x) + 1.0, x
-        else:
-            acc += math.exp(x - m)
-    return m + math.log(acc)
-
-
-@nb.njit(cache=True)
-def _step(s, a_h, b, lam, goals, sys_, norm_, judge_norm, local, actions, out_a, out_a_r):
+def _step(s, a_h, b, lam, goals, sys_, norm_, judge_norm, local, actions, speeds, out_a, out_a_r):
     """Mirrors ``lsa.core.assist.SharedAutonomy.step`` for one trial (the paper's order): act on b^t (Eqs. 3, 7-9, 11-13),
     fuse (Eq. 10), then update b to b^{t+1} in place (Eq. 2). Writes a and a_R; returns θ*, β, L(a_R),
     d, updated. ``norm_`` is the belief's normaliser, ``judge_norm`` that of Eq. 7's judge."""
     n_goals = goals.shape[0]
     sx, sy = s[0], s[1]
-    log_z = np.empty(n_goals)
+    before, log_z = np.empty(n_goals), np.empty(n_goals)  # ‖θ − s‖ and the belief's log Z per goal
     for g in range(n_goals):
-        log_z[g] = _log_z(sx, sy, goals[g, 0], goals[g, 1], actions, norm_, sys_.h_reward, sys_.lambda_e)
+        before[g] = _norm(goals[g, 0] - sx, goals[g, 1] - sy)
+        log_z[g] = _log_z(s, goals[g], before[g], actions, speeds, norm_, sys_.h_reward, sys_.lambda_e)
     judge_log_z = log_z
     if sys_.h_judge != sys_.h_reward:  # Eq. 7 over its own horizon (SharedAutonomy.from_preset's judge)
         judge_log_z = np.empty(n_goals)
         for g in range(n_goals):
-            judge_log_z[g] = _log_z(sx, sy, goals[g, 0], goals[g, 1], actions, judge_norm, sys_.h_judge,
-                                    sys_.lambda_e)
+            judge_log_z[g] = _log_z(s, goals[g], before[g], actions, speeds, judge_norm, sys_.h_judge, sys_.lambda_e)
     target = _argmax(b)
     tx, ty = goals[target, 0], goals[target, 1]
     dist = _norm(tx - sx, ty - sy)
@@ -231,9 +204,11 @@ def _step(s, a_h, b, lam, goals, sys_, norm_, judge_norm, local, actions, out_a,
         # candidate = local @ cone_frame(u), rows u and its left normal (−u_y, u_x)
         cx = local[k, 0] * ux + local[k, 1] * -uy
         cy = local[k, 0] * uy + local[k, 1] * ux
+        speed = _norm(cx, cy)
         for g in range(n_goals):
-            log_prob[g] = sys_.beta_judge * _reward(cx, cy, sx, sy, goals[g, 0], goals[g, 1], sys_.h_judge,
-                                                    sys_.lambda_e) - judge_log_z[g]
+            dot = cx * (goals[g, 0] - sx) + cy * (goals[g, 1] - sy)
+            log_prob[g] = sys_.beta_judge * _progress(dot, speed, before[g], sys_.h_judge,
+                                                      sys_.lambda_e) - judge_log_z[g]
         rival = -math.inf
         for g in range(n_goals):
             if g != target:
@@ -250,18 +225,19 @@ def _step(s, a_h, b, lam, goals, sys_, norm_, judge_norm, local, actions, out_a,
     for i in range(2):  # Eq. 10
         out_a[i] = beta * a_h[i] + (1.0 - beta) * out_a_r[i] if updated else out_a_r[i]
     if updated:
+        speed = _norm(a_h[0], a_h[1])
         for g in range(n_goals):
-            log_prob[g] = sys_.beta_r * _reward(a_h[0], a_h[1], sx, sy, goals[g, 0], goals[g, 1], sys_.h_reward,
-                                                sys_.lambda_e) - log_z[g]
+            dot = a_h[0] * (goals[g, 0] - sx) + a_h[1] * (goals[g, 1] - sy)
+            log_prob[g] = sys_.beta_r * _progress(dot, speed, before[g], sys_.h_reward, sys_.lambda_e) - log_z[g]
         _posterior(b, log_prob, sys_.floor)
     return target, beta, best_leg, dist, updated
 
 
-def _step_all(states, a_h, beliefs, lams, goals, sys_, norm_, judge_norm, local, actions,
+def _step_all(states, a_h, beliefs, lams, goals, sys_, norm_, judge_norm, local, actions, speeds,
               out_a, out_a_r, out_target, out_beta, out_leg, out_dist, out_updated):
     for i in nb.prange(states.shape[0]):
         out_target[i], out_beta[i], out_leg[i], out_dist[i], out_updated[i] = _step(
-            states[i], a_h[i], beliefs[i], lams[i], goals, sys_, norm_, judge_norm, local, actions, out_a[i],
+            states[i], a_h[i], beliefs[i], lams[i], goals, sys_, norm_, judge_norm, local, actions, speeds, out_a[i],
             out_a_r[i])
 
 
@@ -346,7 +322,8 @@ class BatchSharedAutonomy:
         out = dict(action=np.empty((n, 2)), a_r=np.empty((n, 2)), theta_star=np.empty(n, np.int64),
                    beta=np.empty(n), legibility=np.empty(n), distance=np.empty(n), updated=np.empty(n, np.bool_))
         _STEP_ALL[n >= SERIAL_BELOW](np.ascontiguousarray(states), np.ascontiguousarray(a_h), self.belief, self.lams, self.goals,
-                  self.system, self.normaliser, self.judge_normaliser, self.local, self.model.actions, out["action"], out["a_r"],
+                  self.system, self.normaliser, self.judge_normaliser, self.local, self.model.actions,
+                  self.model.action_speeds, out["action"], out["a_r"],
                   out["theta_star"], out["beta"], out["legibility"], out["distance"], out["updated"])
         return BatchStep(belief=before, **out)
 
@@ -381,7 +358,7 @@ def _unit(x, y):
 
 
 @nb.njit(cache=True)
-def _perceive(t, o, seen, where, a, meant, s, goals, dt, lambda_e, obs_norm, actions, person, log_lik):
+def _perceive(t, o, seen, where, a, meant, s, goals, dt, lambda_e, obs_norm, actions, speeds, person, log_lik):
     """Mirrors ``lsa.sim.participants.SimulatedParticipant.perceive``: queue c = a − m (the motion beyond the command it meant) with the
     state it was seen in, and update the observer o with what it saw ``reaction_delay`` ago (Eqs. 4, 2)."""
     lag = person.lag
@@ -391,11 +368,14 @@ def _perceive(t, o, seen, where, a, meant, s, goals, dt, lambda_e, obs_norm, act
         where[k, 0], where[k, 1] = s[0] - dt * a[0], s[1] - dt * a[1]
     if t >= lag:
         k = (t - lag) % lag
-        if _norm(seen[k, 0], seen[k, 1]) > 1e-9:
+        speed = _norm(seen[k, 0], seen[k, 1])
+        if speed > 1e-9:
             for g in range(goals.shape[0]):
-                log_lik[g] = obs_norm.beta_r * _reward(seen[k, 0], seen[k, 1], where[k, 0], where[k, 1],
-                                                       goals[g, 0], goals[g, 1], dt, lambda_e) - _log_z(
-                    where[k, 0], where[k, 1], goals[g, 0], goals[g, 1], actions, obs_norm, dt, lambda_e)
+                rx, ry = goals[g, 0] - where[k, 0], goals[g, 1] - where[k, 1]
+                d = _norm(rx, ry)
+                dot = seen[k, 0] * rx + seen[k, 1] * ry
+                log_lik[g] = obs_norm.beta_r * _progress(dot, speed, d, dt, lambda_e) - _log_z(
+                    where[k], goals[g], d, actions, speeds, obs_norm, dt, lambda_e)
             _posterior(o, log_lik, person.observer_floor)
 
 
@@ -444,7 +424,7 @@ def _stick(mode, own, o, s, goals, person, vmax, z, aim, a_h, meant):
 
 @nb.njit(cache=True)
 def _trial(own, lam, pause, release_conf, correct_conf, noise, start, goals, sys_, norm_, judge_norm, obs_norm,
-           local, actions, person, arena, cols, frames, summary, counts):
+           local, actions, speeds, person, arena, cols, frames, summary, counts):
     """One §IV-A trial with a simulated participant, as ``run_session`` steps it with
     ``SimulatedParticipant`` in ``KinematicWorld``. Fills ``summary`` (frames, duration,
     effort, reached goal, θ* at pause, understood, inferred goal) and ``counts`` (frames
@@ -466,7 +446,7 @@ def _trial(own, lam, pause, release_conf, correct_conf, noise, start, goals, sys
     asked = False
     record = frames.shape[0] > 0
     while True:
-        _perceive(t, o, seen, where, a, meant, s, goals, dt, sys_.lambda_e, obs_norm, actions, person, log_lik)
+        _perceive(t, o, seen, where, a, meant, s, goals, dt, sys_.lambda_e, obs_norm, actions, speeds, person, log_lik)
         mode = _decide(o, own, release_conf, correct_conf)
         aim = _stick(mode, own, o, s, goals, person, arena.vmax, noise[pushes], aim, a_h, meant)
         pushes += mode == PUSH
@@ -483,7 +463,7 @@ def _trial(own, lam, pause, release_conf, correct_conf, noise, start, goals, sys
         counts[1] += mode == CORRECT
         counts[2] += mode != RELEASE
         # the robot's step (SharedAutonomy.step), then the world
-        target, beta, leg, _, _ = _step(s, a_h, b, lam, goals, sys_, norm_, judge_norm, local, actions, a, a_r)
+        target, beta, leg, _, _ = _step(s, a_h, b, lam, goals, sys_, norm_, judge_norm, local, actions, speeds, a, a_r)
         if record:
             for i in range(2):
                 row[cols.a_r + i], row[cols.a + i] = a_r[i], a[i]
@@ -509,10 +489,10 @@ def _trial(own, lam, pause, release_conf, correct_conf, noise, start, goals, sys
 
 
 def _trials(owns, lams, pauses, release_conf, correct_conf, noise, start, goals, sys_, norm_, judge_norm,
-            obs_norm, local, actions, person, arena, cols, frames, summary, counts):
+            obs_norm, local, actions, speeds, person, arena, cols, frames, summary, counts):
     for i in nb.prange(owns.shape[0]):
         _trial(owns[i], lams[i], pauses[i], release_conf[i], correct_conf[i], noise[i], start, goals, sys_, norm_,
-               judge_norm, obs_norm, local, actions, person, arena, cols, frames[i], summary[i], counts[i])
+               judge_norm, obs_norm, local, actions, speeds, person, arena, cols, frames[i], summary[i], counts[i])
 
 
 # Trials over all cores; and on one thread, for callers that parallelise themselves (lsa.sim.sweep's
@@ -606,7 +586,7 @@ def simulate_plane_study(preset: StudyPreset = PAPER_2D, *, participants: int = 
             np.array([p.release_confidence for _, p, _ in people]),
             np.array([p.correct_confidence for _, p, _ in people]), noise, preset.start_array(), system.goals,
             system.system, system.normaliser, system.judge_normaliser, obs_norm, system.local, system.model.actions,
-            person_scalars, arena, cols, frame_store, summary, counts)
+            system.model.action_speeds, person_scalars, arena, cols, frame_store, summary, counts)
     rows = [_record(pid, person, session_seed, spec, summary[i], counts[i], preset.length_unit)
             for i, ((pid, person, session_seed), spec) in enumerate(zip(people, specs, strict=True))]
     trials = coerce_trials(pd.DataFrame(rows)[list(TRIAL_FIELDS)],

@@ -44,14 +44,15 @@ from lsa.core.model import UserModel, action_grid
 from lsa.core.presets import StudyPreset
 from lsa.sim.baselines import Hindsight
 from lsa.sim.batch import FOLLOWS, exact_normaliser, make_normaliser, system_scalars
-from lsa.sim.kernels import argmax_kernel, catmull_rom_kernel, posterior_kernel
+from lsa.sim.kernels import argmax_kernel, posterior_kernel
+from lsa.sim.kernels import log_z_kernel as _log_z
+from lsa.sim.kernels import reward_kernel as _reward
 from lsa.sim.participants import OBSERVER_FLOOR, SimulatedParticipant, stick_noise
 
 PAPER, BLEND_FIXED, BLEND_LINEAR, HINDSIGHT = range(4)
 METHOD_CODES = {"paper": PAPER, "blend-fixed": BLEND_FIXED, "blend-linear": BLEND_LINEAR, "hindsight": HINDSIGHT,
                 "display": PAPER}
 PARALLEL_FROM = 64
-TINY = float(np.finfo(float).tiny)
 PUSH, RELEASE, CORRECT = 0, 1, 2
 
 # System scalars (Eqs. 2, 4, 5, 8, 10-13, the world), one tuple for the kernels: dt is the control period,
@@ -130,33 +131,6 @@ def _length(x):
     for d in range(x.shape[0]):
         acc += x[d] * x[d]
     return math.sqrt(acc)
-
-
-@nb.njit(cache=True)
-def _reward(a, speed, s, g, before, dt, lambda_e):
-    """Eq. 5, as ``UserModel.reward_kernel``, given ‖a‖ and ‖θ − s‖ (the same stable form)."""
-    dot = 0.0
-    for d in range(a.shape[0]):
-        dot += a[d] * (g[d] - s[d])
-    gain = 2.0 * dt * dot - (dt * speed) ** 2
-    after = math.sqrt(max(before * before - gain, 0.0))
-    return gain / max(before + after, TINY) - lambda_e * speed
-
-
-@nb.njit(cache=True)
-def _log_z(s, g, before, actions, speeds, norm_, dt, lambda_e):
-    """log Z(s, θ) of Eq. 4 as ``UserModel.log_normaliser_kernel``: tabulated (2D, far) or a streaming logsumexp."""
-    beta_r, table, w_step, d_exact = norm_
-    if before >= d_exact:
-        return catmull_rom_kernel(table, 1.0 / before / w_step)
-    m, acc = -math.inf, 0.0
-    for j in range(actions.shape[0]):
-        x = beta_r * _reward(actions[j], speeds[j], s, g, before, dt, lambda_e)
-        if x > m:
-            acc, m = acc * math.exp(m - x) + 1.0, x
-        else:
-            acc += math.exp(x - m)
-    return m + math.log(acc)
 
 
 @nb.njit(cache=True)
