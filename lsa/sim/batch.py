@@ -43,11 +43,14 @@ from lsa.core.presets import PAPER_2D, StudyPreset
 from lsa.data import __version__
 from lsa.data.logs import TRIAL_FIELDS, coerce_trials, frame_columns
 from lsa.data.protocol import plane_protocol
+from lsa.sim.kernels import CORRECT, PUSH, RELEASE
 from lsa.sim.kernels import argmax_kernel as _argmax
 from lsa.sim.kernels import catmull_rom_kernel as _interpolate
+from lsa.sim.kernels import decide_kernel as _decide
 from lsa.sim.kernels import log_z_kernel as _log_z
 from lsa.sim.kernels import posterior_kernel as _posterior
 from lsa.sim.kernels import progress_kernel as _progress
+from lsa.sim.kernels import rival_kernel as _rival
 from lsa.sim.participants import (
     MODES,
     OBSERVER_FLOOR,
@@ -340,7 +343,6 @@ Arena = namedtuple("Arena", "lo_x lo_y hi_x hi_y goal_radius timeout vmax")
 # the first column of each vector or per-goal group.
 Columns = namedtuple("Columns", "t lateness s a_h a_r a belief theta_star beta legibility sim_mode sim_observer")
 
-PUSH, RELEASE, CORRECT = (MODES.index(m) for m in ("push", "release", "correct"))
 
 
 def frame_layout(n_goals: int) -> tuple[list[str], Columns]:
@@ -380,16 +382,6 @@ def _perceive(t, o, seen, where, a, meant, s, goals, dt, lambda_e, obs_norm, act
 
 
 @nb.njit(cache=True)
-def _decide(o, own, release_conf, correct_conf):
-    """Mirrors ``lsa.sim.participants.SimulatedParticipant.decide``: correct when another goal looks likely, release when its own does."""
-    rival = -math.inf
-    for g in range(o.shape[0]):
-        if g != own:
-            rival = max(rival, o[g])
-    return CORRECT if rival >= correct_conf else RELEASE if o[own] >= release_conf else PUSH
-
-
-@nb.njit(cache=True)
 def _stick(mode, own, o, s, goals, person, vmax, z, aim, a_h, meant):
     """Mirrors ``lsa.sim.participants.SimulatedParticipant.stick`` after its decision, through the radial dead zone
     and vmax (``lsa.sim.stick.user_input``): writes a_H and the command it meant, m; returns the aim error."""
@@ -398,11 +390,7 @@ def _stick(mode, own, o, s, goals, person, vmax, z, aim, a_h, meant):
     if mode != RELEASE:
         ux, uy = _unit(goals[own, 0] - s[0], goals[own, 1] - s[1])
         if mode == CORRECT:
-            wrong, top = 0, -math.inf
-            for g in range(goals.shape[0]):
-                v = -1.0 if g == own else o[g]
-                if v > top:
-                    wrong, top = g, v
+            wrong = _rival(o, own)
             wx, wy = _unit(goals[wrong, 0] - s[0], goals[wrong, 1] - s[1])
             sx, sy = _unit(ux + (ux - wx), uy + (uy - wy))
             meant[0], meant[1] = vmax * sx, vmax * sy  # a full push: gain 1

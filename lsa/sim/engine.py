@@ -44,16 +44,17 @@ from lsa.core.model import UserModel, action_grid
 from lsa.core.presets import StudyPreset
 from lsa.sim.baselines import Hindsight
 from lsa.sim.batch import FOLLOWS, exact_normaliser, make_normaliser, system_scalars
-from lsa.sim.kernels import argmax_kernel, posterior_kernel
+from lsa.sim.kernels import CORRECT, RELEASE, argmax_kernel, posterior_kernel
+from lsa.sim.kernels import decide_kernel as _decide
 from lsa.sim.kernels import log_z_kernel as _log_z
 from lsa.sim.kernels import reward_kernel as _reward
+from lsa.sim.kernels import rival_kernel as _rival
 from lsa.sim.participants import OBSERVER_FLOOR, SimulatedParticipant, stick_noise
 
 PAPER, BLEND_FIXED, BLEND_LINEAR, HINDSIGHT = range(4)
 METHOD_CODES = {"paper": PAPER, "blend-fixed": BLEND_FIXED, "blend-linear": BLEND_LINEAR, "hindsight": HINDSIGHT,
                 "display": PAPER}
 PARALLEL_FROM = 64
-PUSH, RELEASE, CORRECT = 0, 1, 2
 
 # System scalars (Eqs. 2, 4, 5, 8, 10-13, the world), one tuple for the kernels: dt is the control period,
 # h_reward Eq. 5's Δt in the belief, h_judge and beta_judge Eq. 7's, h_q Eq. 9's look-ahead (lsa.sim.batch.System).
@@ -373,11 +374,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
                                p.lambda_e, log_lik)
                     posterior_kernel(o, log_lik, person.observer_floor)
         # SimulatedParticipant._decide, toward aim
-        rival = -math.inf
-        for g in range(n_goals):
-            if g != aim:
-                rival = max(rival, o[g])
-        mode = CORRECT if rival >= correct_conf else RELEASE if o[aim] >= release_conf else PUSH
+        mode = _decide(o, aim, release_conf, correct_conf)
         for d in range(dim):
             stick[d] = 0.0
         if mode != RELEASE:
@@ -385,11 +382,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
                 v[d] = goals[aim, d] - s[d]
             _unit(v, to_own)
             if mode == CORRECT:
-                wrong, top = 0, -math.inf
-                for g in range(n_goals):
-                    x = -1.0 if g == aim else o[g]
-                    if x > top:
-                        wrong, top = g, x
+                wrong = _rival(o, aim)
                 for d in range(dim):
                     v[d] = goals[wrong, d] - s[d]
                 _unit(v, to_wrong)

@@ -7,7 +7,10 @@ import math
 import numba as nb
 import numpy as np
 
+from lsa.sim.participants import MODES
+
 TINY = float(np.finfo(float).tiny)
+PUSH, RELEASE, CORRECT = (MODES.index(m) for m in ("push", "release", "correct"))
 
 
 @nb.njit(cache=True)
@@ -85,3 +88,23 @@ def argmax_kernel(x):
         if x[i] > x[best]:
             best = i
     return best
+
+
+@nb.njit(cache=True)
+def decide_kernel(o, aim, release_conf, correct_conf):
+    """The simulated participant's mode (an index of ``MODES``) toward goal ``aim`` from its belief ``o``
+    about the robot. Mirrors ``lsa.sim.participants.SimulatedParticipant.decide``."""
+    rival = o[rival_kernel(o, aim)]
+    return CORRECT if rival >= correct_conf else RELEASE if o[aim] >= release_conf else PUSH
+
+
+@nb.njit(cache=True)
+def rival_kernel(o, aim):
+    """The goal other than ``aim`` the participant believes most (the first such): the one a correcting
+    participant steers away from (``SimulatedParticipant.stick``)."""
+    wrong, top = 0, -math.inf
+    for g in range(o.shape[0]):
+        x = -1.0 if g == aim else o[g]
+        if x > top:
+            wrong, top = g, x
+    return wrong
