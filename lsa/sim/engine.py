@@ -289,6 +289,19 @@ def _unit(v, out):
 
 
 @nb.njit(cache=True)
+def _user_input(stick, dead_zone, vmax, out):
+    """``lsa.sim.stick.user_input`` with the radial dead zone: a_H for a stick deflection, into ``out``."""
+    deflection = _length(stick)
+    if deflection <= dead_zone:
+        for d in range(stick.shape[0]):
+            out[d] = 0.0
+        return
+    gain = min(1.0, (deflection - dead_zone) / (1.0 - dead_zone))
+    for d in range(stick.shape[0]):
+        out[d] = vmax * (stick[d] / deflection * gain)
+
+
+@nb.njit(cache=True)
 def _theta_seen(theta, prev_theta, own, time, since_switch, right_since, at_streak, changes):
     """θ* at ``time``: when it became right for good (NaN while wrong), the stick travel since the
     switch at that moment, and the count of θ* changes."""
@@ -318,6 +331,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
     where = np.zeros((lag, dim))
     shown = np.zeros((lag, n_goals))
     a_h, a, a_r = np.zeros(dim), np.zeros(dim), np.zeros(dim)
+    meant = np.zeros(dim)  # the command the participant meant (SimulatedParticipant.meant)
     to_own, to_wrong, v, stick = np.empty(dim), np.empty(dim), np.empty(dim), np.empty(dim)
     frame_r = np.empty((dim, dim))
     aim_err = np.zeros(dim - 1)
@@ -361,7 +375,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
             if t >= 1:
                 k = (t - 1) % lag
                 for d in range(dim):
-                    seen[k, d] = a[d] - a_h[d]
+                    seen[k, d] = a[d] - meant[d]  # c = a − m
                     where[k, d] = s[d] - dt * a[d]
             if t >= lag:
                 k = (t - lag) % lag
@@ -377,6 +391,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
         mode = _decide(o, aim, release_conf, correct_conf)
         for d in range(dim):
             stick[d] = 0.0
+            meant[d] = 0.0
         if mode != RELEASE:
             for d in range(dim):
                 v[d] = goals[aim, d] - s[d]
@@ -389,7 +404,11 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
                 for d in range(dim):
                     v[d] = to_own[d] + (to_own[d] - to_wrong[d])
                 _unit(v, stick)
+                _user_input(stick, person.dead_zone, p.vmax, meant)  # a full push
             else:  # SimulatedParticipant._aim: OU drift of the D − 1 perpendicular angles
+                for d in range(dim):
+                    v[d] = person.magnitude * to_own[d]
+                _user_input(v, person.dead_zone, p.vmax, meant)
                 _frame(to_own, frame_r)
                 for j in range(dim - 1):
                     aim_err[j] = person.keep * aim_err[j] + person.shock_gain * (person.direction_sd * noise[pushes, j])
@@ -403,14 +422,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
                 for d in range(dim):
                     stick[d] = magnitude * stick[d]
                 pushes += 1
-        deflection = _length(stick)  # lsa.sim.stick.user_input, radial: dead zone, then vmax
-        if deflection <= person.dead_zone:
-            for d in range(dim):
-                a_h[d] = 0.0
-        else:
-            gain = min(1.0, (deflection - person.dead_zone) / (1.0 - person.dead_zone))
-            for d in range(dim):
-                a_h[d] = p.vmax * (stick[d] / deflection * gain)
+        _user_input(stick, person.dead_zone, p.vmax, a_h)  # lsa.sim.stick.user_input, radial
         if record:
             row = frames[t]
             row[0], row[1] = time, 0.0
