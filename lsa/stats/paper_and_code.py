@@ -101,7 +101,7 @@ def path_figure(paths: dict, preset: StudyPreset):
         ax.plot(*preset.start, "ko", ms=4)
         ax.set_title(label, fontsize=10)
         ax.set_xlim(80, 720)
-        ax.set_ylim(420, 220)  # screen coordinates: y grows downward
+        ax.set_ylim(480, 220)  # screen coordinates: y grows downward
         ax.set_aspect("equal")
         ax.set_xlabel("x (px)")
     np.atleast_1d(axes)[0].set_ylabel("y (px)")
