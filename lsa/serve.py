@@ -24,8 +24,11 @@ def command(study: str, root: Path, per_condition: int, port: int, ip: str) -> t
     env = {**os.environ, "LSA_STUDY": study, "LSA_LOG_ROOT": str(root), "LSA_PER_CONDITION": str(per_condition)}
     env.pop("LSA_HEADLESS", None)  # a real browser drives this app
     voila = str(Path(sys.executable).with_name("voila"))
+    # A closed or reloaded page asks Voilà to shut its kernel down with a beacon that carries no _xsrf token, so
+    # Voilà refuses it (voila issue #1458) and the kernel, which holds the participant's writer lock, lives on.
+    # The check is off for this app alone so that a participant who reloads the page can resume.
     return [voila, str(APP), "--no-browser", f"--port={port}", f"--Voila.ip={ip}", "--strip_sources=True",
-            "--show_tracebacks=False", "--theme=light"], env
+            "--show_tracebacks=False", "--theme=light", "--Voila.tornado_settings=disable_check_xsrf=True"], env
 
 
 def main(argv=None) -> int:
