@@ -36,9 +36,12 @@ def at_geometry(preset: StudyPreset, geometry: StudyPreset = AUTHORS_CR5) -> Stu
     """``preset``'s equations at ``geometry``'s goals, box and start, in ``preset``'s unit."""
     k = length_factor(geometry.length_unit, preset.length_unit)
     source = f"{geometry.name}'s geometry, converted to {preset.length_unit}"
-    scaled = {name: (tuple(np.multiply(getattr(geometry, name), k).tolist()), source) for name in GEOMETRY}
-    scaled["goals"] = (tuple(tuple(np.multiply(g, k).tolist()) for g in geometry.goals), source)
-    return preset.replace(**scaled)
+    return preset.replace(**{name: (_scaled(getattr(geometry, name), k), source) for name in GEOMETRY})
+
+
+def _scaled(value, k: float):
+    """A length, or a (nested) tuple of them, times ``k``."""
+    return tuple(_scaled(v, k) for v in value) if isinstance(value, tuple) else float(value) * k
 
 
 def replay_trial(frames: pd.DataFrame, preset: StudyPreset, lam: float) -> pd.DataFrame:
