@@ -3,10 +3,12 @@
 1. N = 1024 independent 2D trials, 2 goals: ``BatchSharedAutonomy.step`` (all cores, tabulated
    log Z) against the plain numpy step of ``bench_step.py`` looped over the trials, and
    against the kit's own ``SharedAutonomy.step`` looped likewise. Aim: 1 000 000 trial-steps/s.
-2. A whole synthetic 2D study (20 simulated participants × 18 trials): ``simulate_plane_study``
-   against ``make data``'s per-step path (StudySession + SimulatedParticipant in the
-   kinematic world) on one participant, scaled to 20. Both give the same trials
-   (``tests/test_batch.py``).
+2. Whole synthetic studies on the engine (``lsa.sim.cohort``): the 2D study (20 simulated
+   participants × 18 trials) against ``make data``'s per-step path (StudySession +
+   SimulatedParticipant) in the kinematic world, which gives the same trials
+   (``tests/test_cohort.py``); and the CR5 study (15 × 10) against ``make data``'s own path in
+   pybullet's ArmWorld. The per-step paths run one participant, scaled. Aim for the CR5
+   cohort on the engine: under 5 s.
 
     .venv/bin/python benchmarks/bench_batch.py
 """
@@ -22,7 +24,8 @@ from bench_step import plain_step
 
 import lsa
 from lsa import study
-from lsa.sim.batch import BatchSharedAutonomy, simulate_plane_study
+from lsa.sim.batch import BatchSharedAutonomy
+from lsa.sim.cohort import simulate_study
 from lsa.sim.participants import SimulatedParticipant
 from lsa.sim.worlds import KinematicWorld
 
@@ -65,27 +68,33 @@ def batched_throughput(rng) -> str:
             f"(engine x{t_ref / t_fast:.0f}); aim {AIM:,.0f}/s ({'met' if rate >= AIM else 'not met'})")
 
 
-def whole_study() -> str:
-    simulate_plane_study(participants=1)  # load the compiled code
+def whole_study(name: str) -> str:
+    size = {"plane": 20, "cr5": 15}[name]
+    simulate_study(name, participants=1)  # load the compiled code
     start = time.perf_counter()
-    run = simulate_plane_study(participants=20)
-    t_batch = time.perf_counter() - start
-    design = study.StudyDesign("plane", P, KinematicWorld, study.plane_protocol)
+    run = simulate_study(name, participants=size)
+    t_engine = time.perf_counter() - start
+    design = study.PLANE if name == "plane" else study.CR5
+    if name == "plane":
+        design = study.StudyDesign("plane", P, KinematicWorld, study.plane_protocol)
     with tempfile.TemporaryDirectory() as tmp:
         start = time.perf_counter()
         session = study.StudySession(design, f"{tmp}/synthetic", "S01", seed=2026 * 1000, synthetic=True)
         study.run_session(session, SimulatedParticipant(seed=2026 * 1000 + 500))
         t_one = time.perf_counter() - start
-    t_step = 20 * t_one
-    return (f"whole synthetic 2D study, 20 participants, {len(run.trials)} trials: batched {t_batch:.2f} s; "
-            f"per-step kit (1 participant x 20) {t_step:.1f} s; engine x{t_step / t_batch:.0f}")
+    t_step = size * t_one
+    world = "kinematic world" if name == "plane" else "pybullet ArmWorld, as make data"
+    aim = "" if name == "plane" else f"; aim 5 s ({'met' if t_engine < 5 else 'not met'})"
+    return (f"whole synthetic {name} study, {size} participants, {len(run.trials)} trials: engine {t_engine:.2f} s; "
+            f"per-step kit in the {world} (1 participant x {size}) {t_step:.1f} s; engine x{t_step / t_engine:.0f}{aim}")
 
 
 def main():
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"Python {platform.python_version()}, numpy {np.__version__}")
     print(batched_throughput(np.random.default_rng(0)))
-    print(whole_study())
+    print(whole_study("plane"))
+    print(whole_study("cr5"))
 
 
 if __name__ == "__main__":

@@ -1,4 +1,9 @@
-"""python -m lsa.cohorts {all,plane,cr5}: simulate the SYNTHETIC cohorts (`make data`)."""
+"""python -m lsa.cohorts {all,plane,cr5}: simulate the SYNTHETIC cohorts (`make data`).
+
+Each cohort is logged from the study worlds (pymunk's PlaneWorld, pybullet's ArmWorld), then
+checked against the same cohort on the compiled engine (``lsa.sim.cohort.agreement``) on its
+free-space frames; a cohort that drifts from its twin beyond ``TOLERANCES`` fails the command.
+"""
 
 from __future__ import annotations
 
@@ -6,6 +11,8 @@ import sys
 from pathlib import Path
 
 from lsa import cli
+from lsa.data import logs
+from lsa.sim.cohort import TOLERANCES, agreement
 from lsa.study.cohorts import SYNTHETIC_ROOT, designs, generate
 
 
@@ -20,6 +27,12 @@ def main(argv=None) -> int:
     for name in designs() if args.study == "all" else [args.study]:
         done = generate(name, args.root, args.participants, args.seed, args.regenerate)
         print(f"{name}: simulated {len(done)} participant(s) into {args.root / name}")
+        folder = args.root / name
+        check = agreement(name, logs.load_trials(folder), logs.load_frames(folder), seed=args.seed)
+        print(check.line())
+        if not check.holds():
+            raise SystemExit(f"{name}: the logged cohort and the engine disagree beyond the tolerance "
+                             f"({TOLERANCES[name][0]:g} {check.unit}: {TOLERANCES[name][1]})")
     return 0
 
 

@@ -1,16 +1,10 @@
-"""The batched engine against the specification: the per-equation kit, step by step and trial by trial."""
+"""The batched 2D step and its normalisers against the specification, step by step."""
 
 import numpy as np
-import pandas as pd
 import pytest
 
 import lsa
-from lsa import study
-from lsa.data import logs
-from lsa.sim.batch import TABLE_TOLERANCE, BatchSharedAutonomy, LogZTable, simulate_plane_study
-from lsa.sim.participants import SimulatedParticipant
-from lsa.sim.worlds import KinematicWorld
-from lsa.stats import analysis
+from lsa.sim.batch import TABLE_TOLERANCE, BatchSharedAutonomy, LogZTable
 
 P = lsa.PAPER_2D
 
@@ -84,55 +78,6 @@ def test_bad_inputs_are_named():
         batch.step(np.zeros((3, 2)), np.zeros((3, 2)))
     with pytest.raises(ValueError, match="normaliser"):
         BatchSharedAutonomy(P, [0.0], normaliser="fast")
-    with pytest.raises(ValueError, match="phases"):
-        simulate_plane_study(participants=1, phases=(3,))
-
-
-def _per_step_cohort(tmp_path, make_world, participants):
-    """The kit's own path, as ``make data`` takes it: StudySession + SimulatedParticipant."""
-    design = study.StudyDesign("plane", P, make_world, study.plane_protocol)
-    root = tmp_path / "synthetic"
-    for k in range(participants):
-        session = study.StudySession(design, root, f"S{k + 1:02d}", seed=2026 * 1000 + k, synthetic=True)
-        study.run_session(session, SimulatedParticipant(seed=2026 * 1000 + 500 + k))
-    return logs.load_trials(root / "plane"), logs.load_frames(root / "plane")
-
-
-@pytest.mark.parametrize("world", ["kinematic", "pymunk"])
-def test_a_batched_cohort_reproduces_the_per_step_cohort_frame_by_frame(tmp_path, world):
-    """Same participants, seeds and protocol; the pymunk world agrees because the trials stay in free space."""
-    from lsa.sim.worlds.plane import PlaneWorld
-
-    trials, frames = _per_step_cohort(tmp_path, KinematicWorld if world == "kinematic" else PlaneWorld, 1)
-    for normaliser in ("exact", "table"):
-        run = simulate_plane_study(participants=1, normaliser=normaliser, frames=True)
-        key = ["participant", "trial"]
-        got = run.trials.sort_values(key).reset_index(drop=True)
-        want = trials.sort_values(key).reset_index(drop=True)
-        exact_cols = ["phase", "lam", "true_goal", "reached_goal", "understood", "inferred_goal_answer",
-                      "robot_goal_at_pause", "intuitiveness", "collaboration", "seed"]
-        pd.testing.assert_frame_equal(got[exact_cols], want[exact_cols])
-        np.testing.assert_allclose(got.duration, want.duration, rtol=1e-12)
-        np.testing.assert_allclose(got.control_effort, want.control_effort, rtol=1e-12)
-        f = run.frames
-        assert len(f) == len(frames) and (f.sim_mode.to_numpy() == frames.sim_mode.to_numpy()).all()
-        numeric = [c for c in f.columns if c not in ("participant", "trial", "sim_mode")]
-        np.testing.assert_allclose(f[numeric].to_numpy(float), frames[numeric].to_numpy(float), rtol=0, atol=1e-9)
-
-
-def test_a_batched_cohort_is_deterministic_and_labelled_synthetic():
-    a = simulate_plane_study(participants=3, phases=(1,)).trials
-    b = simulate_plane_study(participants=3, phases=(1,)).trials
-    pd.testing.assert_frame_equal(a, b)
-    assert a.synthetic.all() and a.source.str.contains("synthetic").all()
-    assert len(a) == 3 * 15 and set(a.phase) == {1}
-    c = simulate_plane_study(participants=3, phases=(1,), seed=7).trials
-    assert not np.allclose(a.control_effort, c.control_effort)
-
-
-def test_the_full_study_feeds_the_paper_statistics():
-    table = analysis.plane_report(simulate_plane_study(participants=6).trials)
-    assert {"understanding_rate", "prediction_accuracy", "control_effort", "intuitiveness"} <= set(table.measure)
 
 
 def test_compiled_kernels_name_the_specification_they_mirror():
@@ -142,7 +87,7 @@ def test_compiled_kernels_name_the_specification_they_mirror():
     from lsa.sim import batch, kernels
 
     for kernel in (kernels.progress_kernel, kernels.reward_kernel, kernels.log_z_kernel, kernels.posterior_kernel,
-                   batch._step, batch._perceive, batch._decide, batch._stick):
+                   kernels.decide_kernel, batch._step):
         name = re.search(r"Mirrors ``([\w.]+)``", kernel.__doc__).group(1)
         module, _, attr = name.rpartition(".")
         try:

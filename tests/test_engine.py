@@ -80,7 +80,7 @@ def test_each_suite_trial_matches_run_trial_frame_by_frame(scenario):
     preset = _nontrivial(scenario.preset)
     rows = [(m, 5.0, SimulatedParticipant(seed=40 + i), i + 1, suite.trial_goal(scenario, 2, i, 1))
             for i, m in enumerate(baselines.METHODS)]
-    summary, store = engine.Engine(preset, "exact").trials(scenario, rows, frames=True)
+    summary, store = engine.Engine(preset, "exact").trials(rows, switch=scenario.switch, frames=True)
     columns = frame_columns(preset.dim, scenario.n_goals)
     for (method, lam, person, k, goal), got, frames in zip(rows, summary, store, strict=True):
         ref = suite.run_trial(scenario, baselines.make(method, preset, lam), SimulatedParticipant(seed=person.seed),
@@ -88,7 +88,7 @@ def test_each_suite_trial_matches_run_trial_frame_by_frame(scenario):
         table = ref["frames"]
         assert int(got[0]) == len(table), method
         np.testing.assert_allclose(frames[: len(table), : len(columns)], table[columns].to_numpy(), rtol=0, atol=1e-9)
-        measures = dict(zip(engine.SUMMARY, got, strict=True))
+        measures = dict(zip(engine.SUMMARY, got[: len(engine.SUMMARY)], strict=True))
         for name in suite.MEASURES + ("t_override", "effort_override", "entered_decoy", "wrong_at_end"):
             if name in ref:
                 want = float(ref[name])
@@ -112,7 +112,7 @@ def test_other_participant_models_are_refused_by_name():
 
     scenario = scenarios.collinear(1.0, 2)
     with pytest.raises(ValueError, match="SimulatedParticipant only, got Fitted"):
-        engine.Engine(scenario.preset).trials(scenario, [("paper", 0.0, Fitted(seed=1), 1, 0)])
+        engine.Engine(scenario.preset).trials([("paper", 0.0, Fitted(seed=1), 1, 0)])
 
 
 def test_the_3d_normaliser_depends_on_direction_and_the_2d_one_does_not():

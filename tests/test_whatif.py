@@ -3,7 +3,7 @@
 import pandas as pd
 import pytest
 
-from lsa.sim.batch import simulate_plane_study
+from lsa.sim.cohort import simulate_plane_study
 from lsa.stats import analysis
 from lsa.study.whatif import KNOBS, WhatIfApp, study_results, tuned_lambda
 
@@ -67,3 +67,20 @@ def test_tuned_lambda_is_the_smallest_within_tolerance_of_the_best():
     assert tuned_lambda(t, within=0.01)[0] == 8.0
     with pytest.raises(ValueError, match="'clarity'"):
         tuned_lambda(t, clarity="clarity")
+
+
+def test_the_cr5_app_re_simulates_the_cr5_study_with_its_two_conditions():
+    from lsa.sim.cohort import simulate_cr5_study
+
+    app = WhatIfApp("cr5", participants=3)
+    assert [k for k in app.sliders if k.startswith("lam_")] == ["lam_0", "lam_1"]
+    app.sliders["lam_1"].value = 2.5
+    preset, _ = app.settings()
+    assert preset.lambdas == (0.0, 2.5) and preset.dim == 3
+    long, tests = app.results
+    expected = study_results(simulate_cr5_study(preset, participants=3, phases=(1,)).trials, app.study)
+    pd.testing.assert_frame_equal(long, expected[0])
+    assert set(tests.test) == {"wilcoxon"} and set(tests.measure) == set(app.study.measures)
+    assert app.study.labels()["control_effort"] == "control effort (mm/s, Eq. 14)"
+    with pytest.raises(ValueError, match="study must be one of"):
+        WhatIfApp("mars")

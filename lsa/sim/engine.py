@@ -47,6 +47,7 @@ from lsa.sim.batch import FOLLOWS, exact_normaliser, make_normaliser, system_sca
 from lsa.sim.kernels import CORRECT, RELEASE, argmax_kernel, posterior_kernel
 from lsa.sim.kernels import decide_kernel as _decide
 from lsa.sim.kernels import log_z_kernel as _log_z
+from lsa.sim.kernels import progress_kernel as _progress
 from lsa.sim.kernels import reward_kernel as _reward
 from lsa.sim.kernels import rival_kernel as _rival
 from lsa.sim.participants import OBSERVER_FLOOR, SimulatedParticipant, stick_noise
@@ -61,11 +62,17 @@ PARALLEL_FROM = 64
 Params = namedtuple("Params", "beta_r lambda_e dt q_unit beta_base beta_min b_thresh d_min d_max eps floor vmax "
                               "goal_radius timeout observer_sure max_changes h_reward h_judge beta_judge h_q")
 # Participant scalars (lsa.sim.participants.SimulatedParticipant).
-Person = namedtuple("Person", "lag keep shock_gain direction_sd magnitude magnitude_sd dead_zone observer_floor")
+Person = namedtuple("Person", "lag keep shock_gain direction_sd magnitude magnitude_sd dead_zone observer_floor "
+                              "answer_confidence")
 # Suite measures written per trial, in this order.
 SUMMARY = ("frames", "t_theta_right", "t_observer_80", "control_effort", "duration", "path_length", "reached",
            "oscillating", "hit_wall", "switch_frame", "switch_confident", "t_override", "effort_override",
            "entered_decoy", "wrong_at_end")
+# What a study protocol (``lsa.data.protocol``) reads of a trial, written after SUMMARY: the midpoint question
+# (θ* after the step that passed 50 % progress, the participant's answer; -1 when not asked) and the frames in
+# which the participant was sure, corrected and pushed at all (``SimulatedParticipant.experience``).
+PROTOCOL = ("robot_goal_at_pause", "understood", "inferred_goal", "frames_sure", "frames_correcting",
+            "frames_pushing")
 
 
 def check_preset(preset: StudyPreset) -> None:
@@ -204,6 +211,10 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, acti
     log_prob = np.empty(n_goals)
     c = np.empty(dim)
     after = np.empty(dim)
+    rel = np.empty((n_goals, dim))  # θ − s per goal, as _reward forms it
+    for g in range(n_goals):
+        for d in range(dim):
+            rel[g, d] = goals[g, d] - s[d]
     best_score, best_leg = -math.inf, 0.0
     for k in range(local.shape[0]):  # Eq. 8 over the cone (LegiblePolicy.evaluate_kernel)
         for d in range(dim):
@@ -212,8 +223,18 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, acti
                 acc += local[k, e] * frame[e, d]
             c[d] = acc
         speed = _length(c)
-        _log_probs(c, speed, s, goals, before, jlz, p.beta_judge, p.h_judge, p.lambda_e, log_prob)
-        leg = _legibility(log_prob, target)
+        # Eq. 7 (legibility_kernel) over the judge's log π_H, inline: this pair loop is most of a step
+        own, rival = 0.0, -math.inf
+        for g in range(n_goals):
+            dot = c[0] * rel[g, 0] + c[1] * rel[g, 1]  # the sum _reward forms, unrolled
+            if dim == 3:
+                dot += c[2] * rel[g, 2]
+            x = p.beta_judge * _progress(dot, speed, before[g], p.h_judge, p.lambda_e) - jlz[g]
+            if g == target:
+                own = x
+            elif x > rival:
+                rival = x
+        leg = own - rival
         for d in range(dim):
             after[d] = s[d] + p.h_q * c[d]
         score = lam * leg + -_dist(goal, after) / p.q_unit  # Eq. 9 in Eq. 8
@@ -313,13 +334,15 @@ def _theta_seen(theta, prev_theta, own, time, since_switch, right_since, at_stre
 
 
 @nb.njit(cache=True)
-def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_conf, correct_conf, noise, start,
-                 goals, lo, hi, p, norm_, judge_norm, ideal_norm, obs_norm, obs_beta_r, local, actions, speeds, hop,
-                 person, frames, summary):
-    """One trial of ``lsa.sim.suite.run_trial``: ``SimulatedParticipant`` (perceive, decide, stick,
-    ``_aim``), the switch and display of the scenario, ``lsa.sim.stick.user_input`` (radial), ``step_kernel``,
-    ``KinematicWorld``; measures as ``trial_measures`` / ``observer_time`` / ``override_measures``.
-    ``ideal_norm``: the outside observer's normaliser (``ideal_observer``, at the control period)."""
+def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, release_conf, correct_conf, noise,
+                 start, goals, lo, hi, p, norm_, judge_norm, ideal_norm, obs_norm, obs_beta_r, local, actions, speeds,
+                 hop, person, frames, summary):
+    """One trial of ``lsa.sim.suite.run_trial``, or of a study protocol as ``run_session`` steps it:
+    ``SimulatedParticipant`` (perceive, decide, stick, ``_aim``, ``answer``), the switch and display of the
+    scenario, ``lsa.sim.stick.user_input`` (radial), ``step_kernel``, ``KinematicWorld``; measures as
+    ``trial_measures`` / ``observer_time`` / ``override_measures``, then ``PROTOCOL`` (the midpoint question
+    when ``pause``). ``ideal_norm``: the outside observer's normaliser (``ideal_observer``, at the control period).
+    A frame row is ``frame_columns`` then ``sim_mode`` and the participant's belief o (``SimulatedParticipant.log``)."""
     n_goals, dim = goals.shape
     dt = p.dt
     s = start.copy()
@@ -342,6 +365,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
     obs_log_z = np.empty(n_goals)
     aim = own if decoy < 0 else decoy
     aim_d0 = _dist(goals[aim], s)
+    own_d0 = _dist(goals[own], s)
     switch_frame, confident = -1, False
     time, effort, path = 0.0, 0.0, 0.0
     t_obs, right_since = math.nan, math.nan
@@ -353,6 +377,10 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
     decoy_entered = False
     pushes, t = 0, 0
     record = frames.shape[0] > 0
+    for i in range(len(SUMMARY), len(SUMMARY) + 3):
+        summary[i] = -1.0  # the midpoint question, unless asked
+    asked = False
+    sure, correcting, pushing = 0, 0, 0
     while True:
         # Trial.done
         if _dist(goals[own], s) < p.goal_radius or time >= p.timeout - 1e-9:
@@ -430,6 +458,11 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
                 row[2 + d], row[2 + dim + d] = s[d], a_h[d]
             for g in range(n_goals):
                 row[2 + 4 * dim + g] = b[g]
+                row[6 + 4 * dim + n_goals + g] = o[g]
+            row[5 + 4 * dim + n_goals] = mode
+        sure += o[own] >= release_conf
+        correcting += mode == CORRECT
+        pushing += mode != RELEASE
         target, beta, leg, _, _ = step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, actions,
                                               speeds, hop, a, a_r, log_z, judge_log_z, before)
         if record:
@@ -467,6 +500,12 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
             hit = hit or s[d] <= lo[d] + 1e-9 or s[d] >= hi[d] - 1e-9
         time += dt
         t += 1
+        if pause and not asked and 1.0 - _dist(goals[own], s) / own_d0 >= 0.5:  # StudySession's midpoint pause
+            asked = True
+            answer = argmax_kernel(o)  # SimulatedParticipant.answer
+            summary[len(SUMMARY)] = argmax_kernel(b)
+            summary[len(SUMMARY) + 1] = answer == own and o[answer] >= person.answer_confidence
+            summary[len(SUMMARY) + 2] = answer
     right_since, at_streak, changes = _theta_seen(argmax_kernel(b), prev_theta, own, time, since_switch, right_since,
                                                   at_streak, changes)
     summary[0] = t
@@ -488,13 +527,14 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, release_c
         summary[11], summary[12] = math.nan, math.nan
     summary[13] = decoy_entered
     summary[14] = not summary[6] and math.isnan(summary[1])
+    summary[len(SUMMARY) + 3], summary[len(SUMMARY) + 4], summary[len(SUMMARY) + 5] = sure, correcting, pushing
 
 
-def _trials(methods, displays, owns, decoys, moments, confidences, lams, release_conf, correct_conf, noise, start,
-            goals, lo, hi, p, norm_, judge_norm, ideal_norm, obs_norm, obs_beta_r, local, actions, speeds, hop, person,
-            frames, summary):
+def _trials(methods, displays, owns, decoys, moments, confidences, lams, pauses, release_conf, correct_conf, noise,
+            start, goals, lo, hi, p, norm_, judge_norm, ideal_norm, obs_norm, obs_beta_r, local, actions, speeds, hop,
+            person, frames, summary):
     for i in nb.prange(owns.shape[0]):
-        trial_kernel(methods[i], displays[i], owns[i], decoys[i], moments[i], confidences[i], lams[i],
+        trial_kernel(methods[i], displays[i], owns[i], decoys[i], moments[i], confidences[i], lams[i], pauses[i],
                      release_conf[i], correct_conf[i], noise[i], start, goals, lo, hi, p, norm_, judge_norm,
                      ideal_norm, obs_norm, obs_beta_r, local, actions, speeds, hop, person, frames[i], summary[i])
 
@@ -544,9 +584,11 @@ class Engine:
                   out["legibility"], out["distance"], out["updated"])
         return out
 
-    def trials(self, scenario, rows, *, frames: bool = False, parallel: bool | None = None):
-        """Whole trials of ``scenario`` (on this engine's preset): ``rows`` of (method, λ, participant,
-        trial index, goal). Returns the summary array (N, len(SUMMARY)) and, if asked, the frame store."""
+    def trials(self, rows, *, switch=None, pauses=None, frames: bool = False, parallel: bool | None = None):
+        """Whole trials on this engine's preset: ``rows`` of (method, λ, participant, trial index, goal);
+        ``switch`` a scenario's confident-wrong switch (``Scenario.switch``), ``pauses`` per row whether the
+        protocol asks its midpoint question. Returns the summary array (N, len(SUMMARY) + len(PROTOCOL)) and,
+        if asked, the frame store (columns: ``frame_columns``, ``sim_mode``, then o per goal)."""
         preset = self.preset
         people = [r[2] for r in rows]
         for person in people:
@@ -559,25 +601,29 @@ class Engine:
             raise ValueError("the engine runs one ParticipantParams per batch")
         keep = float(np.exp(-preset.dt / pp.noise_time))
         person = Person(first.delay_frames(preset), keep, float(np.sqrt(1 - keep**2)), pp.direction_sd,
-                        pp.stick_magnitude, pp.magnitude_sd, preset.dead_zone, OBSERVER_FLOOR)
+                        pp.stick_magnitude, pp.magnitude_sd, preset.dead_zone, OBSERVER_FLOOR, pp.answer_confidence)
         observer = first.observer_model(preset)
         obs_norm = engine_normaliser(observer, self.kind, preset.dim)
         ideal_norm = engine_normaliser(ideal_observer(preset), self.kind, preset.dim)
-        switch = scenario.switch
         n = len(rows)
         noise = np.stack([stick_noise(q.seed, k, preset) for (_, _, q, k, _) in rows])
         lo = np.asarray(preset.workspace_lo, dtype=float) + preset.agent_radius
         hi = np.asarray(preset.workspace_hi, dtype=float) - preset.agent_radius
-        width = 5 + 4 * preset.dim + len(self.goals)
-        store = np.zeros((n, noise.shape[1] if frames else 0, width))
-        summary = np.zeros((n, len(SUMMARY)))
+        store = np.zeros((n, noise.shape[1] if frames else 0, frame_width(preset.dim, len(self.goals))))
+        summary = np.zeros((n, len(SUMMARY) + len(PROTOCOL)))
         parallel = n >= PARALLEL_FROM if parallel is None else parallel
         _TRIALS[bool(parallel)](
             np.array([METHOD_CODES[r[0]] for r in rows], dtype=np.int64), np.array([r[0] == "display" for r in rows]),
             np.array([r[4] for r in rows], dtype=np.int64), np.full(n, -1 if switch is None else switch.decoy),
             np.full(n, 0.0 if switch is None else switch.moment), np.full(n, 1.0 if switch is None else switch.confidence),
-            np.array([r[1] for r in rows], dtype=float), np.array([q.release_confidence for q in people]),
-            np.array([q.correct_confidence for q in people]), noise, preset.start_array(), self.goals, lo, hi, self.p,
-            self.norm, self.judge_norm, ideal_norm, obs_norm, observer.beta_r, self.local, self.model.actions, self.speeds, self.hop, person,
-            store, summary)
+            np.array([r[1] for r in rows], dtype=float),
+            np.zeros(n, np.bool_) if pauses is None else np.asarray(pauses, dtype=np.bool_),
+            np.array([q.release_confidence for q in people]), np.array([q.correct_confidence for q in people]), noise,
+            preset.start_array(), self.goals, lo, hi, self.p, self.norm, self.judge_norm, ideal_norm, obs_norm,
+            observer.beta_r, self.local, self.model.actions, self.speeds, self.hop, person, store, summary)
         return (summary, store) if frames else summary
+
+
+def frame_width(dim: int, n_goals: int) -> int:
+    """Columns of an engine frame row: ``frame_columns(dim, n_goals)``, ``sim_mode``, o per goal."""
+    return 6 + 4 * dim + 2 * n_goals

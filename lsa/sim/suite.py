@@ -186,7 +186,8 @@ def override_measures(table, scenario, goal, switch_frame, confident, measures, 
 def engine_trial(scenario: Scenario, method: str, lam: float, person: Participant, *, trial: int, goal: int) -> dict:
     """``run_trial`` with frames, on the compiled engine (the same numbers: ``tests/test_engine.py``)."""
     fast = Engine(scenario.preset, observer_sure=OBSERVER_SURE, max_changes=OSCILLATION_CHANGES)
-    summary, store = fast.trials(scenario, [(method, lam, person, trial, goal)], frames=True, parallel=False)
+    summary, store = fast.trials([(method, lam, person, trial, goal)], switch=scenario.switch, frames=True,
+                                 parallel=False)
     columns = frame_columns(scenario.dim, scenario.n_goals)
     frames = pd.DataFrame(store[0, : int(summary[0, 0]), : len(columns)], columns=columns)
     return _engine_row(summary[0], scenario) | {"frames": frames.astype({"theta_star": int})}
@@ -211,7 +212,8 @@ def run_cell(scenario: Scenario, method: str, lam: float, *, participants: int, 
         engine = all(type(q) is SimulatedParticipant for q in people) and _engine_follows(scenario.preset)
     if engine:
         fast = Engine(scenario.preset, observer_sure=OBSERVER_SURE, max_changes=OSCILLATION_CHANGES)
-        summary = fast.trials(scenario, [(method, lam, people[p], k, g) for p, k, g in specs], parallel=parallel)
+        summary = fast.trials([(method, lam, people[p], k, g) for p, k, g in specs], switch=scenario.switch,
+                              parallel=parallel)
         measures = [_engine_row(row, scenario) for row in summary]
     else:
         measures = [run_trial(scenario, baselines.make(method, scenario.preset, lam), people[p], trial=k, goal=g)
@@ -235,7 +237,7 @@ def _engine_follows(preset) -> bool:
 
 def _engine_row(row: np.ndarray, scenario: Scenario) -> dict:
     """An engine summary row as ``run_trial``'s measures."""
-    r = dict(zip(SUMMARY, row.tolist(), strict=True))
+    r = dict(zip(SUMMARY, row[: len(SUMMARY)].tolist(), strict=True))
     out = {m: r[m] for m in MEASURES}
     for flag in ("reached", "oscillating", "hit_wall"):
         out[flag] = bool(out[flag])

@@ -1,9 +1,10 @@
-"""Notebook 07's live what-if study: sliders re-run the whole SYNTHETIC 2D study.
+"""Notebook 07's live what-if studies: sliders re-run a whole SYNTHETIC study, 2D or CR5.
 
-Each slider release re-simulates every Phase-1 trial of the cohort on the batched
-engine (``lsa.sim.batch``: 20 simulated participants × 15 trials by default), reruns the
-§IV-B Friedman tests and redraws the results panels. Nothing here is the paper's
-data; every figure says so.
+Each slider release re-simulates every trial of the cohort on the compiled engine
+(``lsa.sim.cohort``: the 2D study's 20 simulated participants × 15 Phase-1 trials, or the
+CR5 study's 15 × 10), reruns the paper's tests (§IV-B Friedman across three λ, §V-B
+Wilcoxon across two) and redraws the results panels. Nothing here is the paper's data;
+every figure says so.
 """
 
 from __future__ import annotations
@@ -20,15 +21,39 @@ from matplotlib.collections import LineCollection
 from matplotlib.colors import to_rgba_array
 from matplotlib.figure import Figure
 
-from lsa.core.presets import PAPER_2D, StudyPreset
-from lsa.sim.batch import simulate_plane_study
+from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
+from lsa.sim.cohort import simulate_study
 from lsa.sim.participants import ParticipantParams
 from lsa.sim.sweep import configure
 from lsa.stats import analysis, figures
 
 FONT = 12  # pt at the figure's 96 dpi: 16 px, legible on a laptop and from the back of a room
-MEASURES = (("understanding_rate", "understanding rate"), ("prediction_accuracy", "prediction accuracy"),
-            ("control_effort", "control effort (px/s, Eq. 14)"), ("duration", "task duration (s)"))
+
+
+@dataclass(frozen=True)
+class Study:
+    """What a what-if app simulates and shows of one study: its protocol (``lsa.sim.cohort``), preset,
+    the four measures it panels (Phase 1 where the protocol has phases) and the range of its λ sliders."""
+
+    name: str  # "plane" or "cr5"
+    preset: StudyPreset
+    measures: tuple[str, ...]
+    lam_max: float
+    lam_step: float
+    title: str
+
+    def labels(self) -> dict[str, str]:
+        unit = analysis.REPORT_SCALE[self.preset.length_unit][0]  # add_derived_measures' report unit
+        return {"understanding_rate": "understanding rate", "prediction_accuracy": "prediction accuracy",
+                "control_effort": f"control effort ({unit}, Eq. 14)", "duration": "task duration (s)",
+                "intuitiveness": "intuitiveness (1-10)", "collaboration": "collaboration (1-10)"}
+
+
+# The paper's λ ranges: 0/5/10 in 2D (sliders to 20), 0/1 on the CR5 (sliders to 5).
+STUDIES = {"plane": Study("plane", PAPER_2D, ("understanding_rate", "prediction_accuracy", "control_effort",
+                                             "duration"), 20.0, 0.5, "2D study, Phase 1"),
+           "cr5": Study("cr5", PAPER_CR5, ("control_effort", "duration", "intuitiveness", "collaboration"), 5.0, 0.1,
+                        "CR5 study")}
 
 
 @dataclass(frozen=True)
@@ -44,9 +69,6 @@ class Knob:
 
 
 KNOBS = (
-    Knob("lam_0", "λ, condition 1", 0.0, 20.0, 0.5),
-    Knob("lam_1", "λ, condition 2", 0.0, 20.0, 0.5),
-    Knob("lam_2", "λ, condition 3", 0.0, 20.0, 0.5),
     Knob("beta_base", "β_base (Eq. 11)", 0.0, 1.0, 0.05),
     Knob("beta_min", "β_min (Eq. 11)", 0.0, 1.0, 0.05),
     Knob("b_thresh", "b_thresh (Eq. 12)", 0.0, 0.95, 0.05),
@@ -58,18 +80,27 @@ KNOBS = (
 )
 
 
-def study_results(trials: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Per-participant means of the Phase-1 measures (long) and their Friedman tests."""
+def knobs(study: Study) -> tuple[Knob, ...]:
+    """The sliders of ``study``: one λ per condition of its preset, then ``KNOBS``."""
+    return tuple(Knob(f"lam_{k}", f"λ, condition {k + 1}", 0.0, study.lam_max, study.lam_step)
+                 for k in range(len(study.preset.lambdas))) + KNOBS
+
+
+def study_results(trials: pd.DataFrame, study: Study = STUDIES["plane"]) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Per-participant means of the study's Phase-1 measures (long) and their tests: Friedman
+    across three or more λ (§IV-B), Wilcoxon signed-rank across two (§V-B)."""
     phase1 = analysis.add_derived_measures(trials[trials.phase == 1])
-    names = [m for m, _ in MEASURES]
-    if phase1.lam.nunique() < 2:  # all conditions at one λ: nothing to compare
+    names = list(study.measures)
+    conditions = phase1.lam.nunique()
+    if conditions < 2:  # all conditions at one λ: nothing to compare
         return analysis.per_participant(phase1, names), pd.DataFrame(columns=["measure", "test", "p"])
-    return analysis.per_participant(phase1, names), analysis.friedman_table(phase1, names)
+    test = analysis.friedman_table if conditions > 2 else analysis.paired_table
+    return analysis.per_participant(phase1, names), test(phase1, names)
 
 
-def draw_results(fig: Figure, long: pd.DataFrame, tests: pd.DataFrame) -> None:
+def draw_results(fig: Figure, long: pd.DataFrame, tests: pd.DataFrame, study: Study = STUDIES["plane"]) -> None:
     """The four results panels, redrawn into ``fig``: each participant's condition means
-    (dots, joined per participant), the cohort mean (bar) and the Friedman p-value.
+    (dots, joined per participant), the cohort mean (bar) and the test's p-value.
     Lighter than ``lsa.stats.figures``' panels (one scatter per panel, no layout engine), to
     redraw well within a second."""
     fig.clear()
@@ -78,9 +109,12 @@ def draw_results(fig: Figure, long: pd.DataFrame, tests: pd.DataFrame) -> None:
                              for k, c in enumerate(conds)])
     people = sorted(long.participant.unique())
     jitter = np.random.default_rng(0).uniform(-0.12, 0.12, (len(people), len(conds)))  # same jitter every redraw
-    friedman = tests[tests.test == "friedman"].set_index("measure").p
+    omnibus = "friedman" if len(conds) > 2 else "wilcoxon"
+    p_values = tests[tests.test == omnibus].set_index("measure").p
+    labels = study.labels()
     axes = fig.subplots(2, 2).ravel()  # 2 × 2, not 1 × 4: each panel wide enough to read on a laptop
-    for k, (ax, (measure, label)) in enumerate(zip(axes, MEASURES, strict=True)):
+    for k, (ax, measure) in enumerate(zip(axes, study.measures, strict=True)):
+        label = labels[measure]
         wide = long[long.measure == measure].pivot(index="participant", columns="lam", values="value")
         wide = wide.reindex(index=people, columns=conds).to_numpy()
         xs = np.arange(len(conds)) + jitter
@@ -93,29 +127,35 @@ def draw_results(fig: Figure, long: pd.DataFrame, tests: pd.DataFrame) -> None:
         ax.set_xlim(-0.5, len(conds) - 0.5)
         ax.set_ylabel(label, fontsize=FONT)
         ax.tick_params(labelsize=FONT)
-        test = f"Friedman p = {friedman[measure]:.2g}" if measure in friedman else "one λ: no test"
+        test = f"{omnibus.capitalize()} p = {p_values[measure]:.2g}" if measure in p_values else "one λ: no test"
         ax.set_title(f"({'abcd'[k]}) {test}", loc="left", fontsize=FONT, y=1.01)  # fixed y: no title layout pass
     n = len(people)
-    fig.suptitle(figures.title(f"What if? 2D study, Phase 1, {n} participants", synthetic=True), fontsize=FONT + 3)
+    fig.suptitle(figures.title(f"What if? {study.title}, {n} participants", synthetic=True), fontsize=FONT + 3)
     fig.subplots_adjust(left=0.08, right=0.99, bottom=0.07, top=0.86, wspace=0.25, hspace=0.45)
 
 
 class WhatIfApp:
-    """Sliders → ``simulate_plane_study`` → Friedman tests → panels, on every slider release.
+    """Sliders → ``simulate_study`` → the paper's tests → panels, on every slider release.
 
+    ``study`` is "plane" (§IV, three λ) or "cr5" (§V, two λ); ``preset`` defaults to the study's.
     ``timing`` holds the seconds the last update spent simulating, testing and drawing.
     Headless (nbval), set a slider's ``value`` in code: the same update runs.
     """
 
-    def __init__(self, preset: StudyPreset = PAPER_2D, params: ParticipantParams | None = None, *,
-                 participants: int = 20, seed: int = 2026):
-        self.preset, self.params = preset, params or ParticipantParams()
-        self.participants, self.seed = participants, seed
+    def __init__(self, study: str = "plane", preset: StudyPreset | None = None,
+                 params: ParticipantParams | None = None, *, participants: int | None = None, seed: int = 2026):
+        if study not in STUDIES:
+            raise ValueError(f"study must be one of {sorted(STUDIES)}, got {study!r}")
+        self.study = STUDIES[study]
+        self.preset, self.params = preset or self.study.preset, params or ParticipantParams()
+        self.participants = {"plane": 20, "cr5": 15}[study] if participants is None else participants
+        self.seed = seed
+        self.knobs = knobs(self.study)
         self.sliders = {k.name: widgets.FloatSlider(value=self._default(k), min=k.lo, max=k.hi, step=k.step,
                                                     description=k.label, continuous_update=False,
                                                     style={"description_width": "150px"},
                                                     layout=widgets.Layout(width="360px"))
-                        for k in KNOBS}
+                        for k in self.knobs}
         for name, slider in self.sliders.items():
             slider.add_class(f"lsa-whatif-{name}")
         self.reset_button = widgets.Button(description="back to defaults", icon="undo")
@@ -141,15 +181,15 @@ class WhatIfApp:
 
     def settings(self) -> tuple[StudyPreset, ParticipantParams]:
         """The preset and participant parameters the sliders describe."""
-        values = {k.name: self.sliders[k.name].value * k.scale for k in KNOBS}
-        values["lambdas"] = tuple(values.pop(f"lam_{i}") for i in range(3))
+        values = {k.name: self.sliders[k.name].value * k.scale for k in self.knobs}
+        values["lambdas"] = tuple(values.pop(f"lam_{i}") for i in range(len(self.preset.lambdas)))
         return configure(values, self.preset, self.params)
 
     def reset(self) -> None:
         """All sliders back to the preset's and the participant model's defaults, one update."""
         self._hold = True
         try:
-            for k in KNOBS:
+            for k in self.knobs:
                 self.sliders[k.name].value = self._default(k)
         finally:
             self._hold = False
@@ -164,15 +204,15 @@ class WhatIfApp:
         start = time.perf_counter()
         try:
             preset, params = self.settings()
-            trials = simulate_plane_study(preset, participants=self.participants, seed=self.seed, params=params,
-                                          phases=(1,)).trials
+            trials = simulate_study(self.study.name, preset, participants=self.participants, seed=self.seed,
+                                    params=params, phases=(1,)).trials
         except ValueError as err:
             self.status.value = f"<b>Not simulated:</b> {err}"
             return
         simulated = time.perf_counter()
-        self.results = study_results(trials)
+        self.results = study_results(trials, self.study)
         tested = time.perf_counter()
-        draw_results(self.fig, *self.results)
+        draw_results(self.fig, *self.results, self.study)
         buffer = io.BytesIO()
         self.fig.savefig(buffer, format="png")
         self.image.value = buffer.getvalue()
