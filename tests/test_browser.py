@@ -402,45 +402,57 @@ def test_cr5_study_in_the_browser(browser, lab):
     page.context.close()
 
 
-def test_what_if_redraws_within_a_second_of_slider_release(browser, lab):
-    page = _open(browser, lab, "07-what-if.ipynb")
-    figure = page.locator("img.lsa-whatif-figure").first
-    figure.wait_for(state="visible", timeout=180_000)
-    # the cells after the app (the sweep) must finish: a busy kernel cannot answer the slider
-    page.wait_for_function(
-        "document.querySelector('.jp-Notebook-ExecutionIndicator')?.dataset.status === 'idle'", timeout=300_000)
+def _drag_and_time(page, lab, study: str, slider: str) -> tuple[str, str, float, str]:
+    """Drag one slider of the ``study`` what-if app a little; the seconds from the release to the new figure."""
+    app = page.locator(f".lsa-whatif-{study}")
+    figure = app.locator("img.lsa-whatif-figure")
     figure.scroll_into_view_if_needed()
-    page.evaluate("""() => {
+    page.evaluate("""study => {
       window.__changed = null; window.__released = null;
       new MutationObserver(() => { window.__changed = performance.now(); })
-        .observe(document.querySelector('img.lsa-whatif-figure'), {attributes: true, attributeFilter: ['src']});
+        .observe(document.querySelector(`.lsa-whatif-${study} img.lsa-whatif-figure`),
+                 {attributes: true, attributeFilter: ['src']});
       document.addEventListener('pointerup', () => { window.__released = performance.now(); }, {capture: true});
-    }""")
-    readout = page.locator(".lsa-whatif-beta_min .widget-readout")
-    before = readout.inner_text()
-    handle = page.locator(".lsa-whatif-beta_min .noUi-handle").first
+    }""", study)
+    readout = app.locator(f".lsa-whatif-{slider} .widget-readout")
+    handle = app.locator(f".lsa-whatif-{slider} .noUi-handle").first
     handle.scroll_into_view_if_needed()
-    time.sleep(0.5)  # let the notebook finish scrolling before reading where the handle is
+    time.sleep(0.5)  # let the notebook finish scrolling (and render the cell) before reading the handle
+    before = readout.inner_text()
+    assert before, f"the {study} slider {slider} shows no value"
     box = handle.bounding_box()
     x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
     page.mouse.move(x, y)
     page.mouse.down()
-    page.mouse.move(x + 12, y, steps=4)  # about +0.1 on the 0..1 track
+    page.mouse.move(x + 12, y, steps=4)  # a few steps along the track
     page.mouse.up()
     try:
         page.wait_for_function("window.__changed !== null && window.__released !== null", timeout=15_000)
     except Exception:
-        print("what-if: no redraw seen; changed, released =", page.evaluate("[window.__changed, window.__released]"), readout.inner_text(),
-              page.locator(".lsa-whatif-status").inner_text(), box)
-        page.screenshot(path=lab["artifacts"] / "08-what-if-fail.png")
+        print(f"what-if {study}: no redraw seen; changed, released =",
+              page.evaluate("[window.__changed, window.__released]"), readout.inner_text(),
+              app.locator(".lsa-whatif-status").inner_text(), box)
+        page.screenshot(path=lab["artifacts"] / f"08-what-if-{study}-fail.png")
         raise
     latency = page.evaluate("(window.__changed - window.__released) / 1000")
-    page.screenshot(path=lab["artifacts"] / "08-what-if.png")
-    status = page.locator(".lsa-whatif-status").inner_text()
-    print(f"what-if: beta_min {before} -> {readout.inner_text()}, figure updated {latency:.2f} s after release; {status}")
-    assert readout.inner_text() != before, "the drag did not move the slider"
-    assert "synthetic trials re-simulated" in status
-    assert 0 < latency < 1.0, f"the figure took {latency:.2f} s after the slider's release"
+    figure.scroll_into_view_if_needed()
+    page.screenshot(path=lab["artifacts"] / f"08-what-if-{study}.png")
+    return before, readout.inner_text(), latency, app.locator(".lsa-whatif-status").inner_text()
+
+
+def test_what_if_redraws_within_a_second_of_slider_release(browser, lab):
+    page = _open(browser, lab, "07-what-if.ipynb")
+    page.locator(".lsa-whatif-plane img.lsa-whatif-figure").wait_for(state="visible", timeout=180_000)
+    # the cells after the apps must finish: a busy kernel cannot answer the slider
+    page.wait_for_function(
+        "document.querySelector('.jp-Notebook-ExecutionIndicator')?.dataset.status === 'idle'", timeout=300_000)
+    # the CR5 app simulates 150 trials in 3D (exact log Z: benchmarks/), so it is allowed longer
+    for study, slider, limit in (("plane", "beta_min", 1.0), ("cr5", "lam_1", 3.0)):
+        before, after, latency, status = _drag_and_time(page, lab, study, slider)
+        print(f"what-if {study}: {slider} {before} -> {after}, figure updated {latency:.2f} s after release; {status}")
+        assert after != before, f"the drag did not move the {study} slider"
+        assert "synthetic trials re-simulated" in status
+        assert 0 < latency < limit, f"the {study} figure took {latency:.2f} s after the slider's release"
     page.context.close()
 
 

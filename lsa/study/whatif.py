@@ -226,7 +226,9 @@ class WhatIfApp:
     def widget(self) -> widgets.Widget:
         controls = widgets.GridBox([*self.sliders.values(), self.reset_button],
                                    layout=widgets.Layout(grid_template_columns="repeat(auto-fill, 370px)"))
-        return widgets.VBox([controls, self.status, self.image])
+        app = widgets.VBox([controls, self.status, self.image])
+        app.add_class(f"lsa-whatif-{self.study.name}")  # two apps in one notebook: a browser test tells them apart
+        return app
 
 
 def tuned_lambda(table: pd.DataFrame, clarity: str = "prediction_accuracy", within: float = 0.05):
