@@ -44,7 +44,7 @@ from lsa.core.model import UserModel, action_grid
 from lsa.core.presets import StudyPreset
 from lsa.sim.baselines import Hindsight
 from lsa.sim.batch import FOLLOWS, exact_normaliser, make_normaliser, system_scalars
-from lsa.sim.kernels import CORRECT, RELEASE, argmax_kernel, posterior_kernel
+from lsa.sim.kernels import CORRECT, RELEASE, action_axes, argmax_kernel, posterior_kernel
 from lsa.sim.kernels import decide_kernel as _decide
 from lsa.sim.kernels import log_z_kernel as _log_z
 from lsa.sim.kernels import progress_kernel as _progress
@@ -184,7 +184,7 @@ def _legibility(log_prob, target):
 
 
 @nb.njit(cache=True)
-def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, actions, speeds, hop, out_a, out_a_r,
+def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, axes, speeds, hop, out_a, out_a_r,
                 log_z, judge_log_z, before):
     """One step of an ``lsa.sim.baselines`` method for one trial: ``SharedAutonomy.step``
     (Eqs. 2, 4, 5, 7-13; ``LegiblePolicy.evaluate_kernel``, ``Authority.beta_kernel``,
@@ -196,9 +196,9 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, acti
     judged = p.h_judge != p.h_reward  # SharedAutonomy.from_preset: the judge is the belief's model otherwise
     for g in range(n_goals):
         before[g] = _dist(goals[g], s)
-        log_z[g] = _log_z(s, goals[g], before[g], actions, speeds, norm_, p.h_reward, p.lambda_e)
+        log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, norm_, p.h_reward, p.lambda_e)
         if judged:
-            judge_log_z[g] = _log_z(s, goals[g], before[g], actions, speeds, judge_norm, p.h_judge, p.lambda_e)
+            judge_log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, judge_norm, p.h_judge, p.lambda_e)
     jlz = judge_log_z if judged else log_z
     target = argmax_kernel(b)
     goal = goals[target]
@@ -288,13 +288,13 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, acti
     return target, beta, best_leg, dist, updated
 
 
-def _step_all(methods, states, a_h, beliefs, lams, goals, p, norm_, judge_norm, local, actions, speeds, hop,
+def _step_all(methods, states, a_h, beliefs, lams, goals, p, norm_, judge_norm, local, axes, speeds, hop,
               out_a, out_a_r, out_target, out_beta, out_leg, out_dist, out_updated):
     for i in nb.prange(states.shape[0]):
         n_goals = goals.shape[0]
         log_z, judge_log_z, before = np.empty(n_goals), np.empty(n_goals), np.empty(n_goals)
         out_target[i], out_beta[i], out_leg[i], out_dist[i], out_updated[i] = step_kernel(
-            methods[i], states[i], a_h[i], beliefs[i], lams[i], goals, p, norm_, judge_norm, local, actions, speeds,
+            methods[i], states[i], a_h[i], beliefs[i], lams[i], goals, p, norm_, judge_norm, local, axes, speeds,
             hop, out_a[i], out_a_r[i], log_z, judge_log_z, before)
 
 
@@ -335,7 +335,7 @@ def _theta_seen(theta, prev_theta, own, time, since_switch, right_since, at_stre
 
 @nb.njit(cache=True)
 def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, release_conf, correct_conf, noise,
-                 start, goals, lo, hi, p, norm_, judge_norm, ideal_norm, obs_norm, obs_beta_r, local, actions, speeds,
+                 start, goals, lo, hi, p, norm_, judge_norm, ideal_norm, obs_norm, obs_beta_r, local, axes, speeds,
                  hop, person, frames, summary):
     """One trial of ``lsa.sim.suite.run_trial``, or of a study protocol as ``run_session`` steps it:
     ``SimulatedParticipant`` (perceive, decide, stick, ``_aim``, ``answer``), the switch and display of the
@@ -410,7 +410,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
                 if _length(seen[k]) > 1e-9:
                     for g in range(n_goals):
                         obs_before[g] = _dist(goals[g], where[k])
-                        obs_log_z[g] = _log_z(where[k], goals[g], obs_before[g], actions, speeds, obs_norm, dt,
+                        obs_log_z[g] = _log_z(where[k], goals[g], obs_before[g], axes, speeds, obs_norm, dt,
                                               p.lambda_e)
                     _log_probs(seen[k], _length(seen[k]), where[k], goals, obs_before, obs_log_z, obs_beta_r, dt,
                                p.lambda_e, log_lik)
@@ -463,7 +463,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
         sure += o[own] >= release_conf
         correcting += mode == CORRECT
         pushing += mode != RELEASE
-        target, beta, leg, _, _ = step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, actions,
+        target, beta, leg, _, _ = step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, axes,
                                               speeds, hop, a, a_r, log_z, judge_log_z, before)
         if record:
             for d in range(dim):
@@ -481,7 +481,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
                 ideal_log_z[:] = log_z
             else:
                 for g in range(n_goals):
-                    ideal_log_z[g] = _log_z(s, goals[g], before[g], actions, speeds, ideal_norm, dt, p.lambda_e)
+                    ideal_log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, ideal_norm, dt, p.lambda_e)
             _log_probs(a, speed, s, goals, before, ideal_log_z, p.beta_r, dt, p.lambda_e, log_lik)
             posterior_kernel(w, log_lik, p.floor)
             if w[own] >= p.observer_sure:
@@ -531,12 +531,12 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
 
 
 def _trials(methods, displays, owns, decoys, moments, confidences, lams, pauses, release_conf, correct_conf, noise,
-            start, goals, lo, hi, p, norm_, judge_norm, ideal_norm, obs_norm, obs_beta_r, local, actions, speeds, hop,
+            start, goals, lo, hi, p, norm_, judge_norm, ideal_norm, obs_norm, obs_beta_r, local, axes, speeds, hop,
             person, frames, summary):
     for i in nb.prange(owns.shape[0]):
         trial_kernel(methods[i], displays[i], owns[i], decoys[i], moments[i], confidences[i], lams[i], pauses[i],
                      release_conf[i], correct_conf[i], noise[i], start, goals, lo, hi, p, norm_, judge_norm,
-                     ideal_norm, obs_norm, obs_beta_r, local, actions, speeds, hop, person, frames[i], summary[i])
+                     ideal_norm, obs_norm, obs_beta_r, local, axes, speeds, hop, person, frames[i], summary[i])
 
 
 _TRIALS = {True: nb.njit(cache=True, parallel=True)(_trials), False: nb.njit(cache=True)(_trials)}
@@ -566,7 +566,7 @@ class Engine:
         self.judge_norm = engine_normaliser(spec.policy.model, kind, preset.dim)  # Eq. 7's judge
         self.p = params(preset, observer_sure, max_changes)
         self.local = spec.policy.local_candidates
-        self.speeds = self.model.action_speeds
+        self.axes, self.speeds = action_axes(self.model.actions), self.model.action_speeds
         self.hop = Hindsight(preset).candidates
 
     def step(self, methods, states, a_h, beliefs, lams, *, parallel: bool | None = None) -> dict:
@@ -579,8 +579,7 @@ class Engine:
                    beta=np.empty(n), legibility=np.empty(n), distance=np.empty(n), updated=np.empty(n, np.bool_))
         _STEPS[bool(parallel)](codes, np.ascontiguousarray(states, dtype=float), np.ascontiguousarray(a_h, dtype=float), beliefs,
                   np.asarray(lams, dtype=float), self.goals, self.p, self.norm, self.judge_norm, self.local,
-                  self.model.actions,
-                  self.speeds, self.hop, out["action"], out["a_r"], out["theta_star"], out["beta"],
+                  self.axes, self.speeds, self.hop, out["action"], out["a_r"], out["theta_star"], out["beta"],
                   out["legibility"], out["distance"], out["updated"])
         return out
 
@@ -620,7 +619,7 @@ class Engine:
             np.zeros(n, np.bool_) if pauses is None else np.asarray(pauses, dtype=np.bool_),
             np.array([q.release_confidence for q in people]), np.array([q.correct_confidence for q in people]), noise,
             preset.start_array(), self.goals, lo, hi, self.p, self.norm, self.judge_norm, ideal_norm, obs_norm,
-            observer.beta_r, self.local, self.model.actions, self.speeds, self.hop, person, store, summary)
+            observer.beta_r, self.local, self.axes, self.speeds, self.hop, person, store, summary)
         return (summary, store) if frames else summary
 
 

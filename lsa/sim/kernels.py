@@ -1,4 +1,8 @@
-"""Compiled helpers shared by the batched engines (``lsa.sim.batch``, ``lsa.sim.engine``)."""
+"""Compiled helpers shared by the batched engines (``lsa.sim.batch``, ``lsa.sim.engine``).
+
+numba's on-disk cache does not notice an edit here in the engines that call these helpers:
+after changing this module, ``make clean`` (it removes the caches with ``__pycache__``).
+"""
 
 from __future__ import annotations
 
@@ -11,6 +15,11 @@ from lsa.sim.participants import MODES
 
 TINY = float(np.finfo(float).tiny)
 PUSH, RELEASE, CORRECT = (MODES.index(m) for m in ("push", "release", "correct"))
+
+
+def action_axes(actions: np.ndarray) -> np.ndarray:
+    """An action set (n, D) as ``log_z_kernel`` reads it: one contiguous row per axis, (D, n)."""
+    return np.ascontiguousarray(np.asarray(actions, dtype=float).T)
 
 
 @nb.njit(cache=True)
@@ -41,25 +50,86 @@ def reward_kernel(a, speed, s, g, before, dt, lambda_e):
     return progress_kernel(dot, speed, before, dt, lambda_e)
 
 
+# exp by range reduction, y = k ln 2 + r with |r| <= ln 2 / 2 (ln 2 split in two so k ln 2 is exact), and
+# Taylor to r^13 (remainder below 2e-16 of the result): arithmetic only, so the compiler vectorises it.
+LN2_HI, LN2_LO = 6.93147180369123816490e-01, 1.90821492927058770002e-10
+LOG2E = 1.44269504088896338700e+00
+EXP_FLOOR = -708.0  # below it 2^k is no longer a normal double; such terms are under e^-708 of the largest
+_C = tuple(1.0 / math.factorial(i) for i in range(14))
+
+
 @nb.njit(cache=True)
-def log_z_kernel(s, g, before, actions, speeds, norm_, dt, lambda_e):
-    """Eq. 4's log Z(s, θ) for one goal at ‖θ − s‖ = ``before``, in D dimensions.
+def exp_kernel(y, shift, mantissa, bits):
+    """exp(y − shift) for y <= shift as mantissa·2^k: ``mantissa`` gets exp(r) and ``bits`` the float64 bits
+    of 2^k, so ``mantissa * bits.view(np.float64)`` is the exponential within 2.3e-16 relative
+    (``tests/test_kernels.py``) down to EXP_FLOOR (less is taken as EXP_FLOOR). Mirrors ``numpy.exp``;
+    vectorised over y."""
+    for j in range(y.shape[0]):
+        v = max(y[j] - shift, EXP_FLOOR)
+        k = math.floor(v * LOG2E + 0.5)
+        r = (v - k * LN2_HI) - k * LN2_LO
+        p = _C[13]
+        p = p * r + _C[12]
+        p = p * r + _C[11]
+        p = p * r + _C[10]
+        p = p * r + _C[9]
+        p = p * r + _C[8]
+        p = p * r + _C[7]
+        p = p * r + _C[6]
+        p = p * r + _C[5]
+        p = p * r + _C[4]
+        p = p * r + _C[3]
+        p = p * r + _C[2]
+        p = p * r + _C[1]
+        mantissa[j] = p * r + _C[0]
+        bits[j] = (np.int64(k) + 1023) << 52
+
+
+@nb.njit(cache=True)
+def log_z_kernel(s, g, before, axes, speeds, norm_, dt, lambda_e):
+    """Eq. 4's log Z(s, θ) for one goal at ‖θ − s‖ = ``before``, in D = 2 or 3 dimensions.
     Mirrors ``lsa.core.model.UserModel.log_normaliser_kernel``: read from ``norm_``'s table at and beyond
-    its ``d_exact`` (2D, ``lsa.sim.batch.LogZTable``), else a streaming logsumexp over the action set."""
+    its ``d_exact`` (2D, ``lsa.sim.batch.LogZTable``), else the log-sum-exp over the action set, whose
+    coordinates ``axes`` (D, n) are stored one axis per row so that the passes below vectorise."""
     beta_r, table, w_step, d_exact = norm_
     if before >= d_exact:
         return catmull_rom_kernel(table, 1.0 / before / w_step)
-    m, acc = -math.inf, 0.0
-    for j in range(actions.shape[0]):
-        dot = 0.0  # a_j·(θ − s), indexed in place: a row view per action costs more than the sum
-        for d in range(s.shape[0]):
-            dot += actions[j, d] * (g[d] - s[d])
-        x = beta_r * progress_kernel(dot, speeds[j], before, dt, lambda_e)
-        if x > m:
-            acc, m = acc * math.exp(m - x) + 1.0, x
-        else:
-            acc += math.exp(x - m)
-    return m + math.log(acc)
+    n = speeds.shape[0]
+    x = np.empty(n)
+    rx, ry = g[0] - s[0], g[1] - s[1]
+    ax, ay = axes[0], axes[1]
+    if s.shape[0] == 3:
+        rz, az = g[2] - s[2], axes[2]
+        for j in range(n):  # Eq. 5 (progress_kernel, with a·(θ − s) summed in the same order)
+            speed = speeds[j]
+            gain = 2.0 * dt * (ax[j] * rx + ay[j] * ry + az[j] * rz) - (dt * speed) ** 2
+            after = math.sqrt(max(before * before - gain, 0.0))
+            x[j] = beta_r * (gain / max(before + after, TINY) - lambda_e * speed)
+    else:
+        for j in range(n):
+            speed = speeds[j]
+            gain = 2.0 * dt * (ax[j] * rx + ay[j] * ry) - (dt * speed) ** 2
+            after = math.sqrt(max(before * before - gain, 0.0))
+            x[j] = beta_r * (gain / max(before + after, TINY) - lambda_e * speed)
+    m = x[0]
+    for j in range(1, n):
+        if x[j] > m:
+            m = x[j]
+    mantissa, bits = np.empty(n), np.empty(n, np.int64)  # not x again: an aliased output stops vectorising
+    exp_kernel(x, m, mantissa, bits)
+    scale = bits.view(np.float64)
+    # four running sums in a fixed order: the same bits on any vector width
+    a0 = a1 = a2 = a3 = 0.0
+    j = 0
+    while j + 4 <= n:
+        a0 += mantissa[j] * scale[j]
+        a1 += mantissa[j + 1] * scale[j + 1]
+        a2 += mantissa[j + 2] * scale[j + 2]
+        a3 += mantissa[j + 3] * scale[j + 3]
+        j += 4
+    for i in range(j, n):
+        a0 += mantissa[i] * scale[i]
+    return m + math.log((a0 + a1) + (a2 + a3))
 
 
 @nb.njit(cache=True)

@@ -1,0 +1,35 @@
+"""The compiled helpers every engine shares (lsa.sim.kernels) against numpy and the per-equation kit."""
+
+import numpy as np
+import pytest
+
+import lsa
+from lsa.sim.batch import exact_normaliser
+from lsa.sim.kernels import EXP_FLOOR, action_axes, exp_kernel, log_z_kernel
+
+
+def test_the_vectorised_exponential_is_within_a_rounding_of_numpys():
+    y = np.concatenate([-np.linspace(0.0, -EXP_FLOOR, 200_001), -np.random.default_rng(0).exponential(3.0, 10_000)])
+    mantissa, bits = np.empty_like(y), np.empty(y.size, np.int64)
+    exp_kernel(y, 0.0, mantissa, bits)
+    got = mantissa * bits.view(np.float64)
+    np.testing.assert_allclose(got, np.exp(y), rtol=2.3e-16, atol=0)
+    exp_kernel(y + 5.0, 5.0, mantissa, bits)  # the shift is subtracted first
+    np.testing.assert_allclose(mantissa * bits.view(np.float64), np.exp(y), rtol=1e-15, atol=0)
+
+
+@pytest.mark.parametrize("preset", [lsa.PAPER_2D, lsa.PAPER_CR5], ids=lambda p: p.name)
+@pytest.mark.parametrize("beta_scale", [1e-3, 1.0, 300.0])  # nearly flat, the paper's, so sharp most terms underflow
+def test_log_z_matches_the_specification_in_2d_and_3d(preset, beta_scale):
+    model = lsa.SharedAutonomy.from_preset(preset, lam=0.0).model
+    model = lsa.UserModel(model.beta_r * beta_scale, model.lambda_e, model.dt, model.actions)
+    rng = np.random.default_rng(3)
+    goal = preset.goals_array()[0]
+    reach = model.dt * preset.vmax
+    states = np.vstack([rng.uniform(preset.workspace_lo, preset.workspace_hi, (200, preset.dim)),
+                        goal + rng.normal(0, reach, (200, preset.dim)), goal[None]])  # the goal itself: d = 0
+    want = model.log_normaliser_kernel(states, goal[None])[:, 0]
+    norm, axes = exact_normaliser(model), action_axes(model.actions)
+    got = [log_z_kernel(s, goal, float(np.linalg.norm(goal - s)), axes, model.action_speeds, norm, model.dt,
+                        model.lambda_e) for s in states]
+    np.testing.assert_allclose(got, want, rtol=1e-13, atol=1e-12)
