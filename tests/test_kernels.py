@@ -5,7 +5,7 @@ import pytest
 
 import lsa
 from lsa.sim.batch import exact_normaliser
-from lsa.sim.kernels import EXP_FLOOR, action_axes, exp_kernel, log_z_kernel
+from lsa.sim.kernels import EXP_FLOOR, action_axes, exp_kernel, log_z_kernel, log_z_work
 
 
 def test_the_vectorised_exponential_is_within_a_rounding_of_numpys():
@@ -31,5 +31,40 @@ def test_log_z_matches_the_specification_in_2d_and_3d(preset, beta_scale):
     want = model.log_normaliser_kernel(states, goal[None])[:, 0]
     norm, axes = exact_normaliser(model), action_axes(model.actions)
     got = [log_z_kernel(s, goal, float(np.linalg.norm(goal - s)), axes, model.action_speeds, norm, model.dt,
-                        model.lambda_e) for s in states]
+                        model.lambda_e, log_z_work(axes)) for s in states]
     np.testing.assert_allclose(got, want, rtol=1e-13, atol=1e-12)
+
+
+LOOP = '''
+import numba as nb
+import numpy as np
+from lsa.sim.kernels import serial_and_parallel
+
+
+def _ids(out):
+    for i in nb.prange(out.shape[0]):
+        out[i] = nb.get_thread_id()
+
+
+IDS = serial_and_parallel(_ids)
+for parallel in (True, False):
+    out = np.zeros(4096, np.int64)
+    IDS[parallel](out)
+    print(parallel, len(set(out.tolist())))
+'''
+
+
+def test_the_serial_and_parallel_twins_stay_apart_in_the_cache(tmp_path):
+    """Both compiled in one run, then both loaded from numba's cache in the next: each keeps its own code."""
+    import os
+    import subprocess
+    import sys
+
+    (tmp_path / "loop.py").write_text(LOOP)
+    threads = int(os.environ.get("NUMBA_NUM_THREADS", os.cpu_count() or 1))
+    if threads < 2:
+        pytest.skip("one thread: the parallel twin cannot be told apart")
+    for run in ("compiled", "from the cache"):
+        out = subprocess.run([sys.executable, "loop.py"], cwd=tmp_path, capture_output=True, text=True, check=True)
+        assert out.stdout.split() == ["True", str(threads), "False", "1"], (run, out.stdout, out.stderr)
+    assert len(list((tmp_path / "__pycache__").glob("*.nbi"))) == 2

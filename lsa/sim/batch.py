@@ -31,7 +31,7 @@ from lsa.core import checks
 from lsa.core.assist import SharedAutonomy
 from lsa.core.model import UserModel
 from lsa.core.presets import StudyPreset
-from lsa.sim.kernels import action_axes
+from lsa.sim.kernels import action_axes, log_z_work, serial_and_parallel
 from lsa.sim.kernels import argmax_kernel as _argmax
 from lsa.sim.kernels import catmull_rom_kernel as _interpolate
 from lsa.sim.kernels import log_z_kernel as _log_z
@@ -159,7 +159,7 @@ def _norm(x, y):
 
 
 @nb.njit(cache=True)
-def _step(s, a_h, b, lam, goals, sys_, norm_, judge_norm, local, axes, speeds, out_a, out_a_r):
+def _step(s, a_h, b, lam, goals, sys_, norm_, judge_norm, local, axes, speeds, out_a, out_a_r, work):
     """Mirrors ``lsa.core.assist.SharedAutonomy.step`` for one trial (the paper's order): act on b^t (Eqs. 3, 7-9, 11-13),
     fuse (Eq. 10), then update b to b^{t+1} in place (Eq. 2). Writes a and a_R; returns θ*, β, L(a_R),
     d, updated. ``norm_`` is the belief's normaliser, ``judge_norm`` that of Eq. 7's judge."""
@@ -168,12 +168,13 @@ def _step(s, a_h, b, lam, goals, sys_, norm_, judge_norm, local, axes, speeds, o
     before, log_z = np.empty(n_goals), np.empty(n_goals)  # ‖θ − s‖ and the belief's log Z per goal
     for g in range(n_goals):
         before[g] = _norm(goals[g, 0] - sx, goals[g, 1] - sy)
-        log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, norm_, sys_.h_reward, sys_.lambda_e)
+        log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, norm_, sys_.h_reward, sys_.lambda_e, work)
     judge_log_z = log_z
     if sys_.h_judge != sys_.h_reward:  # Eq. 7 over its own horizon (SharedAutonomy.from_preset's judge)
         judge_log_z = np.empty(n_goals)
         for g in range(n_goals):
-            judge_log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, judge_norm, sys_.h_judge, sys_.lambda_e)
+            judge_log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, judge_norm, sys_.h_judge, sys_.lambda_e,
+                                    work)
     target = _argmax(b)
     tx, ty = goals[target, 0], goals[target, 1]
     dist = _norm(tx - sx, ty - sy)
@@ -218,11 +219,11 @@ def _step_all(states, a_h, beliefs, lams, goals, sys_, norm_, judge_norm, local,
     for i in nb.prange(states.shape[0]):
         out_target[i], out_beta[i], out_leg[i], out_dist[i], out_updated[i] = _step(
             states[i], a_h[i], beliefs[i], lams[i], goals, sys_, norm_, judge_norm, local, axes, speeds, out_a[i],
-            out_a_r[i])
+            out_a_r[i], log_z_work(axes))
 
 
 # Over all cores, and on one thread: for a few trials the parallel launch costs more than the steps.
-_STEP_ALL = {True: nb.njit(cache=True, parallel=True)(_step_all), False: nb.njit(cache=True)(_step_all)}
+_STEP_ALL = serial_and_parallel(_step_all)
 
 
 @dataclass(frozen=True)

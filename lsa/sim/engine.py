@@ -44,7 +44,15 @@ from lsa.core.model import UserModel, action_grid
 from lsa.core.presets import StudyPreset
 from lsa.sim.baselines import Hindsight
 from lsa.sim.batch import FOLLOWS, exact_normaliser, make_normaliser, system_scalars
-from lsa.sim.kernels import CORRECT, RELEASE, action_axes, argmax_kernel, posterior_kernel
+from lsa.sim.kernels import (
+    CORRECT,
+    RELEASE,
+    action_axes,
+    argmax_kernel,
+    log_z_work,
+    posterior_kernel,
+    serial_and_parallel,
+)
 from lsa.sim.kernels import decide_kernel as _decide
 from lsa.sim.kernels import log_z_kernel as _log_z
 from lsa.sim.kernels import progress_kernel as _progress
@@ -185,7 +193,7 @@ def _legibility(log_prob, target):
 
 @nb.njit(cache=True)
 def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, axes, speeds, hop, out_a, out_a_r,
-                log_z, judge_log_z, before):
+                log_z, judge_log_z, before, work):
     """One step of an ``lsa.sim.baselines`` method for one trial: ``SharedAutonomy.step``
     (Eqs. 2, 4, 5, 7-13; ``LegiblePolicy.evaluate_kernel``, ``Authority.beta_kernel``,
     ``Authority.blend_kernel``, ``update_belief_kernel``) with the method's ``fuse``.
@@ -196,9 +204,10 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, axes
     judged = p.h_judge != p.h_reward  # SharedAutonomy.from_preset: the judge is the belief's model otherwise
     for g in range(n_goals):
         before[g] = _dist(goals[g], s)
-        log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, norm_, p.h_reward, p.lambda_e)
+        log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, norm_, p.h_reward, p.lambda_e, work)
         if judged:
-            judge_log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, judge_norm, p.h_judge, p.lambda_e)
+            judge_log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, judge_norm, p.h_judge, p.lambda_e,
+                                    work)
     jlz = judge_log_z if judged else log_z
     target = argmax_kernel(b)
     goal = goals[target]
@@ -295,11 +304,11 @@ def _step_all(methods, states, a_h, beliefs, lams, goals, p, norm_, judge_norm, 
         log_z, judge_log_z, before = np.empty(n_goals), np.empty(n_goals), np.empty(n_goals)
         out_target[i], out_beta[i], out_leg[i], out_dist[i], out_updated[i] = step_kernel(
             methods[i], states[i], a_h[i], beliefs[i], lams[i], goals, p, norm_, judge_norm, local, axes, speeds,
-            hop, out_a[i], out_a_r[i], log_z, judge_log_z, before)
+            hop, out_a[i], out_a_r[i], log_z, judge_log_z, before, log_z_work(axes))
 
 
 # N steps over all cores, or on one thread (small N; sweep workers).
-_STEPS = {True: nb.njit(cache=True, parallel=True)(_step_all), False: nb.njit(cache=True)(_step_all)}
+_STEPS = serial_and_parallel(_step_all)
 
 
 @nb.njit(cache=True)
@@ -360,6 +369,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
     aim_err = np.zeros(dim - 1)
     log_lik = np.empty(n_goals)
     log_z, judge_log_z, before = np.empty(n_goals), np.empty(n_goals), np.empty(n_goals)
+    work = log_z_work(axes)
     ideal_log_z = np.empty(n_goals)
     obs_before = np.empty(n_goals)
     obs_log_z = np.empty(n_goals)
@@ -411,7 +421,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
                     for g in range(n_goals):
                         obs_before[g] = _dist(goals[g], where[k])
                         obs_log_z[g] = _log_z(where[k], goals[g], obs_before[g], axes, speeds, obs_norm, dt,
-                                              p.lambda_e)
+                                              p.lambda_e, work)
                     _log_probs(seen[k], _length(seen[k]), where[k], goals, obs_before, obs_log_z, obs_beta_r, dt,
                                p.lambda_e, log_lik)
                     posterior_kernel(o, log_lik, person.observer_floor)
@@ -464,7 +474,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
         correcting += mode == CORRECT
         pushing += mode != RELEASE
         target, beta, leg, _, _ = step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, axes,
-                                              speeds, hop, a, a_r, log_z, judge_log_z, before)
+                                              speeds, hop, a, a_r, log_z, judge_log_z, before, work)
         if record:
             for d in range(dim):
                 row[2 + 2 * dim + d], row[2 + 3 * dim + d] = a_r[d], a[d]
@@ -481,7 +491,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
                 ideal_log_z[:] = log_z
             else:
                 for g in range(n_goals):
-                    ideal_log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, ideal_norm, dt, p.lambda_e)
+                    ideal_log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, ideal_norm, dt, p.lambda_e, work)
             _log_probs(a, speed, s, goals, before, ideal_log_z, p.beta_r, dt, p.lambda_e, log_lik)
             posterior_kernel(w, log_lik, p.floor)
             if w[own] >= p.observer_sure:
@@ -539,7 +549,7 @@ def _trials(methods, displays, owns, decoys, moments, confidences, lams, pauses,
                      ideal_norm, obs_norm, obs_beta_r, local, axes, speeds, hop, person, frames[i], summary[i])
 
 
-_TRIALS = {True: nb.njit(cache=True, parallel=True)(_trials), False: nb.njit(cache=True)(_trials)}
+_TRIALS = serial_and_parallel(_trials)
 
 
 class Engine:

@@ -7,6 +7,7 @@ after changing this module, ``make clean`` (it removes the caches with ``__pycac
 from __future__ import annotations
 
 import math
+import types
 
 import numba as nb
 import numpy as np
@@ -15,6 +16,25 @@ from lsa.sim.participants import MODES
 
 TINY = float(np.finfo(float).tiny)
 PUSH, RELEASE, CORRECT = (MODES.index(m) for m in ("push", "release", "correct"))
+
+
+@nb.njit(cache=True)
+def log_z_work(axes):
+    """Scratch for ``log_z_kernel`` over the action set ``axes``."""
+    return np.empty((3, axes.shape[1]))
+
+
+def serial_and_parallel(loop):
+    """``loop`` (a ``prange`` loop over trials) compiled twice: {True: over all cores, False: on one thread}.
+
+    numba names a function's cache file by its qualified name and line, not by its options, so two
+    dispatchers of one function would share it and the second to load would run the first's code
+    (a "serial" loop on every core, or the reverse). The serial twin is the same code under its own name.
+    """
+    serial = types.FunctionType(loop.__code__, loop.__globals__, loop.__name__ + "_serial", loop.__defaults__,
+                                loop.__closure__)
+    serial.__qualname__ = loop.__qualname__ + "_serial"
+    return {True: nb.njit(cache=True, parallel=True)(loop), False: nb.njit(cache=True)(serial)}
 
 
 def action_axes(actions: np.ndarray) -> np.ndarray:
@@ -86,16 +106,17 @@ def exp_kernel(y, shift, mantissa, bits):
 
 
 @nb.njit(cache=True)
-def log_z_kernel(s, g, before, axes, speeds, norm_, dt, lambda_e):
+def log_z_kernel(s, g, before, axes, speeds, norm_, dt, lambda_e, work):
     """Eq. 4's log Z(s, θ) for one goal at ‖θ − s‖ = ``before``, in D = 2 or 3 dimensions.
     Mirrors ``lsa.core.model.UserModel.log_normaliser_kernel``: read from ``norm_``'s table at and beyond
     its ``d_exact`` (2D, ``lsa.sim.batch.LogZTable``), else the log-sum-exp over the action set, whose
-    coordinates ``axes`` (D, n) are stored one axis per row so that the passes below vectorise."""
+    coordinates ``axes`` (D, n) are stored one axis per row so that the passes below vectorise.
+    ``work``: scratch of shape (3, n) (``log_z_work``), the caller's, so that threads allocate nothing."""
     beta_r, table, w_step, d_exact = norm_
     if before >= d_exact:
         return catmull_rom_kernel(table, 1.0 / before / w_step)
     n = speeds.shape[0]
-    x = np.empty(n)
+    x = work[0]
     rx, ry = g[0] - s[0], g[1] - s[1]
     ax, ay = axes[0], axes[1]
     if s.shape[0] == 3:
@@ -115,9 +136,8 @@ def log_z_kernel(s, g, before, axes, speeds, norm_, dt, lambda_e):
     for j in range(1, n):
         if x[j] > m:
             m = x[j]
-    mantissa, bits = np.empty(n), np.empty(n, np.int64)  # not x again: an aliased output stops vectorising
-    exp_kernel(x, m, mantissa, bits)
-    scale = bits.view(np.float64)
+    mantissa, scale = work[1], work[2]  # not x again: an output aliasing the input stops vectorising
+    exp_kernel(x, m, mantissa, scale.view(np.int64))
     # four running sums in a fixed order: the same bits on any vector width
     a0 = a1 = a2 = a3 = 0.0
     j = 0
