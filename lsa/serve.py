@@ -8,7 +8,6 @@ chosen here; each participant's trials land in ``<root>/<study>/<ID>/`` as in th
 from __future__ import annotations
 
 import os
-import subprocess
 import sys
 from pathlib import Path
 
@@ -50,10 +49,9 @@ def main(argv=None) -> int:
     cmd, env = command(args.study, root, PROTOCOLS[args.protocol], args.port, args.ip)
     print(f"serving the {args.study} study ({args.protocol} protocol) at http://{args.ip}:{args.port}/ ; "
           f"logs in {root / args.study}; Ctrl-C stops", flush=True)
-    try:
-        return subprocess.run(cmd, env=env).returncode
-    except KeyboardInterrupt:
-        return 0
+    # Voilà takes this process over, so a stop signal (Ctrl-C, or a terminate from a supervisor) reaches Voilà
+    # itself and its kernels end with it; a child Voilà would outlive a terminated parent.
+    os.execve(cmd[0], cmd, env)
 
 
 if __name__ == "__main__":
