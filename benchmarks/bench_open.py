@@ -1,8 +1,8 @@
 """Throughput of the open-questions engine (``lsa.sim.engine``) against plain references in the same run.
 
-1. 3D at the CR5 geometry, 2 goals, N = 1024 trials: ``Engine.step`` (all cores, exact log Z: the
-   Fibonacci grid admits no distance table, see ``lsa.sim.engine``) against ``SharedAutonomy.step``
-   looped over a sample of the trials. Aim: 1 000 000 trial-steps/s.
+1. 3D at the CR5 geometry, 2 goals, N = 1024 trials: ``Engine.step`` (all cores) with the 3D log Z
+   table (``lsa.sim.batch.LogZTable3D``, its error measured when built) and with the exact sum,
+   against ``SharedAutonomy.step`` looped over a sample of the trials. Aim: 1 000 000 trial-steps/s.
 2. 2D, 20 goals spread over the table, N = 1024: ``Engine.step`` (tabulated log Z) against
    ``lsa.sim.batch.BatchSharedAutonomy.step`` on the same inputs and the looped kit. Aim: 500 000/s.
 3. The full suite: 4 scenario families × 5 methods × 3 λ × 20 participants × 15 trials
@@ -21,7 +21,7 @@ import numpy as np
 
 import lsa
 from lsa.sim import baselines, engine, scenarios, suite
-from lsa.sim.batch import BatchSharedAutonomy
+from lsa.sim.batch import BatchSharedAutonomy, LogZTable3D
 
 N = 1024
 
@@ -61,13 +61,18 @@ def _kit_rate(preset, states, sticks, beliefs, lams, rng):
 def three_d(rng) -> str:
     preset = lsa.PAPER_CR5
     args = _inputs(preset, rng)
-    fast = engine.Engine(preset)
+    start = time.perf_counter()
+    fast = engine.Engine(preset, "table")
+    built = time.perf_counter() - start
+    errors = [LogZTable3D(m).max_error for m in (fast.model, lsa.SharedAutonomy.from_preset(preset, lam=0.0).policy.model)]
     rate = _engine_rate(fast, preset, *args)
+    exact = _engine_rate(engine.Engine(preset, "exact"), preset, *args)
     kit = _kit_rate(preset, *args, rng)
     spread = engine.anisotropy(fast.model, [0.005, 0.1, 1e6])
-    return (f"3D CR5, 2 goals, N = {N}: engine {rate:,.0f} trial-steps/s (exact log Z, error 0 by construction; "
-            f"a distance table would be off by >= {spread.min() / 2:.1e} nats: log Z varies {spread.min():.1e}.."
-            f"{spread.max():.1e} over directions); SharedAutonomy looped {kit:,.0f}/s (x{rate / kit:.0f}); "
+    return (f"3D CR5, 2 goals, N = {N}: engine {rate:,.0f} trial-steps/s with the 3D log Z table (built in "
+            f"{built:.1f} s for the engine's four models; measured error {max(errors):.1e} nats, bound 1e-6; log Z "
+            f"varies {spread.min():.1e}..{spread.max():.1e} over directions), {exact:,.0f}/s with the exact sum; "
+            f"SharedAutonomy looped {kit:,.0f}/s (table x{rate / kit:.0f}); "
             f"aim 1,000,000/s ({'met' if rate >= 1e6 else 'not met'})")
 
 

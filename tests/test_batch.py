@@ -1,10 +1,17 @@
-"""The batched 2D step and its normalisers against the specification, step by step."""
+"""The batched 2D step and the normalisers (2D and 3D tables) against the specification."""
 
 import numpy as np
 import pytest
 
 import lsa
-from lsa.sim.batch import TABLE_TOLERANCE, BatchSharedAutonomy, LogZTable
+from lsa.sim.batch import (
+    TABLE_TOLERANCE,
+    TABLE_TOLERANCE_3D,
+    BatchSharedAutonomy,
+    LogZTable,
+    LogZTable3D,
+)
+from lsa.sim.kernels import action_axes, log_z_kernel, log_z_work
 
 P = lsa.PAPER_2D
 
@@ -103,3 +110,25 @@ def test_compiled_kernels_name_the_specification_they_mirror():
 def test_the_engine_refuses_an_option_it_does_not_follow(option, value):
     with pytest.raises(ValueError, match=f"does not follow {option}="):
         BatchSharedAutonomy(P.replace(**{option: value}), [0.0])
+
+
+def test_the_3d_table_stays_within_its_stated_bound_at_fresh_points_and_refuses_a_coarse_grid():
+    cr5 = lsa.PAPER_CR5
+    model = lsa.SharedAutonomy.from_preset(cr5, lam=0.0).policy.model  # Eq. 7's judge: the larger d_exact
+    table = LogZTable3D(model)
+    assert table.max_error <= TABLE_TOLERANCE_3D
+    rng = np.random.default_rng(5)
+    d = np.concatenate([table.d_exact * (1 + rng.uniform(0, 1e-3, 100)), rng.uniform(table.d_exact, 1.0, 200)])
+    u = rng.standard_normal((d.size, 3))
+    u[:10] = [0.0, 0.0, -1.0]  # the poles and the azimuth seam, where the angles wrap
+    u[10:20] = [1.0, -1e-12, 0.0]
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    want = model.log_normaliser_kernel(-(d[:, None] * u), np.zeros((1, 3)))[:, 0]
+    norm_, axes, work = table.normaliser(), action_axes(model.actions), log_z_work(action_axes(model.actions))
+    got = [log_z_kernel(np.zeros(3), d[m] * u[m], d[m], axes, model.action_speeds, norm_, model.dt, model.lambda_e,
+                        work) for m in range(d.size)]
+    assert np.max(np.abs(np.array(got) - want)) <= TABLE_TOLERANCE_3D
+    with pytest.raises(ValueError, match="tabulated 3D log Z is off by"):
+        LogZTable3D(model, steps=8, w_points=8)
+    with pytest.raises(ValueError, match="3D model"):
+        LogZTable3D(lsa.SharedAutonomy.from_preset(P, lam=0.0).model)

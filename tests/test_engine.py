@@ -102,8 +102,8 @@ def test_options_it_does_not_follow_are_refused_by_name():
             engine.Engine(lsa.PAPER_2D.replace(**{option: value}))
     with pytest.raises(ValueError, match="does not follow normaliser='none'"):
         engine.Engine(lsa.AUTHORS_2D)
-    with pytest.raises(ValueError, match="normaliser='table' holds 2D models only"):
-        engine.Engine(lsa.PAPER_CR5, "table")
+    with pytest.raises(ValueError, match="normaliser must be 'auto', 'table' or 'exact', got 'fast'"):
+        engine.Engine(lsa.PAPER_CR5, "fast")
 
 
 def test_other_participant_models_are_refused_by_name():
@@ -120,3 +120,15 @@ def test_the_3d_normaliser_depends_on_direction_and_the_2d_one_does_not():
     plane = baselines.make("paper", lsa.PAPER_2D).model
     assert np.all(engine.anisotropy(cr5, [0.02, 0.5]) > 1e-3)  # why 3D sums log Z exactly
     assert np.all(engine.anisotropy(plane, [20.0, 500.0]) < 1e-12)
+
+
+def test_3d_steps_on_the_table_stay_within_its_bound_of_the_exact_sum():
+    scenario = scenarios.many_goals(3, "paper", 3)
+    states, a_h, beliefs, lams = _random_steps(scenario, 200, 4)
+    methods = ["paper"] * len(lams)
+    exact, table = beliefs.copy(), beliefs.copy()
+    want = engine.Engine(scenario.preset, "exact").step(methods, states, a_h, exact, lams)
+    got = engine.Engine(scenario.preset, "table").step(methods, states, a_h, table, lams)
+    # 1e-6 nats per log Z moves each log-likelihood by at most 2e-6, so each belief by at most about that
+    np.testing.assert_allclose(table, exact, rtol=0, atol=4e-6)
+    assert np.max(np.abs(got["legibility"] - want["legibility"])) <= 4e-6

@@ -51,10 +51,16 @@ System = namedtuple("System", "beta_r lambda_e dt q_unit beta_base beta_min b_th
 # What the engine follows of a preset's options; any other value is refused by name.
 FOLLOWS = {"normaliser": ("actions",), "update_order": ("act-then-update",), "candidates": ("cone",),
            "floor_kind": ("mix",), "stick_mapping": ("radial",), "wait_for_input": (False,)}
+CHUNKS = 64  # a batch's steps in this many runs (a fixed count: results never depend on the threads)
 SERIAL_BELOW = 64  # trials; a parallel launch costs more than it saves below this (measured: benchmarks/)
+TABLE_TOLERANCE_3D = 1e-6  # nats, for LogZTable3D: what a table of a few MB reaches (see its doc)
+DIRECTION_STEPS = 96  # polar steps over [0, π] of LogZTable3D (twice as many in azimuth)
+DIRECTION_W_POINTS = 32  # points over w = 1/d of LogZTable3D's direction table
+NO_DIRECTIONS = np.zeros((4, 4, 4))  # the direction table of a normaliser that has none (angle_step 0)
 # A normaliser: its table over w = 1/d (empty = exact everywhere), the table's step in w, and the
-# distance below which log Z is summed exactly.
-Normaliser = namedtuple("Normaliser", "beta_r table w_step d_exact")
+# distance below which log Z is summed exactly; in 3D, what the direction adds (LogZTable3D: its
+# table over w, polar angle and azimuth, its step in w and in angle; angle_step 0 when there is none).
+Normaliser = namedtuple("Normaliser", "beta_r table w_step d_exact directions a_step angle_step")
 
 
 class LogZTable:
@@ -113,12 +119,87 @@ class LogZTable:
         return self.model.log_normaliser_kernel(s, np.zeros((1, 2)))[:, 0]
 
     def normaliser(self) -> Normaliser:
-        return Normaliser(self.model.beta_r, self.values, self.w_step, self.d_exact)
+        return Normaliser(self.model.beta_r, self.values, self.w_step, self.d_exact, NO_DIRECTIONS, 1.0, 0.0)
+
+
+class LogZTable3D:
+    """log Z(s, θ) of Eq. 4 tabulated over distance and direction, for a 3D action set.
+
+    The 3D Fibonacci grid has no rotation symmetry: log Z depends on the direction û of θ − s as
+    well as on d = ‖θ − s‖ (by 5e-3 to 1e-2 nats at the CR5 preset, ``lsa.sim.engine.anisotropy``).
+    It is tabulated in two parts: log Z along one reference direction (0, 0, 1) over w = 1/d, as
+    ``LogZTable`` does, and the difference the direction makes over (w, polar angle, azimuth), a
+    coarser grid read by tricubic Catmull-Rom (``lsa.sim.kernels.direction_kernel``). Closer than
+    d_exact = 2 Δt max‖a‖ it is summed exactly. The bound is looser than 2D's: Catmull-Rom's error
+    falls as the cube of the angular step, so 1e-9 nats would need a table of gigabytes; the default
+    grid (96 polar steps, 32 points over w: 5 MB) measures 4e-7 nats at the CR5 preset, against
+    ``TABLE_TOLERANCE_3D`` = 1e-6. That moves Eq. 7 and each belief update's log-likelihoods by at most
+    2e-6 nats a step.
+
+    Attributes
+    ----------
+    max_error : float
+        Largest |table − exact| in nats over ``TABLE_CHECKS`` random (d, direction) points against the
+        numpy specification, measured at construction; a ValueError is raised above ``TABLE_TOLERANCE_3D``.
+    """
+
+    def __init__(self, model: UserModel, size: int = TABLE_SIZE, steps: int = DIRECTION_STEPS,
+                 w_points: int = DIRECTION_W_POINTS):
+        if model.dim != 3:
+            raise ValueError(f"LogZTable3D needs a 3D model, got {model.dim}-D")
+        self.model = model
+        self.d_exact = 2.0 * model.dt * float(np.max(model.action_speeds))
+        self.w_step = 1.0 / self.d_exact / (int(size) - 3)
+        self.a_step = 1.0 / self.d_exact / (int(w_points) - 3)
+        self.angle_step = math.pi / int(steps)
+        axes, speeds, exact = action_axes(model.actions), model.action_speeds, exact_normaliser(model)
+        w = np.arange(int(size)) * self.w_step
+        along = np.empty((w.size, 1, 1))
+        _tabulate(w, np.zeros(1), np.zeros(1), axes, speeds, exact, model.dt, model.lambda_e, along)
+        self.values = along[:, 0, 0]
+        # angles run two steps past [0, π] and [0, 2π]: the formula continues them, Catmull-Rom reads them
+        angles = (np.arange(2 * int(steps) + 5) - 2) * self.angle_step
+        w_dir = np.arange(int(w_points)) * self.a_step
+        self.directions = np.empty((w_dir.size, int(steps) + 5, angles.size))
+        _tabulate(w_dir, angles[: int(steps) + 5], angles, axes, speeds, exact, model.dt, model.lambda_e,
+                  self.directions)
+        self.directions -= np.array([_interpolate(self.values, x / self.w_step) for x in w_dir])[:, None, None]
+        rng = np.random.default_rng(0)
+        d = self.d_exact / rng.uniform(1e-9, 1.0, TABLE_CHECKS)
+        u = rng.standard_normal((TABLE_CHECKS, 3))
+        u /= np.linalg.norm(u, axis=1, keepdims=True)
+        want = model.log_normaliser_kernel(-(d[:, None] * u), np.zeros((1, 3)))[:, 0]
+        norm_, work = self.normaliser(), log_z_work(axes)
+        got = [_log_z(np.zeros(3), d[m] * u[m], d[m], axes, speeds, norm_, model.dt, model.lambda_e, work)
+               for m in range(TABLE_CHECKS)]
+        self.max_error = float(np.max(np.abs(np.array(got) - want)))
+        if not self.max_error <= TABLE_TOLERANCE_3D:
+            raise ValueError(f"tabulated 3D log Z is off by {self.max_error:.3g} nats (> {TABLE_TOLERANCE_3D:g}) "
+                             f"for beta_r={model.beta_r!r}; use more steps or normaliser='exact'")
+
+    def normaliser(self) -> Normaliser:
+        return Normaliser(self.model.beta_r, self.values, self.w_step, self.d_exact, self.directions, self.a_step,
+                          self.angle_step)
+
+
+@nb.njit(cache=True)
+def _tabulate(ws, polar, azimuth, axes, speeds, norm_, dt, lambda_e, out):
+    """log Z summed exactly at s = 0 for θ at distance 1/w (w = 0: ``FAR``) in each direction (polar, azimuth)."""
+    s, g, work = np.zeros(3), np.empty(3), log_z_work(axes)
+    for i in range(ws.shape[0]):
+        d = 1.0 / ws[i] if ws[i] > 0 else FAR
+        for j in range(polar.shape[0]):
+            for k in range(azimuth.shape[0]):
+                g[0] = d * math.sin(polar[j]) * math.cos(azimuth[k])
+                g[1] = d * math.sin(polar[j]) * math.sin(azimuth[k])
+                g[2] = d * math.cos(polar[j])
+                out[i, j, k] = _log_z(s, g, d, axes, speeds, norm_, dt, lambda_e, work)
 
 
 def exact_normaliser(model: UserModel) -> Normaliser:
     """Eq. 4's normaliser summed over the action set at every distance."""
-    return Normaliser(model.beta_r, np.zeros(4), 1.0, math.inf)  # d >= ∞ never holds: the table is never read
+    # d >= ∞ never holds: the tables are never read
+    return Normaliser(model.beta_r, np.zeros(4), 1.0, math.inf, NO_DIRECTIONS, 1.0, 0.0)
 
 
 def make_normaliser(model: UserModel, kind: str) -> Normaliser:
@@ -131,7 +212,9 @@ def make_normaliser(model: UserModel, kind: str) -> Normaliser:
 @functools.lru_cache(maxsize=32)
 def _normaliser(kind, beta_r, lambda_e, dt, actions: bytes, shape) -> Normaliser:
     model = UserModel(beta_r, lambda_e, dt, np.frombuffer(actions).reshape(shape))
-    return LogZTable(model).normaliser() if kind == "table" else exact_normaliser(model)
+    if kind == "exact":
+        return exact_normaliser(model)
+    return (LogZTable(model) if model.dim == 2 else LogZTable3D(model)).normaliser()
 
 
 def system_scalars(preset: StudyPreset) -> System:
@@ -216,10 +299,13 @@ def _step(s, a_h, b, lam, goals, sys_, norm_, judge_norm, local, axes, speeds, o
 
 def _step_all(states, a_h, beliefs, lams, goals, sys_, norm_, judge_norm, local, axes, speeds,
               out_a, out_a_r, out_target, out_beta, out_leg, out_dist, out_updated):
-    for i in nb.prange(states.shape[0]):
-        out_target[i], out_beta[i], out_leg[i], out_dist[i], out_updated[i] = _step(
-            states[i], a_h[i], beliefs[i], lams[i], goals, sys_, norm_, judge_norm, local, axes, speeds, out_a[i],
-            out_a_r[i], log_z_work(axes))
+    n = states.shape[0]
+    for c in nb.prange(CHUNKS):  # scratch once per chunk: allocating in every step stalls the threads
+        work = log_z_work(axes)
+        for i in range(c * n // CHUNKS, (c + 1) * n // CHUNKS):
+            out_target[i], out_beta[i], out_leg[i], out_dist[i], out_updated[i] = _step(
+                states[i], a_h[i], beliefs[i], lams[i], goals, sys_, norm_, judge_norm, local, axes, speeds, out_a[i],
+                out_a_r[i], work)
 
 
 # Over all cores, and on one thread: for a few trials the parallel launch costs more than the steps.

@@ -9,13 +9,13 @@ names the numpy kernel it mirrors; ``tests/test_engine.py`` holds each step to t
 specification to 1e-12 and each trial, frame by frame, to ``lsa.sim.suite.run_trial``.
 
 The normaliser. 2D: ``lsa.sim.batch.LogZTable`` (log Z over distance, error measured
-and bounded when built) or the exact sum. 3D: the exact sum only. The Fibonacci
-action grid has no continuous rotation symmetry, so log Z depends on the direction
-to the goal as well as the distance: at the CR5 preset it varies by 5.1e-3 nats over
-directions at every distance (``anisotropy``), a million times the 2D table's bound.
-A table over distance and direction would need ~1e-3 rad of angular resolution for
-1e-9 nats: hundreds of millions of points. The engine therefore sums it exactly and
-runs its ``n_directions · n_speeds + 1`` terms per goal in one streaming pass.
+and bounded at 1e-9 nats when built) or the exact sum. 3D: the exact sum by default, or
+``lsa.sim.batch.LogZTable3D``. The Fibonacci action grid has no continuous rotation
+symmetry, so log Z depends on the direction to the goal as well as the distance: at the
+CR5 preset it varies by 5e-3 to 1e-2 nats over directions (``anisotropy``). A table over
+distance and direction at 1e-9 nats would take gigabytes; the 3D table holds 1e-6 nats in
+5 MB (measured when built), so it is an option (``normaliser="table"``), not the default:
+the default keeps a 3D cohort equal to the per-step kit's frame by frame.
 
 Serial for small N: below ``PARALLEL_FROM`` trials a batch runs on one thread (a
 thread pool costs more than it gives at a handful of trials), and sweep workers
@@ -43,7 +43,7 @@ from lsa.core.assist import SharedAutonomy
 from lsa.core.model import UserModel, action_grid
 from lsa.core.presets import StudyPreset
 from lsa.sim.baselines import Hindsight
-from lsa.sim.batch import FOLLOWS, exact_normaliser, make_normaliser, system_scalars
+from lsa.sim.batch import FOLLOWS, make_normaliser, system_scalars
 from lsa.sim.kernels import (
     CORRECT,
     RELEASE,
@@ -64,6 +64,7 @@ PAPER, BLEND_FIXED, BLEND_LINEAR, HINDSIGHT = range(4)
 METHOD_CODES = {"paper": PAPER, "blend-fixed": BLEND_FIXED, "blend-linear": BLEND_LINEAR, "hindsight": HINDSIGHT,
                 "display": PAPER}
 PARALLEL_FROM = 64
+CHUNKS = 64  # a batch's steps in this many runs (a fixed count: results never depend on the threads)
 
 # System scalars (Eqs. 2, 4, 5, 8, 10-13, the world), one tuple for the kernels: dt is the control period,
 # h_reward Eq. 5's Δt in the belief, h_judge and beta_judge Eq. 7's, h_q Eq. 9's look-ahead (lsa.sim.batch.System).
@@ -108,14 +109,6 @@ def ideal_observer(preset: StudyPreset) -> UserModel:
     control period, reading the fused motion only."""
     return UserModel(preset.beta_r, preset.lambda_e, preset.dt,
                      action_grid(preset.vmax, preset.dim, preset.n_directions, preset.n_speeds))
-
-
-def engine_normaliser(model, kind: str, dim: int):
-    """``lsa.sim.batch``'s 2D normaliser of ``kind``; 3D: exact (see the module doc)."""
-    if dim == 3 and kind == "table":
-        raise ValueError("normaliser='table' holds 2D models only: the 3D Fibonacci grid makes log Z depend on "
-                         "direction (see lsa.sim.engine.anisotropy); use normaliser='exact'")
-    return make_normaliser(model, kind) if dim == 2 else exact_normaliser(model)
 
 
 def anisotropy(model, distances, n_directions: int = 2000, seed: int = 0) -> np.ndarray:
@@ -299,12 +292,13 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, axes
 
 def _step_all(methods, states, a_h, beliefs, lams, goals, p, norm_, judge_norm, local, axes, speeds, hop,
               out_a, out_a_r, out_target, out_beta, out_leg, out_dist, out_updated):
-    for i in nb.prange(states.shape[0]):
-        n_goals = goals.shape[0]
-        log_z, judge_log_z, before = np.empty(n_goals), np.empty(n_goals), np.empty(n_goals)
-        out_target[i], out_beta[i], out_leg[i], out_dist[i], out_updated[i] = step_kernel(
-            methods[i], states[i], a_h[i], beliefs[i], lams[i], goals, p, norm_, judge_norm, local, axes, speeds,
-            hop, out_a[i], out_a_r[i], log_z, judge_log_z, before, log_z_work(axes))
+    n, n_goals = states.shape[0], goals.shape[0]
+    for c in nb.prange(CHUNKS):  # scratch once per chunk: allocating in every step stalls the threads
+        log_z, judge_log_z, before, work = np.empty(n_goals), np.empty(n_goals), np.empty(n_goals), log_z_work(axes)
+        for i in range(c * n // CHUNKS, (c + 1) * n // CHUNKS):
+            out_target[i], out_beta[i], out_leg[i], out_dist[i], out_updated[i] = step_kernel(
+                methods[i], states[i], a_h[i], beliefs[i], lams[i], goals, p, norm_, judge_norm, local, axes,
+                speeds, hop, out_a[i], out_a_r[i], log_z, judge_log_z, before, work)
 
 
 # N steps over all cores, or on one thread (small N; sweep workers).
@@ -569,11 +563,13 @@ class Engine:
                  max_changes: int = 3):
         check_preset(preset)
         kind = ("table" if preset.dim == 2 else "exact") if normaliser == "auto" else normaliser
+        if kind not in ("table", "exact"):
+            raise ValueError(f"normaliser must be 'auto', 'table' or 'exact', got {normaliser!r}")
         spec = SharedAutonomy.from_preset(preset, lam=0.0)  # the specification's constructors check every value
         self.preset, self.kind = preset, kind
         self.goals, self.model = spec.goals, spec.model
-        self.norm = engine_normaliser(self.model, kind, preset.dim)
-        self.judge_norm = engine_normaliser(spec.policy.model, kind, preset.dim)  # Eq. 7's judge
+        self.norm = make_normaliser(self.model, kind)
+        self.judge_norm = make_normaliser(spec.policy.model, kind)  # Eq. 7's judge
         self.p = params(preset, observer_sure, max_changes)
         self.local = spec.policy.local_candidates
         self.axes, self.speeds = action_axes(self.model.actions), self.model.action_speeds
@@ -612,8 +608,8 @@ class Engine:
         person = Person(first.delay_frames(preset), keep, float(np.sqrt(1 - keep**2)), pp.direction_sd,
                         pp.stick_magnitude, pp.magnitude_sd, preset.dead_zone, OBSERVER_FLOOR, pp.answer_confidence)
         observer = first.observer_model(preset)
-        obs_norm = engine_normaliser(observer, self.kind, preset.dim)
-        ideal_norm = engine_normaliser(ideal_observer(preset), self.kind, preset.dim)
+        obs_norm = make_normaliser(observer, self.kind)
+        ideal_norm = make_normaliser(ideal_observer(preset), self.kind)
         n = len(rows)
         noise = np.stack([stick_noise(q.seed, k, preset) for (_, _, q, k, _) in rows])
         lo = np.asarray(preset.workspace_lo, dtype=float) + preset.agent_radius

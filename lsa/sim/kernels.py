@@ -46,9 +46,38 @@ def action_axes(actions: np.ndarray) -> np.ndarray:
 def catmull_rom_kernel(table, x):
     """Catmull-Rom through table[i-1..i+2] at fractional index x (``LogZTable``'s interpolation)."""
     i = min(max(int(x), 1), table.shape[0] - 3)
-    t = x - i
-    p0, p1, p2, p3 = table[i - 1], table[i], table[i + 1], table[i + 2]
+    return _catmull_rom(table[i - 1], table[i], table[i + 1], table[i + 2], x - i)
+
+
+@nb.njit(cache=True)
+def _catmull_rom(p0, p1, p2, p3, t):
     return p1 + 0.5 * t * (p2 - p0 + t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)))
+
+
+@nb.njit(cache=True)
+def _direction_slice(plane, j, k, ty, tz):
+    """Catmull-Rom over the polar angle of Catmull-Rom over the azimuth, in one w-slice."""
+    rows = plane[j - 1], plane[j], plane[j + 1], plane[j + 2]
+    return _catmull_rom(_catmull_rom(rows[0][k - 1], rows[0][k], rows[0][k + 1], rows[0][k + 2], tz),
+                        _catmull_rom(rows[1][k - 1], rows[1][k], rows[1][k + 1], rows[1][k + 2], tz),
+                        _catmull_rom(rows[2][k - 1], rows[2][k], rows[2][k + 1], rows[2][k + 2], tz),
+                        _catmull_rom(rows[3][k - 1], rows[3][k], rows[3][k + 1], rows[3][k + 2], tz), ty)
+
+
+@nb.njit(cache=True)
+def direction_kernel(directions, a_step, angle_step, w, ux, uy, uz):
+    """Tricubic Catmull-Rom in ``LogZTable3D``'s direction table at w = 1/d and the unit vector u:
+    polar angle and azimuth of u, each table axis padded by two steps (so no index wraps)."""
+    x = w / a_step
+    i = min(max(int(x), 1), directions.shape[0] - 3)
+    y = math.acos(min(max(uz, -1.0), 1.0)) / angle_step + 2.0
+    azimuth = math.atan2(uy, ux)
+    z = (azimuth + 2.0 * math.pi if azimuth < 0.0 else azimuth) / angle_step + 2.0
+    j, k = int(y), int(z)
+    ty, tz = y - j, z - k
+    return _catmull_rom(_direction_slice(directions[i - 1], j, k, ty, tz), _direction_slice(directions[i], j, k, ty, tz),
+                        _direction_slice(directions[i + 1], j, k, ty, tz),
+                        _direction_slice(directions[i + 2], j, k, ty, tz), x - i)
 
 
 @nb.njit(cache=True)
@@ -112,9 +141,13 @@ def log_z_kernel(s, g, before, axes, speeds, norm_, dt, lambda_e, work):
     its ``d_exact`` (2D, ``lsa.sim.batch.LogZTable``), else the log-sum-exp over the action set, whose
     coordinates ``axes`` (D, n) are stored one axis per row so that the passes below vectorise.
     ``work``: scratch of shape (3, n) (``log_z_work``), the caller's, so that threads allocate nothing."""
-    beta_r, table, w_step, d_exact = norm_
+    beta_r, table, w_step, d_exact, directions, a_step, angle_step = norm_
     if before >= d_exact:
-        return catmull_rom_kernel(table, 1.0 / before / w_step)
+        value = catmull_rom_kernel(table, 1.0 / before / w_step)
+        if angle_step > 0.0:  # 3D (lsa.sim.batch.LogZTable3D): what the direction of θ − s adds
+            value += direction_kernel(directions, a_step, angle_step, 1.0 / before, (g[0] - s[0]) / before,
+                                      (g[1] - s[1]) / before, (g[2] - s[2]) / before)
+        return value
     n = speeds.shape[0]
     x = work[0]
     rx, ry = g[0] - s[0], g[1] - s[1]
