@@ -126,6 +126,17 @@ def anisotropy(model, distances, n_directions: int = 2000, seed: int = 0) -> np.
 
 # -- compiled kernels -------------------------------------------------------------------------
 
+# What one trial's step (step_kernel) writes besides its outputs, made once per trial or chunk of steps
+# (step_scratch): allocating in every step costs more than the step's arithmetic and stalls the threads.
+Scratch = namedtuple("Scratch", "log_z judge_log_z before work u frame log_prob c after rel")
+
+
+@nb.njit(cache=True)
+def step_scratch(n_goals, dim, axes):
+    return Scratch(np.empty(n_goals), np.empty(n_goals), np.empty(n_goals), log_z_work(axes), np.empty(dim),
+                   np.empty((dim, dim)), np.empty(n_goals), np.empty(dim), np.empty(dim), np.empty((n_goals, dim)))
+
+
 @nb.njit(cache=True)
 def _dist(x, y):
     acc = 0.0
@@ -155,12 +166,10 @@ def _frame(u, out):
     for d in range(1, 3):
         if abs(u[d]) < abs(u[k]):
             k = d
-    h = np.zeros(3)
-    h[k] = 1.0
-    e1 = np.array([u[1] * h[2] - u[2] * h[1], u[2] * h[0] - u[0] * h[2], u[0] * h[1] - u[1] * h[0]])
-    r = math.sqrt(e1[0] ** 2 + e1[1] ** 2 + e1[2] ** 2)
-    for d in range(3):
-        out[1, d] = e1[d] / r
+    h0, h1, h2 = 1.0 if k == 0 else 0.0, 1.0 if k == 1 else 0.0, 1.0 if k == 2 else 0.0  # the unit vector e_k
+    x, y, z = u[1] * h2 - u[2] * h1, u[2] * h0 - u[0] * h2, u[0] * h1 - u[1] * h0  # u × e_k
+    r = math.sqrt(x ** 2 + y ** 2 + z ** 2)
+    out[1, 0], out[1, 1], out[1, 2] = x / r, y / r, z / r
     e1 = out[1]
     out[2, 0] = u[1] * e1[2] - u[2] * e1[1]
     out[2, 1] = u[2] * e1[0] - u[0] * e1[2]
@@ -186,14 +195,15 @@ def _legibility(log_prob, target):
 
 @nb.njit(cache=True)
 def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, axes, speeds, hop, out_a, out_a_r,
-                log_z, judge_log_z, before, work):
+                scratch):
     """One step of an ``lsa.sim.baselines`` method for one trial: ``SharedAutonomy.step``
     (Eqs. 2, 4, 5, 7-13; ``LegiblePolicy.evaluate_kernel``, ``Authority.beta_kernel``,
     ``Authority.blend_kernel``, ``update_belief_kernel``) with the method's ``fuse``.
     ``norm_`` is the belief's normaliser (Δt h_reward), ``judge_norm`` that of Eq. 7's judge (h_judge).
-    Updates b in place, fills ``log_z`` (Eq. 4 at s, the belief's model), ``judge_log_z`` (the judge's, when its
-    horizon differs) and ``before`` (‖θ − s‖) per goal; returns θ*, β, L(a_R), d, updated."""
+    Updates b in place, fills the ``scratch``'s ``log_z`` (Eq. 4 at s, the belief's model), ``judge_log_z`` (the
+    judge's, when its horizon differs) and ``before`` (‖θ − s‖) per goal; returns θ*, β, L(a_R), d, updated."""
     n_goals, dim = goals.shape
+    log_z, judge_log_z, before, work = scratch.log_z, scratch.judge_log_z, scratch.before, scratch.work
     judged = p.h_judge != p.h_reward  # SharedAutonomy.from_preset: the judge is the belief's model otherwise
     for g in range(n_goals):
         before[g] = _dist(goals[g], s)
@@ -205,16 +215,11 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, axes
     target = argmax_kernel(b)
     goal = goals[target]
     dist = before[target]
-    u = np.empty(dim)
+    u, frame, log_prob, c, after, rel = scratch.u, scratch.frame, scratch.log_prob, scratch.c, scratch.after, scratch.rel
     for d in range(dim):
         u[d] = (goal[d] - s[d]) / dist if dist > 0 else (1.0 if d == 0 else 0.0)
-    frame = np.empty((dim, dim))
     _frame(u, frame)
-    log_prob = np.empty(n_goals)
-    c = np.empty(dim)
-    after = np.empty(dim)
-    rel = np.empty((n_goals, dim))  # θ − s per goal, as _reward forms it
-    for g in range(n_goals):
+    for g in range(n_goals):  # θ − s per goal, as _reward forms it
         for d in range(dim):
             rel[g, d] = goals[g, d] - s[d]
     best_score, best_leg = -math.inf, 0.0
@@ -292,13 +297,13 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, axes
 
 def _step_all(methods, states, a_h, beliefs, lams, goals, p, norm_, judge_norm, local, axes, speeds, hop,
               out_a, out_a_r, out_target, out_beta, out_leg, out_dist, out_updated):
-    n, n_goals = states.shape[0], goals.shape[0]
+    n = states.shape[0]
     for c in nb.prange(CHUNKS):  # scratch once per chunk: allocating in every step stalls the threads
-        log_z, judge_log_z, before, work = np.empty(n_goals), np.empty(n_goals), np.empty(n_goals), log_z_work(axes)
+        scratch = step_scratch(goals.shape[0], goals.shape[1], axes)
         for i in range(c * n // CHUNKS, (c + 1) * n // CHUNKS):
             out_target[i], out_beta[i], out_leg[i], out_dist[i], out_updated[i] = step_kernel(
                 methods[i], states[i], a_h[i], beliefs[i], lams[i], goals, p, norm_, judge_norm, local, axes,
-                speeds, hop, out_a[i], out_a_r[i], log_z, judge_log_z, before, work)
+                speeds, hop, out_a[i], out_a_r[i], scratch)
 
 
 # N steps over all cores, or on one thread (small N; sweep workers).
@@ -362,8 +367,8 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
     frame_r = np.empty((dim, dim))
     aim_err = np.zeros(dim - 1)
     log_lik = np.empty(n_goals)
-    log_z, judge_log_z, before = np.empty(n_goals), np.empty(n_goals), np.empty(n_goals)
-    work = log_z_work(axes)
+    scratch = step_scratch(n_goals, dim, axes)
+    log_z, before, work = scratch.log_z, scratch.before, scratch.work
     ideal_log_z = np.empty(n_goals)
     obs_before = np.empty(n_goals)
     obs_log_z = np.empty(n_goals)
@@ -468,7 +473,7 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
         correcting += mode == CORRECT
         pushing += mode != RELEASE
         target, beta, leg, _, _ = step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, axes,
-                                              speeds, hop, a, a_r, log_z, judge_log_z, before, work)
+                                              speeds, hop, a, a_r, scratch)
         if record:
             for d in range(dim):
                 row[2 + 2 * dim + d], row[2 + 3 * dim + d] = a_r[d], a[d]
