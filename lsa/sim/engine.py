@@ -134,7 +134,7 @@ Scratch = namedtuple("Scratch", "log_z judge_log_z before work u frame log_prob 
 @nb.njit(cache=True)
 def step_scratch(n_goals, dim, axes):
     return Scratch(np.empty(n_goals), np.empty(n_goals), np.empty(n_goals), log_z_work(axes), np.empty(dim),
-                   np.empty((dim, dim)), np.empty(n_goals), np.empty(dim), np.empty(dim), np.empty((n_goals, dim)))
+                   np.empty((dim, dim)), np.empty(n_goals), np.empty(dim), np.empty(dim), np.empty((dim, n_goals)))
 
 
 @nb.njit(cache=True)
@@ -219,9 +219,9 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, axes
     for d in range(dim):
         u[d] = (goal[d] - s[d]) / dist if dist > 0 else (1.0 if d == 0 else 0.0)
     _frame(u, frame)
-    for g in range(n_goals):  # θ − s per goal, as _reward forms it
+    for g in range(n_goals):  # θ − s per goal, as _reward forms it, one row per axis
         for d in range(dim):
-            rel[g, d] = goals[g, d] - s[d]
+            rel[d, g] = goals[g, d] - s[d]
     best_score, best_leg = -math.inf, 0.0
     for k in range(local.shape[0]):  # Eq. 8 over the cone (LegiblePolicy.evaluate_kernel)
         for d in range(dim):
@@ -230,18 +230,19 @@ def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, axes
                 acc += local[k, e] * frame[e, d]
             c[d] = acc
         speed = _length(c)
-        # Eq. 7 (legibility_kernel) over the judge's log π_H, inline: this pair loop is most of a step
-        own, rival = 0.0, -math.inf
+        # Eq. 7 (legibility_kernel) over the judge's log π_H: the goals in one pass the compiler vectorises
+        # (most of a step with many goals), then the target's against its best rival
+        cx, cy, cz, rx, ry, rz = c[0], c[1], c[dim - 1], rel[0], rel[1], rel[dim - 1]
         for g in range(n_goals):
-            dot = c[0] * rel[g, 0] + c[1] * rel[g, 1]  # the sum _reward forms, unrolled
+            dot = cx * rx[g] + cy * ry[g]  # the sum _reward forms, unrolled
             if dim == 3:
-                dot += c[2] * rel[g, 2]
-            x = p.beta_judge * _progress(dot, speed, before[g], p.h_judge, p.lambda_e) - jlz[g]
-            if g == target:
-                own = x
-            elif x > rival:
-                rival = x
-        leg = own - rival
+                dot += cz * rz[g]
+            log_prob[g] = p.beta_judge * _progress(dot, speed, before[g], p.h_judge, p.lambda_e) - jlz[g]
+        rival = -math.inf
+        for g in range(n_goals):
+            if g != target and log_prob[g] > rival:
+                rival = log_prob[g]
+        leg = log_prob[target] - rival
         for d in range(dim):
             after[d] = s[d] + p.h_q * c[d]
         score = lam * leg + -_dist(goal, after) / p.q_unit  # Eq. 9 in Eq. 8
