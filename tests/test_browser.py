@@ -15,16 +15,15 @@ import os
 import re
 import secrets
 import shutil
-import socket
 import subprocess
 import sys
 import tempfile
 import time
-import urllib.request
 import zipfile
 from pathlib import Path
 
 import pytest
+from serving import free_port, serving
 
 ROOT = Path(__file__).resolve().parents[1]
 CI = os.environ.get("CI") == "true"
@@ -71,12 +70,6 @@ def _artifacts(work: Path) -> Path:
     return folder
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 @contextlib.contextmanager
 def running_lab():
     """JupyterLab on 127.0.0.1 with a token, serving a copy of the notebooks."""
@@ -98,31 +91,9 @@ def running_lab():
            "--LabApp.expose_app_in_browser=True", "--allow-root"]
     server = subprocess.Popen(cmd, env=env, stdout=open(work / "lab.log", "w"), stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}"
-    with _serving(server, f"{url}/api/status?token={token}", f"JupyterLab did not start; see {work / 'lab.log'}"):
+    with serving(server, f"{url}/api/status?token={token}", f"JupyterLab did not start; see {work / 'lab.log'}"):
         print(f"\nbrowser test artifacts: {artifacts}")
         yield {"url": url, "token": token, "logs": work / "logs", "artifacts": artifacts, "log": work / "lab.log"}
-
-
-@contextlib.contextmanager
-def _serving(server: subprocess.Popen, url: str, failure: str):
-    """Wait until ``url`` answers, run the block, then stop ``server`` by its own PID."""
-    for _ in range(120):
-        try:
-            urllib.request.urlopen(url, timeout=1)
-            break
-        except OSError:
-            time.sleep(0.5)
-    else:
-        server.kill()
-        raise RuntimeError(failure)
-    try:
-        yield
-    finally:
-        server.terminate()
-        try:
-            server.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            server.kill()
 
 
 @pytest.fixture(scope="module")
@@ -466,7 +437,7 @@ def running_study(study: str, root: Path):
                                "--protocol", "short", "--port", str(port)], env=env, cwd=ROOT,
                               stdout=open(log, "w"), stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}/"
-    with _serving(server, url, f"Voilà did not start; see {log}"):
+    with serving(server, url, f"Voilà did not start; see {log}"):
         yield url
 
 

@@ -20,13 +20,13 @@ import urllib.request
 from pathlib import Path
 
 import pytest
+from serving import free_port
 from test_browser import (
     CHROMIUM,
     FAKE_GAMEPAD,
     FLAGS,
     REASON,
     export_session,
-    free_port,
     play_study_trial,
     run_all,
 )

@@ -21,30 +21,16 @@ def test_bad_settings_are_one_line(tmp_path, capsys):
 
 def test_stopping_the_command_stops_voila_and_frees_its_port(tmp_path):
     """A terminated ``make study`` leaves no Voilà (and no kernel holding a writer lock) behind."""
-    import socket
     import subprocess
     import sys
     import time
-    import urllib.request
 
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
+    from serving import free_port, port_is_free, serving
+
+    port = free_port()
     server = subprocess.Popen([sys.executable, "-m", "lsa.serve", "--root", str(tmp_path), "--port", str(port)],
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    url = f"http://127.0.0.1:{port}/"
-    try:
-        for _ in range(120):
-            try:
-                urllib.request.urlopen(url, timeout=1)
-                break
-            except OSError:
-                time.sleep(0.5)
-        else:
-            raise AssertionError("Voilà did not start")
-    finally:
-        server.terminate()
-        server.wait(timeout=30)
+    with serving(server, f"http://127.0.0.1:{port}/", "Voilà did not start"):
+        pass
     time.sleep(1.0)
-    with socket.socket() as s:
-        assert s.connect_ex(("127.0.0.1", port)) != 0, "something still serves the study after the command stopped"
+    assert port_is_free(port), "something still serves the study after the command stopped"

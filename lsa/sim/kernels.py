@@ -118,19 +118,9 @@ def exp_kernel(y, shift, mantissa, bits):
         k = math.floor(v * LOG2E + 0.5)
         r = (v - k * LN2_HI) - k * LN2_LO
         p = _C[13]
-        p = p * r + _C[12]
-        p = p * r + _C[11]
-        p = p * r + _C[10]
-        p = p * r + _C[9]
-        p = p * r + _C[8]
-        p = p * r + _C[7]
-        p = p * r + _C[6]
-        p = p * r + _C[5]
-        p = p * r + _C[4]
-        p = p * r + _C[3]
-        p = p * r + _C[2]
-        p = p * r + _C[1]
-        mantissa[j] = p * r + _C[0]
+        for i in range(12, -1, -1):  # Horner; the compiler unrolls it
+            p = p * r + _C[i]
+        mantissa[j] = p
         bits[j] = (np.int64(k) + 1023) << 52
 
 
