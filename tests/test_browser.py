@@ -82,8 +82,9 @@ def running_lab():
     artifacts = _artifacts(work)
     port, token = free_port(), secrets.token_hex(16)
     env = {k: v for k, v in os.environ.items() if k not in ("LSA_HEADLESS", "LSA_FAST")}
-    # fast mode keeps notebook 07's checks and sweep small; outputs go to the temporary folder
-    env.update(LSA_FAST="1", LSA_OUT=str(work / "out"))
+    # fast mode keeps notebook 07's checks and sweep small; outputs go to the temporary folder, or to make test's
+    # shared one (LSA_TEST_OUT), so that the small cohorts simulated here serve nbval afterwards
+    env.update(LSA_FAST="1", LSA_OUT=os.environ.get("LSA_TEST_OUT") or str(work / "out"))
     env.update(LSA_LOG_ROOT=str(work / "logs"), JUPYTERLAB_SETTINGS_DIR=str(work / "settings"),
                JUPYTER_RUNTIME_DIR=str(work / "runtime"))
     cmd = [str(Path(sys.executable).with_name("jupyter")), "lab", "--no-browser", "--ip=127.0.0.1",
