@@ -24,6 +24,7 @@ from bench_step import plain_step
 
 import lsa
 from lsa import study
+from lsa.data.protocol import COHORT_SIZES
 from lsa.sim.batch import BatchSharedAutonomy
 from lsa.sim.cohort import simulate_study
 from lsa.sim.participants import SimulatedParticipant
@@ -69,14 +70,12 @@ def batched_throughput(rng) -> str:
 
 
 def whole_study(name: str) -> str:
-    size = {"plane": 20, "cr5": 15}[name]
+    size = COHORT_SIZES[name]
     simulate_study(name, participants=1)  # load the compiled code
     start = time.perf_counter()
     run = simulate_study(name, participants=size)
     t_engine = time.perf_counter() - start
-    design = study.PLANE if name == "plane" else study.CR5
-    if name == "plane":
-        design = study.StudyDesign("plane", P, KinematicWorld, study.plane_protocol)
+    design = study.StudyDesign("plane", P, KinematicWorld, study.plane_protocol) if name == "plane" else study.CR5
     with tempfile.TemporaryDirectory() as tmp:
         start = time.perf_counter()
         session = study.StudySession(design, f"{tmp}/synthetic", "S01", seed=2026 * 1000, synthetic=True)

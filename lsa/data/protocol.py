@@ -12,6 +12,8 @@ import numpy as np
 
 from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
 
+COHORT_SIZES = {"plane": 20, "cr5": 15}  # participants in the paper's studies: §IV-A and §V-A
+
 
 @dataclass(frozen=True)
 class TrialSpec:

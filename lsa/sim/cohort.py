@@ -22,7 +22,7 @@ import pandas as pd
 from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
 from lsa.data import __version__
 from lsa.data.logs import TRIAL_FIELDS, coerce_trials, frame_columns
-from lsa.data.protocol import cr5_protocol, plane_protocol
+from lsa.data.protocol import COHORT_SIZES, cr5_protocol, plane_protocol
 from lsa.sim.engine import PROTOCOL, SUMMARY, Engine
 from lsa.sim.participants import MODES, ParticipantParams, SimulatedParticipant
 
@@ -81,7 +81,7 @@ def simulate_study(study: str, preset: StudyPreset | None = None, *, participant
         raise ValueError(f"study must be one of {sorted(STUDIES)}, got {study!r}")
     default_preset, protocol = STUDIES[study]
     preset = default_preset if preset is None else preset
-    participants = {"plane": 20, "cr5": 15}[study] if participants is None else participants
+    participants = COHORT_SIZES[study] if participants is None else participants
     if int(participants) < 1:
         raise ValueError(f"participants must be >= 1, got {participants!r}")
     if not phases or set(phases) - {1, 2}:

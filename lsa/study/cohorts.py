@@ -30,10 +30,10 @@ from lsa.data.logs import (
     LogError,
     write_atomic,
 )
+from lsa.data.protocol import COHORT_SIZES
 from lsa.sim.participants import ParticipantParams, SimulatedParticipant
 
 SYNTHETIC_ROOT = paths.ROOT / "data" / "raw" / "synthetic"
-COHORT_SIZES = {"plane": 20, "cr5": 15}  # §IV-A and §V-A
 DEFAULT_PARAMS = ParticipantParams()
 SOURCE = f"lsa {__version__} simulated participant (synthetic)"
 MARKER_TEXT = ("SYNTHETIC: the trials in this folder were simulated by lsa (python -m lsa.cohorts), "

@@ -22,6 +22,7 @@ from matplotlib.colors import to_rgba_array
 from matplotlib.figure import Figure
 
 from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
+from lsa.data.protocol import COHORT_SIZES
 from lsa.sim.cohort import simulate_study
 from lsa.sim.participants import ParticipantParams
 from lsa.sim.sweep import configure
@@ -148,7 +149,7 @@ class WhatIfApp:
             raise ValueError(f"study must be one of {sorted(STUDIES)}, got {study!r}")
         self.study = STUDIES[study]
         self.preset, self.params = preset or self.study.preset, params or ParticipantParams()
-        self.participants = {"plane": 20, "cr5": 15}[study] if participants is None else participants
+        self.participants = COHORT_SIZES[study] if participants is None else participants
         self.seed = seed
         self.knobs = knobs(self.study)
         self.sliders = {k.name: widgets.FloatSlider(value=self._default(k), min=k.lo, max=k.hi, step=k.step,
