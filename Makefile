@@ -52,7 +52,7 @@ PORT ?= 8866
 study: $(STAMP) ## serve a study to participants (Voilà; STUDY=plane|cr5 LOG_ROOT=data/raw PROTOCOL=paper|short PORT=8866)
 	$(PY) -m lsa.serve --study $(STUDY) --root $(LOG_ROOT) --protocol $(PROTOCOL) --port $(PORT)
 
-data: $(STAMP) ## simulate the SYNTHETIC cohorts into data/raw/synthetic (skips what exists)
+data: $(STAMP) ## simulate the SYNTHETIC cohorts into data/raw/synthetic (skips what exists), check them against the engine
 	$(PY) -m lsa.cohorts all
 
 reproduce: $(STAMP) ## rerun every notebook, write figures/ and tables, print where they are

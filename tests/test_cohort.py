@@ -101,3 +101,16 @@ def test_bad_arguments_are_named():
         simulate_cr5_study(participants=0)
     with pytest.raises(ValueError, match="does not follow "):
         simulate_cr5_study(lsa.AUTHORS_CR5, participants=1)
+
+
+def test_make_data_prints_the_check_and_fails_on_a_cohort_that_drifted(tmp_path, monkeypatch, capsys):
+    import lsa.cohorts as command
+    from lsa.sim import cohort
+
+    root = tmp_path / "synthetic"
+    assert command.main(["plane", "--root", str(root), "--participants", "1"]) == 0
+    assert "plane: engine vs logged cohort, 18 trials: same goal in 18" in capsys.readouterr().out
+    drifted = cohort.Agreement("plane", "px", 18, 17, 17, 100, np.zeros(18), 0.0)  # one trial ended elsewhere
+    monkeypatch.setattr(command, "agreement", lambda *args, **kwargs: drifted)
+    with pytest.raises(SystemExit, match="plane: the logged cohort and the engine disagree beyond the tolerance"):
+        command.main(["plane", "--root", str(root), "--participants", "1"])
