@@ -68,6 +68,7 @@ bench: $(STAMP) ## speed benchmarks: the kit against plain references, same run
 	$(PY) benchmarks/bench_step.py
 	$(PY) benchmarks/bench_batch.py
 	$(PY) benchmarks/bench_arm.py
+	$(PY) benchmarks/bench_ui.py
 
 HUB_PROXY := deploy/node_modules/.bin/configurable-http-proxy
 

@@ -14,6 +14,7 @@ import timeit
 
 import numpy as np
 import pybullet
+from machine import describe
 
 import lsa
 from lsa.sim.trial import Trial, run, straight_user
@@ -22,6 +23,7 @@ from lsa.sim.worlds.arm import ArmWorld
 
 
 def main():
+    print(describe())
     preset = lsa.PAPER_CR5
     world = ArmWorld(preset)
     sim = wall = 0.0

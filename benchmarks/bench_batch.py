@@ -13,14 +13,13 @@
     .venv/bin/python benchmarks/bench_batch.py
 """
 
-import os
-import platform
 import tempfile
 import time
 import timeit
 
 import numpy as np
 from bench_step import plain_step
+from machine import describe
 
 import lsa
 from lsa import study
@@ -89,8 +88,7 @@ def whole_study(name: str) -> str:
 
 
 def main():
-    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"Python {platform.python_version()}, numpy {np.__version__}")
+    print(describe())
     print(batched_throughput(np.random.default_rng(0)))
     print(whole_study("plane"))
     print(whole_study("cr5"))

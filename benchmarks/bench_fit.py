@@ -13,6 +13,8 @@ non-idle frame, the sum every likelihood evaluation of the paper's form needs.
 import time
 from functools import partial
 
+from machine import describe
+
 from lsa.core.presets import AUTHORS_CR5, PAPER_CR5
 from lsa.sim import fitted
 from lsa.stats import fit, paperdata, replay
@@ -25,6 +27,7 @@ def timed(fn):
 
 
 def main():
+    print(describe())
     for base in (AUTHORS_CR5, PAPER_CR5):
         preset = replay.at_geometry(base)
         form = fit.form_of(preset)

@@ -13,11 +13,11 @@
 """
 
 import os
-import platform
 import time
 import timeit
 
 import numpy as np
+from machine import describe
 
 import lsa
 from lsa.sim import baselines, engine, scenarios, suite
@@ -110,8 +110,7 @@ def full_suite() -> str:
 
 
 def main():
-    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"Python {platform.python_version()}, numpy {np.__version__}")
+    print(describe())
     rng = np.random.default_rng(0)
     print(three_d(rng))
     print(twenty_goals(rng))
