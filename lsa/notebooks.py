@@ -41,8 +41,10 @@ def strip(nb, keep_checks: bool = True):
             cell.outputs = []
         cell.outputs = merge_streams(cell.outputs)
         for out in cell.outputs:
-            out.pop("execution_count", None)
-            out.get("metadata", {}).clear() if isinstance(out.get("metadata"), dict) else None
+            if out.get("output_type") == "execute_result":  # nbformat requires its count: the cell's
+                out["execution_count"] = cell.execution_count
+            if isinstance(out.get("metadata"), dict):
+                out["metadata"].clear()
     return nb
 
 
@@ -58,10 +60,20 @@ def merge_streams(outputs: list) -> list:
     return merged
 
 
+def invalid(nb) -> list[str]:
+    """Why ``nb`` fails nbformat's schema (empty list when it passes): JupyterLab, nbconvert
+    and the book refuse such a notebook."""
+    try:
+        nbformat.validate(nb)
+    except nbformat.ValidationError as err:
+        return [err.message]
+    return []
+
+
 def problems(path) -> list[str]:
     """Why a committed notebook is not clean (empty list when it is)."""
     nb = nbformat.read(path, as_version=4)
-    found = []
+    found = [f"not a valid notebook: {why}" for why in invalid(nb)]
     if "widgets" in nb.metadata:
         found.append("stores widget state")
     for i, cell in enumerate(nb.cells):
@@ -101,7 +113,10 @@ def refresh(paths) -> None:
             os.environ.update(LSA_FAST="1", LSA_HEADLESS="1", LSA_OUT=out)
             NotebookClient(nb, km=km, timeout=600, kernel_name="python3",
                            resources={"metadata": {"path": str(Path(path).parent)}}).execute()
-        nbformat.write(strip(nb), path)
+        why = invalid(strip(nb))
+        if why:  # never commit a notebook that nbformat, JupyterLab and the book reject
+            raise ValueError(f"{path}: the refreshed notebook is not valid: {why[0]}")
+        nbformat.write(nb, path)
         print(f"refreshed {path}")
 
 
