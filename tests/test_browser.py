@@ -434,10 +434,12 @@ def _drag(page, lab, study: str, slider: str) -> tuple[str, str, float, str]:
 
 def test_what_if_redraws_after_slider_release(browser, lab):
     page = _open(browser, lab, "07-what-if.ipynb")
-    page.locator(".lsa-whatif-plane img.lsa-whatif-figure").wait_for(state="visible", timeout=180_000)
+    # ceilings against a hang only: on a loaded 2-core machine the cells before the apps (the engine's checks,
+    # the small cohorts when make test has not simulated them yet) took over 3 minutes
+    page.locator(".lsa-whatif-plane img.lsa-whatif-figure").wait_for(state="visible", timeout=600_000)
     # the cells after the apps must finish: a busy kernel cannot answer the slider
     page.wait_for_function(
-        "document.querySelector('.jp-Notebook-ExecutionIndicator')?.dataset.status === 'idle'", timeout=300_000)
+        "document.querySelector('.jp-Notebook-ExecutionIndicator')?.dataset.status === 'idle'", timeout=600_000)
     for study, slider in (("plane", "beta_min"), ("cr5", "lam_1")):
         status_before = page.locator(f".lsa-whatif-{study} .lsa-whatif-status").inner_text()
         picture_before = _figure_digest(page, study)
