@@ -13,6 +13,7 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import stat
 import subprocess
 import sys
 import time
@@ -51,6 +52,8 @@ def running_hub(root: Path):
                LSA_HUB_IP="127.0.0.1", LSA_HUB_PORT=str(port), LSA_HUB_API_PORT=str(free_port()),
                LSA_PROXY_API_PORT=str(free_port()), PYTHONPATH=str(ROOT),
                LSA_HUB_SERVER_ARGS="--LabApp.expose_app_in_browser=True")  # run_all drives window.jupyterapp
+    if os.geteuid() == 0:  # dummy mode refuses root, except in a throwaway container such as CI's
+        env.update(LSA_HUB_ROOT_SANDBOX="yes")
     log = root / "hub.log"
     hub = subprocess.Popen([str(Path(sys.executable).with_name("jupyterhub")), "-f",
                             str(ROOT / "deploy" / "jupyterhub_config.py")], cwd=root, env=env,
@@ -79,12 +82,18 @@ def running_hub(root: Path):
             hub.kill()
 
 
+def mode(path: Path) -> int:
+    return stat.S_IMODE(path.stat().st_mode)
+
+
 def login_and_open(browser, url: str, user: str):
     """A student's browser: the hub's login form, then notebook 03 in their own JupyterLab."""
     context = browser.new_context(viewport={"width": 1500, "height": 1100}, accept_downloads=True)
     context.add_init_script(FAKE_GAMEPAD)
     page = context.new_page()
     page.goto(f"{url}/hub/login")
+    notice = page.locator(".announcement").inner_text()  # which mode, and the name rule (issues 22 and 27)
+    assert "Trusted-room mode" in notice and "s07" in notice, notice
     page.locator("#username_input").fill(user)
     page.locator("#password_input").fill(PASSWORD)
     page.locator("#login_submit").click()
@@ -117,6 +126,10 @@ def test_two_students_on_the_class_server_and_the_teacher_collects_both(tmp_path
     for user, pid in STUDENTS.items():
         own = root / "home" / user / "lsa-logs" / "plane"
         assert sorted(p.name for p in own.iterdir()) == [pid]
+        # private: the space and its log folder 0700, the logs readable by their owner only
+        assert mode(root / "home" / user) == mode(own.parent) == 0o700
+        assert [f for f in (own / pid).iterdir() if mode(f) & 0o077] == []
+    assert mode(root / "hub") == 0o700 and mode(root / "hub" / "jupyterhub.sqlite") == 0o600
 
     spaces = sorted((root / "home").glob("*/lsa-logs"))
     # each student played 1 of 18 trials: an unfinished session, which collect takes only when named
