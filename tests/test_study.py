@@ -162,3 +162,140 @@ def test_study_form_feedback(tmp_path, monkeypatch):
         assert "Tick “resume this participant”" in again.message.value and "resume=True" not in again.message.value
 
     asyncio.run(play())
+
+
+def _app(root, design=study.PLANE):
+    from lsa.study import live
+
+    return live.StudyApp(design, root=root, per_condition=1)
+
+
+def test_resuming_an_id_needs_its_resume_code_and_export_stays_with_its_owner(tmp_path, monkeypatch):
+    """Issue 22, failure 4: typing another participant's ID and ticking resume opened their session."""
+    import asyncio
+    import re
+
+    monkeypatch.delenv("LSA_HEADLESS", raising=False)
+
+    async def play():
+        owner = _app(tmp_path)
+        owner.start("P02")
+        code = re.search(r">([A-Z2-9]{4}-[A-Z2-9]{4})<", owner.code_line.value).group(1)
+        owner.task.cancel()
+        await asyncio.sleep(0.05)
+        owner.session.close()
+        folder = tmp_path / "plane" / "P02"
+        # a finished trial in the folder, as the owner's session would have logged it
+        study.run_session(study.StudySession(study.PLANE, tmp_path, "P02", resume=True, synthetic=True),
+                          study.ScriptedParticipant(), max_trials=1)
+        # only a salted hash is kept, nowhere the plain code
+        assert all(code.replace("-", "") not in p.read_text(errors="replace").replace("-", "")
+                   for p in folder.rglob("*") if p.is_file())
+        other = _app(tmp_path)
+        for resume, typed, refusal in ((False, "", "Tick “resume this participant”"),
+                                       (True, "", "Enter the resume code"),
+                                       (True, "ABCD-EFGH", "does not open ID P02"),
+                                       (True, code[::-1], "does not open ID P02")):
+            other.participant.value = "P02"
+            other.start("P02", resume=resume, code=typed)
+            assert refusal in other.message.value, (resume, typed, other.message.value)
+            assert other.session is None and other.task is None
+            assert other.export.export() is None, "another ID's session was exported"
+        assert logs.completed_trials(folder) == [1]
+        # the right code (any case, with or without its dash) opens it, at the next trial
+        other.participant.value = "P02"
+        other.start("P02", resume=True, code=code.lower().replace("-", ""))
+        assert other.session is not None and other.session.position == 1
+        assert "your 1 saved trial(s) are kept" in other.saved.value
+        name, data = other.export.export()
+        assert name == "lsa-plane-P02.zip" and data
+        other.participant.value = "P03"  # the form no longer names the open session's participant
+        assert other.export.export() is None
+        other.task.cancel()
+
+    asyncio.run(play())
+
+
+def test_bad_ids_are_refused_on_the_page_and_nothing_is_written(tmp_path, monkeypatch):
+    monkeypatch.delenv("LSA_HEADLESS", raising=False)
+    app = _app(tmp_path)
+    for bad in ("alice", "P 01", "../P01", "<b>P1</b>"):
+        app.start(bad)
+        assert "participant" in app.message.value.lower() and app.session is None, (bad, app.message.value)
+        assert "<b>P1</b>" not in app.message.value  # the page shows the text, never runs it as markup
+    assert not (tmp_path / "plane").exists() or not any((tmp_path / "plane").iterdir())
+
+
+def test_a_rating_has_no_value_until_the_participant_gives_one():
+    from lsa.study import live
+
+    rating = live.Rating("How intuitive?", "not at all", "very", "lsa-r-test")
+    assert rating.value is None and "Not rated yet" in rating.readout.value
+    rating.slider.value = 7  # a drag or an arrow key
+    assert rating.value == 7 and "7" in rating.readout.value
+    rating.reset()
+    assert rating.value is None
+    rating.keep.click()  # "5 is my answer": the middle, confirmed
+    assert rating.value == 5
+
+
+def test_submitting_without_both_ratings_says_so_and_waits(tmp_path, monkeypatch):
+    import asyncio
+
+    monkeypatch.delenv("LSA_HEADLESS", raising=False)
+
+    class Session:
+        rated = None
+
+        def rate(self, *values):
+            self.rated = values
+
+    async def play():
+        app, session = _app(tmp_path), Session()
+        task = asyncio.get_event_loop().create_task(app._rate(session))
+        await asyncio.sleep(0.1)
+        assert app.ratings.layout.display is None
+        app.r_submit.click()  # nothing rated: refused with a message, still waiting
+        await asyncio.sleep(0.15)
+        assert "Please give both ratings" in app.r_hint.value and not task.done()
+        app.r_intuitive.slider.value = 7
+        app.r_submit.click()  # one skipped
+        await asyncio.sleep(0.15)
+        assert not task.done() and session.rated is None
+        app.r_collab.slider.value = 3
+        app.r_submit.click()
+        await asyncio.wait_for(task, 2)
+        assert session.rated == (7, 3)
+
+    asyncio.run(play())
+
+
+def test_cr5_goals_are_named_by_colour_and_side_and_labelled_in_the_view(tmp_path):
+    """Issue 27 item 2: "move to Goal 0" beside two unlabelled boxes."""
+    from lsa.data.protocol import GOAL_DESCRIPTIONS
+    from lsa.sim.worlds import arm
+    from lsa.study import live
+
+    session_world = study.CR5.make_world(study.CR5.preset)
+    try:
+        session_world.reset(seed=0)
+        assert session_world.goal_colours == arm.STUDY_GOAL_COLOURS
+        columns = session_world.goal_box_pixels(480, 360)[:, 0]
+        assert columns[0] < columns[1]  # Goal 0 is the left one, as the instructions say
+        for (r, _g, b, _), text in zip(arm.STUDY_GOAL_COLOURS, GOAL_DESCRIPTIONS["cr5"], strict=True):
+            assert ("orange" in text) == (r > b) and ("blue" in text) == (b > r)
+        view = live.ArmView(study.CR5)
+        raw = np.asarray(session_world.render(480, 360), dtype=int)
+        labelled = np.asarray(view._picture(session_world), dtype=int)
+        for x, y in session_world.goal_box_pixels(480, 360).astype(int):  # tags drawn beside each box
+            near = (slice(max(0, y - 60), y + 30), slice(max(0, x - 90), x + 90))
+            assert np.abs(labelled[near] - raw[near]).max() > 100
+    finally:
+        session_world.close()
+    s = study.StudySession(study.CR5, tmp_path, "S01", seed=1, per_condition=1)
+    goal = s.spec.goal
+    assert f"move to Goal {goal}, {GOAL_DESCRIPTIONS['cr5'][goal]}." in s.instructions()
+    s.close()
+    assert "Goal 0, the orange box on the left" in live.goal_legend("cr5", 2)
+    # the paper's scene figure (notebook 04) keeps its colours
+    assert arm.ArmWorld.__init__.__defaults__[-1] == arm.FIGURE_GOAL_COLOURS

@@ -14,6 +14,17 @@ from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
 
 COHORT_SIZES = {"plane": 20, "cr5": 15}  # participants in the paper's studies: §IV-A and §V-A
 
+# How each goal looks in the study apps, for every instruction that names one: the 2D view labels its circles,
+# the CR5 camera shows two boxes (colours: ``lsa.sim.worlds.arm.STUDY_GOAL_COLOURS``; Goal 0 is on the left).
+GOAL_DESCRIPTIONS = {"plane": ("the upper circle", "the lower circle"),
+                     "cr5": ("the orange box on the left", "the blue box on the right")}
+
+
+def goal_name(study: str, goal: int) -> str:
+    """A goal as the participant is told it: "Goal 0, the orange box on the left"."""
+    described = GOAL_DESCRIPTIONS.get(study, ())
+    return f"Goal {goal}, {described[goal]}" if goal < len(described) else f"Goal {goal}"
+
 
 @dataclass(frozen=True)
 class TrialSpec:

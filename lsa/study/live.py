@@ -17,6 +17,7 @@ it, and keeps keys from reaching JupyterLab while it does.
 from __future__ import annotations
 
 import asyncio
+import html
 import os
 import tempfile
 from pathlib import Path
@@ -27,13 +28,25 @@ from ipycanvas import Canvas, hold_canvas
 
 from lsa.core.assist import SharedAutonomy
 from lsa.data import logs, paths
-from lsa.data.protocol import Participant
+from lsa.data.protocol import Participant, goal_name
 from lsa.sim.trial import Trial
 from lsa.study import joystick as js
 from lsa.study.download import ExportButton
-from lsa.study.session import StudyDesign, StudySession, run_session
+from lsa.study.session import (
+    RATING_RANGE,
+    StudyDesign,
+    StudySession,
+    has_resume_code,
+    issue_resume_code,
+    resume_code_matches,
+    run_session,
+)
 
 GOAL_COLOURS = ("#6a4c93", "#1982c4", "#8ac926", "#ff924c")
+
+
+class _Refused(Exception):
+    """An ID the participant app will not open; its text is the message the participant reads."""
 
 
 def headless() -> bool:
@@ -116,6 +129,10 @@ class PlaneView:
     def clear_trail(self):
         self.trail = []
 
+    def captions(self) -> list:
+        """Lines under the view: none, the canvas labels its goals itself."""
+        return []
+
     def placeholder(self) -> None:
         """The layout before any trial: walls, goals and the start, no agent."""
         self.clear_trail()
@@ -180,32 +197,47 @@ class ArmView:
 
     Rendering costs ~21 ms at 480×360 here, so it runs every ``every``-th control
     frame (15 frames/s at 30 Hz control); the loop itself stays at 30 Hz. CSS shows
-    the picture at ``width_px``.
+    the picture at ``width_px``. TinyRenderer draws no debug text, so the goal labels are
+    written onto each picture here, and ``legend`` says under it which box is which.
     """
 
     every = 2
 
-    def __init__(self, preset, size=(480, 360), width_px: int = 640):
-        self.size, self.count = size, 0
+    def __init__(self, design, size=(480, 360), width_px: int = 640):
+        self.design, self.size, self.count = design, size, 0
         height_px = int(width_px * size[1] / size[0])
         self.image = w.Image(format="jpeg", layout={"width": f"{width_px}px", "height": f"{height_px}px"})
         self.keys = js.KeyCapture()
         self.widget = self.keys.overlay(self.image)
         # as wide as the picture and never wider: a longer line would push the controls sideways
         self.overlay_text = w.HTML(layout={"min_height": "3em", "width": f"{width_px}px"})
+        self.legend = w.HTML(goal_legend(design.name, len(design.preset.goals)), layout={"width": f"{width_px}px"})
         self.frames_drawn = 0
 
     def clear_trail(self):
         self.count = 0
 
-    def placeholder(self) -> None:
-        """A plain picture with a caption before the first trial (never a broken-image icon)."""
-        from PIL import Image, ImageDraw, ImageFont
+    def captions(self) -> list:
+        """Lines under the view: which box is which goal."""
+        return [self.legend]
 
-        picture = Image.new("RGB", self.size, "#f2efe9")
-        ImageDraw.Draw(picture).text((24, self.size[1] // 2 - 12), "The camera view appears when the trial starts.",
-                                     fill="#444", font=ImageFont.load_default(size=20))
+    def placeholder(self) -> None:
+        """The scene at its start, labelled, with a caption (never a broken-image icon)."""
+        world = self.design.make_world(self.design.preset)
+        try:
+            world.reset(seed=0)
+            picture = self._picture(world)
+        finally:
+            world.close()
+        _banner(picture, "The trial starts when you press Start trial.")
         self._show(picture)
+
+    def _picture(self, world):
+        from PIL import Image
+
+        picture = Image.fromarray(world.render(*self.size))
+        label_goals(picture, world.goal_box_pixels(*self.size))
+        return picture
 
     def _show(self, picture) -> None:
         import io
@@ -215,12 +247,10 @@ class ArmView:
         self.image.value = buf.getvalue()
 
     def draw(self, state, goals, overlay: dict | None = None, world=None) -> None:
-        from PIL import Image
-
         self.count += 1
         if world is None or (self.count - 1) % self.every:
             return
-        self._show(Image.fromarray(world.render(*self.size)))
+        self._show(self._picture(world))
         self.frames_drawn += 1
         s = np.asarray(state) * 1000
         text = f"tool point x {s[0]:.0f}, y {s[1]:.0f}, z {s[2]:.0f} mm"
@@ -231,8 +261,53 @@ class ArmView:
         self.overlay_text.value = f"<small>{text}</small>"
 
 
-def make_view(preset):
-    return PlaneView(preset) if preset.dim == 2 else ArmView(preset)
+def _font(size: int):
+    from PIL import ImageFont
+
+    return ImageFont.load_default(size=size)
+
+
+def label_goals(picture, pixels) -> None:
+    """Write "Goal i" beside each goal box of a camera picture, on a white tag with a leader line. The boxes
+    stand a few pixels apart, so Goal 0 (the left one) is labelled to its left and the others to their right."""
+    from PIL import ImageDraw
+
+    draw, font = ImageDraw.Draw(picture), _font(max(12, picture.size[0] // 30))
+    for i, (x, y) in enumerate(pixels):
+        text = f"Goal {i}"
+        left, top, right, bottom = draw.textbbox((0, 0), text, font=font)
+        width, height = right - left, bottom - top
+        tx = x - 28 - width if i == 0 else x + 28
+        ty = y - 34 - height if i == 0 else y - 6
+        draw.line([(x, y - 2), (tx + (width if i == 0 else 0), ty + height)], fill="#222", width=2)
+        draw.rectangle([tx - 4, ty - 3, tx + width + 4, ty + height + 5], fill="#ffffff", outline="#222")
+        draw.text((tx - left, ty - top), text, fill="#111", font=font)
+
+
+def _banner(picture, text: str) -> None:
+    from PIL import ImageDraw
+
+    draw, font = ImageDraw.Draw(picture), _font(max(12, picture.size[0] // 30))
+    draw.rectangle([0, 0, picture.size[0], picture.size[1] // 9], fill="#f2efe9")
+    draw.text((12, 8), text, fill="#333", font=font)
+
+
+def goal_legend(study: str, n_goals: int) -> str:
+    """One caption line naming each goal as the instructions do, with a swatch of its colour."""
+    colours = {"cr5": _study_box_colours(), "plane": GOAL_COLOURS}.get(study, GOAL_COLOURS)
+    items = [f"<span style='display:inline-block;width:0.9em;height:0.9em;background:{colours[i % len(colours)]};"
+             f"vertical-align:middle;border:1px solid #333'></span> {goal_name(study, i)}" for i in range(n_goals)]
+    return "<div style='font-size:14px'>" + " &nbsp;·&nbsp; ".join(items) + "</div>"
+
+
+def _study_box_colours() -> tuple[str, ...]:
+    from lsa.sim.worlds.arm import STUDY_GOAL_COLOURS
+
+    return tuple("#" + "".join(f"{round(c * 255):02x}" for c in rgba[:3]) for rgba in STUDY_GOAL_COLOURS)
+
+
+def make_view(design: StudyDesign):
+    return PlaneView(design.preset) if design.preset.dim == 2 else ArmView(design)
 
 
 def _gamepad_line(gamepad: js.GamepadJoystick) -> w.HTML:
@@ -307,13 +382,14 @@ class PlayApp:
     def __init__(self, design: StudyDesign, lam: float = 5.0, goal: int = 1, overlay: bool = False,
                  stand_in: js.Joystick | None = None, seconds: float = 8.0):
         self.design, self.preset = design, design.preset
-        self.view = make_view(self.preset)
+        self.view = make_view(design)
         self.joystick, input_widgets = input_joystick(self.preset.dim, self.view.keys)
         self.stand_in = stand_in or js.toward_goal()
         self.headless_seconds = seconds
         self.lam = w.Dropdown(options=[(f"λ = {v:g}", v) for v in self.preset.lambdas], value=lam,
                               description="robot's λ", style=WIDE, layout={"width": "auto"})
-        self.goal = w.Dropdown(options=[(f"Goal {i}", i) for i in range(len(self.preset.goals))], value=goal,
+        self.goal = w.Dropdown(options=[(goal_name(design.name, i), i) for i in range(len(self.preset.goals))],
+                               value=goal,
                                description="your goal (the robot is not told)", style=WIDE,
                                layout={"width": "auto"})
         self.overlay = w.Checkbox(value=overlay, description="teaching overlay (belief, β, choices)",
@@ -325,7 +401,8 @@ class PlayApp:
         self.task: asyncio.Task | None = None
         self.trial: Trial | None = None
         # the view's column keeps its full width; the controls take what is left
-        view_column = w.VBox([self.view.widget, self.view.overlay_text], layout={"flex": "0 0 auto"})
+        view_column = w.VBox([self.view.widget, *self.view.captions(), self.view.overlay_text],
+                             layout={"flex": "0 0 auto"})
         controls = w.VBox([self.lam, self.goal, self.overlay, self.button, self.status, *input_widgets],
                           layout={"flex": "1 1 auto", "min_width": "22em"})
         self.widget = w.VBox([w.HBox([view_column, controls], layout={"flex_flow": "row wrap"}),
@@ -402,12 +479,69 @@ class PlayApp:
 
 
 ANSWER_FIRST = "Please answer both questions, then press Continue."
+RATE_FIRST = "Please give both ratings first: move each slider (drag it, or click it and use the arrow keys)."
+QUESTION = "<div style='font-size:14px;margin:0.4em 0 0.2em 0'><b>{}</b></div>"
+
+
+class Rating:
+    """One 1–10 rating as a participant gives it: the question on its own line, a slider across the full width
+    with both ends labelled, and no answer until the participant moves the slider (mouse or arrow keys) or
+    confirms where it starts with its button. So an untouched default can never be submitted as a rating."""
+
+    def __init__(self, question: str, low: str, high: str, name: str):
+        lo, hi = RATING_RANGE
+        self.start = (lo + hi) // 2
+        self.slider = w.IntSlider(self.start, lo, hi, readout=False, continuous_update=True,
+                                  layout={"width": "auto", "flex": "1 1 auto", "min_width": "12em"})
+        self.keep = w.Button(description=f"{self.start} is my answer", layout={"width": "max-content"})
+        self.readout = w.HTML()
+        self.answered, self._quiet = False, False
+        self.slider.observe(self._moved, "value")
+        self.keep.on_click(lambda _: self._set())
+        ends = [w.HTML(f"<small>{text}</small>", layout={"flex": "0 0 auto", "margin": "0 0.5em"})
+                for text in (f"{lo} = {low}", f"{hi} = {high}")]
+        self.widget = w.VBox([w.HTML(QUESTION.format(question)),
+                              w.HBox([ends[0], self.slider, ends[1]], layout={"width": "100%", "align_items": "center"}),
+                              w.HBox([self.readout, self.keep], layout={"align_items": "center"})],
+                             layout={"width": "100%"})
+        self.widget.add_class(name)
+        self.reset()
+
+    @property
+    def value(self) -> int | None:
+        """The rating given, or None while the participant has not given one."""
+        return int(self.slider.value) if self.answered else None
+
+    def reset(self) -> None:
+        self._quiet = True  # putting the handle back is not an answer
+        self.slider.value = self.start
+        self._quiet = False
+        self.answered = False
+        self._render()
+
+    def _moved(self, _) -> None:
+        if not self._quiet:
+            self._set()
+
+    def _set(self) -> None:
+        self.answered = True
+        self._render()
+
+    def _render(self) -> None:
+        self.keep.layout.display = "none" if self.answered else None
+        self.readout.value = (f"Your rating: <b>{self.slider.value}</b>" if self.answered else
+                              "<span style='color:#b00'>Not rated yet</span>: drag the slider, or click it and "
+                              "use the arrow keys;&nbsp;")
 
 
 class StudyApp:
     """Runs a participant through a study design: ID entry, instructions, trials,
     midpoint questions, ratings; each trial logged when it ends. No overlay, ever:
     participants never see λ or the belief.
+
+    Each new participant is shown a resume code when their session starts (only its salted hash is kept, in
+    their folder: ``lsa.study.session.issue_resume_code``); opening an ID that already has a session needs
+    that code, so nobody at the app can open, extend or export someone else's session.
 
     ``stand_in`` answers everything when headless (no frontend). ``buttons`` is the
     row beside the ID; other tools may add theirs to it.
@@ -418,52 +552,74 @@ class StudyApp:
         self.design, self.preset = design, design.preset
         self.root = Path(root) if root is not None else log_root()
         self.stand_in, self.per_condition = stand_in, per_condition
-        self.view = make_view(self.preset)
+        self.view = make_view(design)
         self.view.placeholder()
         self.joystick, input_widgets = input_joystick(self.preset.dim, self.view.keys)
         self.participant = w.Text(description="Participant ID", placeholder="e.g. P07 (no names)", style=WIDE)
         self.resume = w.Checkbox(description="resume this participant (continue an ID that has trials)",
                                  indent=False, layout={"width": "auto"})
+        self.code = w.Password(description="resume code", placeholder="e.g. ABCD-EFGH", style=WIDE,
+                               layout={"width": "16em"})
         self.begin = w.Button(description="Begin session", button_style="primary")
         self.buttons = w.HBox([self.begin])
         self.message = w.HTML(layout={"min_height": "1.6em"})
         self.saved = w.HTML(layout={"min_height": "1.4em"})
+        self.code_line = w.HTML()
         self.go = w.Button(description="Start trial", icon="play", button_style="primary",
                            layout={"display": "none"})
-        self.q_understood = w.ToggleButtons(options=[("Yes", True), ("No", False)], value=None,
-                                            description="Did the robot understand your intention?", style=WIDE)
-        self.q_goal = w.ToggleButtons(options=[(f"Goal {i}", i) for i in range(len(self.preset.goals))],
-                                      value=None, description="What goal did the robot infer?", style=WIDE)
+        goals = [(f"Goal {i}", i) for i in range(len(self.preset.goals))]
+        self.q_understood = w.ToggleButtons(options=[("Yes", True), ("No", False)], value=None)
+        self.q_goal = w.ToggleButtons(options=goals, value=None)
         self.q_submit = w.Button(description="Continue", button_style="success", disabled=True,
                                  tooltip=ANSWER_FIRST)
         self.q_hint = w.HTML(f"<small>{ANSWER_FIRST}</small>")
         for question in (self.q_understood, self.q_goal):
             question.observe(self._answered, "value")
-        self.questions = w.VBox([self.q_understood, self.q_goal, w.HBox([self.q_submit, self.q_hint])],
+        # each question on its own line above its buttons: a label beside them was cut off on a laptop
+        self.questions = w.VBox([w.HTML(QUESTION.format("Did the robot understand your intention?")),
+                                 self.q_understood, w.HTML(QUESTION.format("What goal did the robot infer?")),
+                                 self.q_goal, w.HBox([self.q_submit, self.q_hint], layout={"flex_flow": "row wrap"})],
                                 layout={"display": "none"})
-        self.r_intuitive = w.IntSlider(5, 1, 10, description="How intuitive was the robot's behavior? (1–10)",
-                                       style=WIDE, layout={"width": "32em"})
-        self.r_collab = w.IntSlider(5, 1, 10, description="How well did you collaborate with the robot? (1–10)",
-                                    style=WIDE, layout={"width": "32em"})
+        self.r_intuitive = Rating("How intuitive was the robot's behavior?", "not at all", "very",
+                                  "lsa-r-intuitive")
+        self.r_collab = Rating("How well did you collaborate with the robot?", "very poorly", "very well",
+                               "lsa-r-collab")
         self.r_submit = w.Button(description="Submit ratings", button_style="success")
-        self.ratings = w.VBox([self.r_intuitive, self.r_collab, self.r_submit], layout={"display": "none"})
-        self.begin.on_click(lambda _: self.start(self.participant.value.strip(), resume=self.resume.value))
-        self.form = w.HBox([self.participant, self.resume, self.buttons])
-        self.export = ExportButton(lambda: self.session)
-        self.widget = w.VBox([self.form, self.message, self.saved,
-                              w.HBox([self.view.widget, w.VBox([self.go, self.questions, self.ratings,
-                                                                 *input_widgets])]), self.export.widget])
+        self.r_hint = w.HTML()
+        self.ratings = w.VBox([self.r_intuitive.widget, self.r_collab.widget,
+                               w.HBox([self.r_submit, self.r_hint], layout={"flex_flow": "row wrap"})],
+                              layout={"display": "none", "width": "100%"})
+        self.begin.on_click(lambda _: self.start(self.participant.value.strip(), resume=self.resume.value,
+                                                 code=self.code.value))
+        self.form = w.HBox([self.participant, self.resume, self.code, self.buttons],
+                           layout={"flex_flow": "row wrap", "align_items": "center"})
+        self.export = ExportButton(self._own_session)
+        # the controls wrap under the view when the page is narrow, and take the width left beside it otherwise
+        controls = w.VBox([self.go, self.questions, self.ratings, *input_widgets],
+                          layout={"flex": "1 1 22em", "min_width": "22em", "max_width": "48em"})
+        self.widget = w.VBox([self.form, self.message, self.code_line, self.saved,
+                              w.HBox([w.VBox([self.view.widget, *self.view.captions()], layout={"flex": "0 0 auto"}),
+                                      controls], layout={"flex_flow": "row wrap"}),
+                              self.export.widget])
         for widget, name in ((self.view.widget, "lsa-study-view"), (self.participant, "lsa-study-id"),
-                             (self.resume, "lsa-study-resume"), (self.begin, "lsa-study-begin"),
+                             (self.resume, "lsa-study-resume"), (self.code, "lsa-study-code"),
+                             (self.begin, "lsa-study-begin"), (self.code_line, "lsa-study-resume-code"),
                              (self.go, "lsa-study-go"), (self.message, "lsa-study-message"),
                              (self.saved, "lsa-study-saved"), (self.q_understood, "lsa-q-understood"),
                              (self.q_goal, "lsa-q-goal"), (self.q_submit, "lsa-q-submit"),
-                             (self.r_submit, "lsa-r-submit")):
+                             (self.questions, "lsa-q-box"), (self.ratings, "lsa-r-box"),
+                             (self.r_submit, "lsa-r-submit"), (self.r_hint, "lsa-r-hint")):
             widget.add_class(name)
         self.session: StudySession | None = None
         self.task: asyncio.Task | None = None
         self.clock = FrameClock(self.preset.dt)
         self.frame_rates: list[float] = []
+
+    def _own_session(self) -> StudySession | None:
+        """The session this page opened, for export, and only while the form still names its participant."""
+        if self.session is None or self.participant.value.strip() != self.session.participant:
+            return None
+        return self.session
 
     def _answered(self, _=None) -> None:
         ready = self.q_understood.value is not None and self.q_goal.value is not None
@@ -471,35 +627,63 @@ class StudyApp:
         self.q_hint.value = "" if ready else f"<small>{ANSWER_FIRST}</small>"
 
     def _refuse(self, text: str) -> None:
-        self.message.value = f"<b style='color:#b00'>{text}</b>"
+        self.message.value = f"<b style='color:#b00'>{html.escape(text)}</b>"
 
-    def _taken(self, participant: str) -> str:
-        # read only, without the writer's lock: another app may still hold this participant
-        done = logs.completed_trials(Path(self.root) / self.design.name / participant)
-        return (f"ID {participant} already has {len(done)} saved trial(s). Tick “resume this participant” to "
-                f"continue at trial {max(done) + 1}, or enter a new ID.")
+    def _access(self, folder: Path, participant: str, resume: bool, code: str) -> bool:
+        """Whether opening ``participant`` resumes a session, after checking the person may (``_Refused`` says
+        why not). An ID with trials or a resume code is someone's session: only its resume code opens it."""
+        done = logs.completed_trials(folder)  # read only, without the lock: another app may hold it
+        if not (done or has_resume_code(folder)):
+            return False
+        if not resume:
+            saved = f"already has {len(done)} saved trial(s)" if done else "is already in use"
+            raise _Refused(f"ID {participant} {saved}. Tick “resume this participant” and enter its resume code "
+                           "to continue it, or enter a new ID.")
+        if not has_resume_code(folder):
+            raise _Refused(f"ID {participant} has no resume code on file (its session began before the app gave "
+                           "codes), so it cannot be resumed here: ask the experimenter, or enter a new ID.")
+        if not code.strip():
+            raise _Refused(f"Enter the resume code you were given when ID {participant} began, then press "
+                           "Begin session again.")
+        if not resume_code_matches(folder, code):
+            raise _Refused(f"That resume code does not open ID {participant}. Check it (letters and digits, as "
+                           "shown when the session began), or ask the experimenter.")
+        return True
 
     def _lock_form(self, locked: bool) -> None:
-        for widget in (self.participant, self.resume, self.begin):
+        for widget in (self.participant, self.resume, self.code, self.begin):
             widget.disabled = locked
 
-    def start(self, participant: str, resume: bool = False, seed: int | None = None):
-        """Open the participant's session (a message on the form if the ID is refused) and run it."""
+    def start(self, participant: str, resume: bool = False, seed: int | None = None, code: str = ""):
+        """Open the participant's session (a message on the form if the ID is refused) and run it.
+
+        Live, an ID that already has a session opens only with ``resume`` and its resume ``code``; a new one
+        gets a code, shown on the form. Headless runs (a stand-in in a temporary folder) need none."""
         if self.task is not None and not self.task.done():
             return self.task  # one session at a time (Begin is disabled meanwhile)
         if self.session is not None:  # free the previous participant's folder (it holds a writer lock)
             self.session.close()
+        self.session, self.code_line.value = None, ""  # a refused ID leaves nothing of anyone's to export
+        self.code.value = ""
+        issued = None
         try:
             if not participant:
                 raise ValueError("Enter a participant ID first (letters then digits, e.g. P07; never a name).")
-            self.session = StudySession(self.design, self.root, participant, seed=seed, resume=resume,
-                                        synthetic=headless(), per_condition=self.per_condition)
-        except logs.LogError as exc:
-            if headless():
-                raise
-            self._refuse(self._taken(participant) if "already has" in str(exc) and not resume else str(exc))
+            folder = logs.participant_folder(self.root, self.design.name, participant)
+            resumed = resume if headless() else self._access(folder, participant, resume, code)
+            session = StudySession(self.design, self.root, participant, seed=seed, resume=resumed,
+                                   synthetic=headless(), per_condition=self.per_condition)
+            if not headless() and not resumed:
+                try:
+                    issued = issue_resume_code(folder)
+                except logs.LogError:  # someone opened this ID between the check and the lock
+                    session.close()
+                    raise _Refused(f"ID {participant} was just taken by another session; enter a new ID.") from None
+            self.session = session
+        except _Refused as exc:
+            self._refuse(str(exc))
             return None
-        except ValueError as exc:
+        except (logs.LogError, ValueError) as exc:
             if headless():
                 raise
             self._refuse(str(exc)[0].upper() + str(exc)[1:])
@@ -508,8 +692,16 @@ class StudyApp:
             if self.stand_in is None:
                 raise RuntimeError("headless: give StudyApp a stand_in participant")
             return run_session(self.session, self.stand_in)
+        if issued:
+            self.code_line.value = (f"<div style='font-size:15px;padding:4px 8px;background:#fff6d6;"
+                                    f"border:1px solid #c9a227;display:inline-block'>Your resume code: "
+                                    f"<b style='font-family:monospace;font-size:17px'>{issued}</b>. Write it down: "
+                                    f"with your ID it continues this session after a break or a reload. It is "
+                                    f"shown only now.</div>")
         self._lock_form(True)
-        self.saved.value = ""
+        done = self.session.position
+        self.saved.value = (f"Resumed: your {done} saved trial(s) are kept; this session continues at trial "
+                            f"{done + 1}." if resumed and done else "")
         self.task = asyncio.get_event_loop().create_task(self._run())
         self.task.add_done_callback(self._ended)
         return self.task
@@ -519,7 +711,7 @@ class StudyApp:
         if not task.cancelled() and task.exception() is not None:
             err = task.exception()
             self._refuse(f"The session stopped: {type(err).__name__}: {err}. Saved trials are kept; "
-                         "tick resume to continue.")
+                         "tick resume and enter your resume code to continue.")
 
     @staticmethod
     def _show(box, shown: bool):
@@ -555,17 +747,30 @@ class StudyApp:
                 self.view.keys.take_focus()
                 await self._play(session, trial)
                 if session.spec.rate:
-                    self.message.value = "Please rate this trial."
-                    self._show(self.ratings, True)
-                    await self._click(self.r_submit)
-                    session.rate(self.r_intuitive.value, self.r_collab.value)
-                    self._show(self.ratings, False)
+                    await self._rate(session)
                 path = session.finish_trial()
                 done = session.position
                 self.saved.value = f"<span style='color:#2a7a2a'>✔ Trial {done} of {len(session.specs)} saved ({path.name}).</span>"
+            self.code_line.value = ""  # a finished session has nothing left to resume
             self.message.value = f"<b>Session complete: all {len(session.specs)} trials saved. Thank you!</b>"
         finally:
             self._lock_form(False)
+
+    async def _rate(self, session: StudySession) -> None:
+        """The ratings after a trial: Submit takes them only once both are given, else says what is missing."""
+        self.message.value = ("Please rate this trial. (If this page is reloaded now, this trial is played again "
+                              "after you resume; your saved trials are kept.)")
+        for rating in (self.r_intuitive, self.r_collab):
+            rating.reset()
+        self.r_hint.value = ""
+        self._show(self.ratings, True)
+        while True:
+            await self._click(self.r_submit)
+            if self.r_intuitive.value is not None and self.r_collab.value is not None:
+                break
+            self.r_hint.value = f"<b style='color:#b00'>{RATE_FIRST}</b>"
+        session.rate(self.r_intuitive.value, self.r_collab.value)
+        self._show(self.ratings, False)
 
     async def _play(self, session: StudySession, trial: Trial):
         async for lateness in self.clock.frames():

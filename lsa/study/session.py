@@ -13,6 +13,11 @@ protocol shows them (which goal to reach, the questions).
 
 from __future__ import annotations
 
+import hashlib
+import hmac
+import json
+import os
+import secrets
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,7 +28,7 @@ from lsa.core.assist import SharedAutonomy
 from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
 from lsa.data import __version__
 from lsa.data.logs import SESSION_FILE, LogError, TrialLogger, read_session, write_session
-from lsa.data.protocol import Participant, TrialSpec, cr5_protocol, plane_protocol
+from lsa.data.protocol import Participant, TrialSpec, cr5_protocol, goal_name, plane_protocol
 from lsa.sim.stick import user_input
 from lsa.sim.trial import Trial
 from lsa.sim.worlds.base import World
@@ -46,15 +51,59 @@ def _plane_world(preset):
 
 
 def _arm_world(preset):
-    from lsa.sim.worlds.arm import ArmWorld
+    from lsa.sim.worlds.arm import STUDY_GOAL_COLOURS, ArmWorld
 
-    return ArmWorld(preset)
+    return ArmWorld(preset, goal_colours=STUDY_GOAL_COLOURS)
 
 
 PLANE = StudyDesign("plane", PAPER_2D, _plane_world, plane_protocol)
 CR5 = StudyDesign("cr5", PAPER_CR5, _arm_world, cr5_protocol)
 
 RATING_RANGE = (1, 10)
+
+# The participant app gives each new participant a resume code and keeps only a salted hash of it in a hidden
+# file of their folder (hidden files are never data: not read, not exported). Resuming an ID asks for the code,
+# so nobody at the app can open, extend or export another participant's session by typing their ID.
+RESUME_FILE = ".lsa-resume-code.json"
+RESUME_ALPHABET = "ABCDEFGHJKLMNPQRSTUVWXYZ23456789"  # no 0/O or 1/I to misread
+RESUME_LENGTH = 8  # 32**8 ≈ 1.1e12 codes, each guess one slow PBKDF2
+RESUME_ITERATIONS = 200_000
+
+
+def _code_hash(code: str, salt: bytes, iterations: int) -> str:
+    normal = code.strip().upper().replace("-", "").replace(" ", "")
+    return hashlib.pbkdf2_hmac("sha256", normal.encode(), salt, iterations).hex()
+
+
+def issue_resume_code(folder) -> str:
+    """A new resume code for a participant folder; only its salted hash is written, and never over an
+    existing one (LogError). Returns the code, formatted ``ABCD-EFGH``, to show the participant once."""
+    code = "".join(secrets.choice(RESUME_ALPHABET) for _ in range(RESUME_LENGTH))
+    salt = secrets.token_bytes(16)
+    text = json.dumps({"scheme": "pbkdf2_sha256", "iterations": RESUME_ITERATIONS, "salt": salt.hex(),
+                       "hash": _code_hash(code, salt, RESUME_ITERATIONS)})
+    path = Path(folder) / RESUME_FILE
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+    except FileExistsError:
+        raise LogError(f"{path}: this participant already has a resume code") from None
+    with os.fdopen(fd, "w") as fh:
+        fh.write(text)
+    return f"{code[:4]}-{code[4:]}"
+
+
+def has_resume_code(folder) -> bool:
+    return (Path(folder) / RESUME_FILE).exists()
+
+
+def resume_code_matches(folder, code: str) -> bool:
+    """Whether ``code`` is the folder's resume code (False when it has none, or the file is damaged)."""
+    try:
+        stored = json.loads((Path(folder) / RESUME_FILE).read_text())
+        expected, salt, iterations = stored["hash"], bytes.fromhex(stored["salt"]), int(stored["iterations"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return False
+    return hmac.compare_digest(_code_hash(code, salt, iterations), expected)
 
 
 class StudySession:
@@ -138,9 +187,7 @@ class StudySession:
     def instructions(self) -> str:
         """What the participant is told before the trial: which goal to reach, nothing else."""
         spec = self.spec
-        where = " (the upper one on screen)" if self.design.name == "plane" and spec.goal == 0 else \
-            " (the lower one on screen)" if self.design.name == "plane" else ""
-        return f"Trial {spec.trial} of {len(self.specs)}: move to Goal {spec.goal}{where}."
+        return f"Trial {spec.trial} of {len(self.specs)}: move to {goal_name(self.design.name, spec.goal)}."
 
     def begin_trial(self) -> Trial:
         spec = self.spec

@@ -35,6 +35,13 @@ MAX_LEAD = 0.005  # m: the reference waits for a tool that cannot follow (no win
 # (up the picture); ``lsa.study.joystick.KeyboardJoystick.KEYS_ARM`` maps the arrows to match.
 CAMERA = {"eye": (0.50, -0.82, 0.98), "target": (0.50, -0.03, 0.42), "up": (0, 0, 1), "fov": 45.0}
 
+# Goal box colours (RGBA). The scene figure (notebook 04, ``fig:robot_setup`` (a)) keeps its purple and blue;
+# the study apps use Okabe-Ito orange and blue, which stay apart under every common colour-vision deficiency
+# (purple and blue both read as blue to protan and deutan eyes). ``lsa.data.protocol.GOAL_DESCRIPTIONS`` names
+# the study colours in the instructions.
+FIGURE_GOAL_COLOURS = ((0.42, 0.30, 0.58, 1.0), (0.10, 0.51, 0.77, 1.0))
+STUDY_GOAL_COLOURS = ((230 / 255, 159 / 255, 0.0, 1.0), (0.0, 114 / 255, 178 / 255, 1.0))
+
 
 @contextlib.contextmanager
 def _quiet_c_output():
@@ -64,7 +71,7 @@ with _quiet_c_output():  # pybullet prints a build-time banner on import (an ala
 class ArmWorld(World):
     """The CR5 world with ``reset(seed=...)`` / ``step(action)`` like every world."""
 
-    def __init__(self, preset: StudyPreset = PAPER_CR5, gui: bool = False):
+    def __init__(self, preset: StudyPreset = PAPER_CR5, gui: bool = False, goal_colours=FIGURE_GOAL_COLOURS):
         if preset.dim != 3:
             raise ValueError(f"ArmWorld needs a 3D preset, got {preset.dim}-D {preset.name!r}")
         super().__init__(preset)
@@ -75,6 +82,7 @@ class ArmWorld(World):
         self.substeps = max(1, int(round(PHYSICS_HZ * preset.dt)))
         self.client.setTimeStep(preset.dt / self.substeps)
         self.client.setGravity(0, 0, -9.81)
+        self.goal_colours = tuple(goal_colours)
         self._build_scene()
         self.q_home = cr5.solve_ik(cr5.HOME_GUESS, preset.start_array(), cr5.TOOL_DOWN, iterations=30)
         self.lo = np.asarray(preset.workspace_lo, dtype=float)
@@ -93,11 +101,16 @@ class ArmWorld(World):
         table_col = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half)
         table_vis = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=half, rgbaColor=[0.76, 0.65, 0.52, 1])
         c.createMultiBody(0, table_col, table_vis, basePosition=[0.70, 0.0, TABLE_TOP / 2])
-        colours = ([0.42, 0.30, 0.58, 1], [0.10, 0.51, 0.77, 1])
-        for goal, colour in zip(self.goals, colours, strict=False):
+        for goal, colour in zip(self.goals, self.goal_colours, strict=False):
             # visual only: the tool point may enter a goal region without pushing the box away
             vis = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=[BOX_SIZE / 2] * 3, rgbaColor=colour)
             c.createMultiBody(0, -1, vis, basePosition=[goal[0], goal[1], TABLE_TOP + BOX_SIZE / 2])
+
+    def goal_box_pixels(self, width: int = 320, height: int = 240) -> np.ndarray:
+        """Pixel (column, row) of the top centre of each goal box in ``render``'s picture: where a label goes
+        (TinyRenderer draws no debug text, so the app writes the labels onto the picture itself)."""
+        tops = np.column_stack([self.goals[:, :2], np.full(len(self.goals), TABLE_TOP + BOX_SIZE)])
+        return self.project(tops, width, height)
 
     def _reset(self, rng):
         for j, qj in enumerate(self.q_home):
