@@ -1,0 +1,82 @@
+"""The ordinal rating model (lsa.stats.ratings): statsmodels' probabilities, recovery on SYNTHETIC ratings drawn
+from known coefficients, and features computed from frames as defined."""
+
+import os
+
+import numpy as np
+import pandas as pd
+import pytest
+from conftest import cr5_data_dir
+
+from lsa.stats import paperdata, ratings
+
+
+def _synthetic(n=600, seed=0):
+    """SYNTHETIC rated trials: features drawn at random, ratings drawn from a known ordinal model."""
+    rng = np.random.default_rng(seed)
+    table = pd.DataFrame({"participant": [f"S{i % 30:02d}" for i in range(n)], "lam": rng.integers(0, 2, n) * 1.0,
+                          "agreement": rng.random(n), "pushing": rng.random(n),
+                          "log_duration": rng.standard_normal(n), "log_effort": rng.standard_normal(n)})
+    truth = ratings.RatingModel("intuitiveness", ratings.FEATURES, np.array([2.0, -1.0, 0.0, -0.8, -2.0,
+                                *np.log(np.full(8, 0.6))]), ratings.LEVELS.astype(float))
+    table["intuitiveness"] = truth.sample(table, rng)
+    return table, truth
+
+
+def test_probabilities_match_statsmodels_predict():
+    from statsmodels.miscmodels.ordinal_model import OrderedModel
+
+    table, _ = _synthetic()
+    model = ratings.fit_rating(table, "intuitiveness")
+    codes = pd.Categorical(table["intuitiveness"].astype(int), categories=ratings.LEVELS, ordered=True)
+    theirs = OrderedModel(codes, table[list(ratings.FEATURES)].to_numpy(float), distr="logit").predict(model.params)
+    ours = model.probabilities(table)
+    np.testing.assert_allclose(ours, theirs, atol=1e-12)
+    np.testing.assert_allclose(ours.sum(axis=1), 1.0, atol=1e-12)
+
+
+def test_fit_recovers_known_coefficients_from_synthetic_ratings():
+    table, truth = _synthetic(n=3000, seed=1)
+    fitted = ratings.fit_rating(table, "intuitiveness")
+    np.testing.assert_allclose(fitted.params[:4], truth.params[:4], atol=0.25)
+    # on fresh features the fitted model expects what the true one does (the training draws' own noise, about
+    # 0.1 points here, is the most it may be off by, with room)
+    fresh, _ = _synthetic(n=3000, seed=2)
+    assert abs(fitted.expected(fresh).mean() - truth.expected(fresh).mean()) < 0.2
+
+
+def test_trial_features_from_frames():
+    trials = pd.DataFrame({"participant": ["A", "A"], "trial": [1, 2], "true_goal": [0, 1],
+                           "duration": [1.0, np.e], "control_effort": [2.0, 2.0]})
+    frames = pd.DataFrame({"participant": ["A"] * 5, "trial": [1, 1, 1, 2, 2], "theta_star": [0, 1, 0, 1, 1],
+                           "a_h_x": [0.0, 0.3, 0.0, 0.0, -0.1], "a_h_y": [0.0, 0.0, 0.0, 0.0, 0.0]})
+    out = ratings.trial_features(trials, frames)
+    assert out["agreement"].tolist() == pytest.approx([2 / 3, 1.0])
+    assert out["pushing"].tolist() == pytest.approx([1 / 3, 0.5])
+    assert out["log_duration"].tolist() == pytest.approx([-1.0, 1.0])  # log 1 and log e, standardised
+    assert out["log_effort"].isna().all()  # no spread to standardise by
+
+
+def test_bad_input_is_named():
+    table, _ = _synthetic(n=12)
+    with pytest.raises(ValueError, match="too few"):
+        ratings.fit_rating(table, "intuitiveness")
+    with pytest.raises(ValueError, match="'collaboration'"):
+        ratings.fit_rating(table, "collaboration")
+    with pytest.raises(ValueError, match="a_h_"):
+        ratings.trial_features(table, pd.DataFrame({"participant": [], "trial": [], "theta_star": []}))
+
+
+DATA = cr5_data_dir()
+
+
+@pytest.mark.skipif(DATA is None and not os.environ.get("CI"), reason="published CR5 logs not found (set LSA_CR5_DATA)")
+def test_features_predict_held_out_participants_ratings_better_than_lambda():
+    """On the 150 published rated trials, folds by participant: what the participant saw predicts their
+    intuitiveness rating better than λ alone, and λ alone better than no information (log-loss, nats)."""
+    if DATA is None:
+        pytest.fail("CI must have the published CR5 logs at ../shared/paper-data/cr5-study")
+    trials, frames = paperdata.read_cr5_study(DATA)
+    table = ratings.cross_validate(ratings.trial_features(trials, frames), "intuitiveness").set_index("model")
+    loss = table["log_loss"]
+    assert loss["features"] < loss["lambda only"] < loss["marginal"], table
