@@ -25,7 +25,7 @@ def serving(server: subprocess.Popen, url: str, failure: str):
     """Wait until ``url`` answers, run the block, then stop ``server`` by its own PID."""
     for _ in range(120):
         try:
-            urllib.request.urlopen(url, timeout=1)
+            urllib.request.urlopen(url, timeout=15)  # Voilà renders the page (a kernel) per request: no retry storm
             break
         except OSError:
             time.sleep(0.5)

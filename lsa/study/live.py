@@ -17,6 +17,7 @@ it, and keeps keys from reaching JupyterLab while it does.
 from __future__ import annotations
 
 import asyncio
+import contextvars
 import html
 import os
 import tempfile
@@ -77,12 +78,27 @@ class FrameClock:
 
     Each frame yields how late it started (s). Waiting happens in ``asyncio.sleep``,
     so the kernel keeps handling widget messages between frames.
+
+    Simulated time never slows: a late frame is followed at once by the next, so the
+    loop catches up. A frame that starts a whole period late or more is ``behind``
+    (``FrameClock.behind_now()`` inside the loop's task): views skip its picture, so a
+    loaded machine shows fewer pictures, never fewer control periods. Only a stall longer
+    than ``resync`` (the kernel busy with another cell) is given up, and counted in
+    ``lost`` (s of wall time no frame was run for).
     """
 
-    def __init__(self, period: float):
-        self.period = period
+    _behind = contextvars.ContextVar("lsa_frame_behind", default=False)
+
+    def __init__(self, period: float, resync: float = 2.0):
+        self.period, self.resync = period, resync
         self.starts: list[float] = []
         self.deadline = 0.0
+        self.lost = 0.0
+
+    @classmethod
+    def behind_now(cls) -> bool:
+        """Whether the frame being run (in this task) is a period or more late: its picture may be skipped."""
+        return cls._behind.get()
 
     def restart(self) -> None:
         """Start timing afresh (after a pause, which is not a late frame)."""
@@ -95,9 +111,12 @@ class FrameClock:
         while True:
             now = loop.time()
             self.starts.append(now)
-            yield max(0.0, now - self.deadline)
+            lateness = max(0.0, now - self.deadline)
+            self._behind.set(lateness >= self.period)  # set in the task's own context, so per loop
+            yield lateness
             self.deadline += self.period
-            if loop.time() - self.deadline > 0.5:  # far behind (tab asleep): resynchronise, no burst
+            if loop.time() - self.deadline > self.resync:  # a stalled kernel: resynchronise, no burst
+                self.lost += loop.time() - self.deadline
                 self.deadline = loop.time()
             await asyncio.sleep(max(0.0, self.deadline - loop.time()))
 
@@ -212,6 +231,7 @@ class ArmView:
         # as wide as the picture and never wider: a longer line would push the controls sideways
         self.overlay_text = w.HTML(layout={"min_height": "3em", "width": f"{width_px}px"})
         self.legend = w.HTML(goal_legend(design.name, len(design.preset.goals)), layout={"width": f"{width_px}px"})
+        self.legend.add_class("lsa-goal-legend")
         self.frames_drawn = 0
 
     def clear_trail(self):
@@ -307,7 +327,13 @@ def _study_box_colours() -> tuple[str, ...]:
 
 
 def make_view(design: StudyDesign):
-    return PlaneView(design.preset) if design.preset.dim == 2 else ArmView(design)
+    """The 2D canvas, or the CR5 scene drawn in the browser (``lsa.study.arm3d``; it falls back to ``ArmView``'s
+    camera picture where the browser cannot draw it, or with ``LSA_ARM_VIEW=picture``)."""
+    if design.preset.dim == 2:
+        return PlaneView(design.preset)
+    from lsa.study.arm3d import Arm3DView
+
+    return Arm3DView(design)
 
 
 def _gamepad_line(gamepad: js.GamepadJoystick) -> w.HTML:
@@ -558,8 +584,9 @@ class StudyApp:
         self.participant = w.Text(description="Participant ID", placeholder="e.g. P07 (no names)", style=WIDE)
         self.resume = w.Checkbox(description="resume this participant (continue an ID that has trials)",
                                  indent=False, layout={"width": "auto"})
-        self.code = w.Password(description="resume code", placeholder="e.g. ABCD-EFGH", style=WIDE,
-                               layout={"width": "16em"})
+        self.code = w.Password(description="its resume code", placeholder="e.g. ABCD-EFGH", style=WIDE,
+                               layout={"width": "18em", "display": "none"})
+        self.resume.observe(lambda change: self._show(self.code, change["new"]), "value")
         self.begin = w.Button(description="Begin session", button_style="primary")
         self.buttons = w.HBox([self.begin])
         self.message = w.HTML(layout={"min_height": "1.6em"})
