@@ -16,13 +16,16 @@ export LSA_CR5_DATA
 help: ## list every target
 	@grep -E '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-18s %s\n", $$1, $$2}'
 
-setup: $(STAMP) ## create .venv from environment.lock and install lsa editable
+# The engines compile once into the cache every kernel reads (lsa.sim.cache); quick when they are there.
+setup: $(STAMP) ## create .venv from environment.lock, install lsa editable, compile the engines
+	$(PY) -m lsa.precompile
 
 $(STAMP): environment.lock pyproject.toml
 	@$(PYTHON_311) -c 'import sys; sys.exit(0 if sys.version_info[:2] == (3, 11) else "lsa needs Python 3.11 (pybullet has no wheels for " + sys.version.split()[0] + "); install python3.11 or set PYTHON_311=/path/to/python3.11")'
 	$(PYTHON_311) -m venv --clear $(VENV)
 	$(PY) -m pip install --quiet --require-hashes --no-deps -r environment.lock
 	$(PY) -m pip install --quiet --no-deps --no-build-isolation -e .
+	$(PY) -m lsa.precompile
 	touch $@
 
 lock: ## regenerate environment.lock (hashed pins) from pyproject.toml

@@ -9,6 +9,10 @@ importing only the layers below it. ``lsa.sim.batch`` compiles Eq. 1 for many
 2D trials at once and is tested against the core.
 """
 
+# First: sets numba's cache folder (outside the source tree) before anything below imports numba.
+from lsa.sim import cache as _cache  # noqa: F401
+
+# isort: split
 from lsa.core.assist import SharedAutonomy, StepRecord
 from lsa.core.authority import Authority
 from lsa.core.legibility import Evaluation, LegiblePolicy, cone_directions, legibility, task_value

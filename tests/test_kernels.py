@@ -64,7 +64,10 @@ def test_the_serial_and_parallel_twins_stay_apart_in_the_cache(tmp_path):
     threads = int(os.environ.get("NUMBA_NUM_THREADS", os.cpu_count() or 1))
     if threads < 2:
         pytest.skip("one thread: the parallel twin cannot be told apart")
+    (tmp_path / "numba").mkdir()
+    env = {**os.environ, "LSA_NUMBA_CACHE": str(tmp_path / "numba")}  # lsa.sim.cache's folder, not the kit's
     for run in ("compiled", "from the cache"):
-        out = subprocess.run([sys.executable, "loop.py"], cwd=tmp_path, capture_output=True, text=True, check=True)
+        out = subprocess.run([sys.executable, "loop.py"], cwd=tmp_path, capture_output=True, text=True, check=True,
+                             env=env)
         assert out.stdout.split() == ["True", str(threads), "False", "1"], (run, out.stdout, out.stderr)
-    assert len(list((tmp_path / "__pycache__").glob("*.nbi"))) == 2
+    assert len(list((tmp_path / "numba").rglob("loop._ids*.nbi"))) == 2

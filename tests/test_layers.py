@@ -6,6 +6,10 @@ inside a function counts as much as one at the top.
 """
 
 import ast
+import json
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -84,3 +88,29 @@ def test_the_walker_sees_an_upward_import(tmp_path, monkeypatch):
 @pytest.mark.parametrize("name", lsa.__all__)
 def test_public_names_stay_importable_from_lsa(name):
     assert getattr(lsa, name) is not None
+
+
+# What a notebook-03 kernel (the live 2D study) must not load: the CR5's physics, the sweeps' cluster,
+# the class server, the fitting and statistics stack.
+HEAVY = ("pybullet", "dask", "distributed", "jupyterhub", "statsmodels", "pingouin")
+NOTEBOOK_03 = PACKAGE.parent / "notebooks" / "03-plane-study.ipynb"
+
+
+def _heavy_modules_after(code: str) -> list[str]:
+    probe = code + f"\nimport sys\nprint(sorted({{m.split('.')[0] for m in sys.modules}} & {set(HEAVY)!r}))\n"
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=NOTEBOOK_03.parent,
+                         env={**os.environ, "LSA_HEADLESS": "1"})
+    assert out.returncode == 0, out.stderr
+    return ast.literal_eval(out.stdout.splitlines()[-1])
+
+
+def test_notebook_03s_first_cell_loads_only_the_2d_study():
+    if not NOTEBOOK_03.is_file():
+        pytest.skip("lsa is installed without its notebooks")
+    cell = next(c for c in json.loads(NOTEBOOK_03.read_text())["cells"] if c["cell_type"] == "code")
+    assert _heavy_modules_after("".join(cell["source"])) == []
+
+
+def test_the_heavy_module_probe_sees_an_import():
+    """The check itself can fail: the paper's tests pull in the statistics stack."""
+    assert "pingouin" in _heavy_modules_after("import lsa.stats.analysis")

@@ -1,7 +1,8 @@
 """Compiled helpers shared by the batched engines (``lsa.sim.batch``, ``lsa.sim.engine``).
 
-numba's on-disk cache does not notice an edit here in the engines that call these helpers:
-after changing this module, ``make clean`` (it removes the caches with ``__pycache__``).
+numba's on-disk cache does not notice an edit here in the engines that call these helpers; the
+cache folder's name hashes this module with the engines (``lsa.sim.cache``), so an edit here
+starts a new, empty folder.
 """
 
 from __future__ import annotations
@@ -12,7 +13,10 @@ import types
 import numba as nb
 import numpy as np
 
+from lsa.sim import cache
 from lsa.sim.participants import MODES
+
+cache.announce()  # the one line saying the engines compile here, when the shared cache cannot serve them
 
 TINY = float(np.finfo(float).tiny)
 PUSH, RELEASE, CORRECT = (MODES.index(m) for m in ("push", "release", "correct"))
