@@ -1,4 +1,5 @@
-"""Keep the committed notebooks clean and their key-number checks real.
+"""Keep the committed notebooks valid and clean and their key-number checks real; and the
+notebooks' table display (``wrapped_table``).
 
 A committed notebook stores no outputs, execution counts or widget state,
 except the outputs of cells marked ``# NBVAL_CHECK_OUTPUT``: those are what
@@ -10,6 +11,7 @@ in fast mode (as ``make test`` does) and stores exactly those outputs.
 from __future__ import annotations
 
 import contextlib
+import hashlib
 import os
 import sys
 import tempfile
@@ -21,6 +23,21 @@ from lsa import cli
 
 CHECK = "# NBVAL_CHECK_OUTPUT"
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
+
+
+def wrapped_table(rows, columns=None):
+    """``rows`` (dicts) as a notebook table whose long strings wrap, where pandas would cut them
+    at 50 characters with "…": left-aligned, without row numbers. Its element ids come from its
+    content, so a rerun writes the same bytes (pandas' Styler would pick a random id)."""
+    import pandas as pd
+
+    frame = pd.DataFrame(rows)
+    frame = frame[columns] if columns is not None else frame
+    uid = hashlib.sha256(frame.to_csv().encode()).hexdigest()[:10]
+    shown = lambda v: format(v, "g") if isinstance(v, float) else str(v)  # noqa: E731 (1/30 as 0.0333333)
+    return (frame.style.hide(axis="index").set_uuid(uid).format(shown, escape="html")
+            .set_properties(**{"text-align": "left", "white-space": "normal"})
+            .set_table_styles([{"selector": "th", "props": "text-align: left"}]))
 
 
 def is_check_cell(cell) -> bool:
@@ -104,15 +121,21 @@ def local_kernel():
                 km.shutdown_kernel(now=True)
 
 
-def refresh(paths) -> None:
+def execute(nb, folder):
+    """Run ``nb`` (in place) from ``folder`` as ``make test`` does: fast, headless, its outputs to a
+    temporary folder. The settings go to the kernel only, not to this process's environment."""
     from nbclient import NotebookClient
 
+    with tempfile.TemporaryDirectory() as out, local_kernel() as km:
+        env = {**os.environ, "LSA_FAST": "1", "LSA_HEADLESS": "1", "LSA_OUT": out}
+        NotebookClient(nb, km=km, timeout=600, kernel_name="python3",
+                       resources={"metadata": {"path": str(folder)}}).execute(env=env)
+    return nb
+
+
+def refresh(paths) -> None:
     for path in paths:
-        nb = nbformat.read(path, as_version=4)
-        with tempfile.TemporaryDirectory() as out, local_kernel() as km:
-            os.environ.update(LSA_FAST="1", LSA_HEADLESS="1", LSA_OUT=out)
-            NotebookClient(nb, km=km, timeout=600, kernel_name="python3",
-                           resources={"metadata": {"path": str(Path(path).parent)}}).execute()
+        nb = execute(nbformat.read(path, as_version=4), Path(path).parent)
         why = invalid(strip(nb))
         if why:  # never commit a notebook that nbformat, JupyterLab and the book reject
             raise ValueError(f"{path}: the refreshed notebook is not valid: {why[0]}")

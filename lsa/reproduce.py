@@ -20,7 +20,7 @@ from nbconvert.preprocessors import ExecutePreprocessor
 
 from lsa import cli
 from lsa.data import paths
-from lsa.notebooks import local_kernel
+from lsa.notebooks import invalid, local_kernel
 from lsa.stats import analysis, paperdata, reported
 from lsa.study import cohorts
 
@@ -36,6 +36,9 @@ def run_notebook(path: Path) -> float:
     with local_kernel() as km:  # Unix sockets: no "running over TCP without encryption" per notebook
         ExecutePreprocessor(timeout=1800, kernel_name="python3").preprocess(
             nb, {"metadata": {"path": str(path.parent)}}, km=km)
+    why = invalid(nb)
+    if why:  # the book refuses an invalid notebook: say which, here
+        raise ValueError(f"{path}: the executed notebook is not valid: {why[0]}")
     BUILD.mkdir(parents=True, exist_ok=True)
     nbformat.write(nb, BUILD / path.name)
     return time.perf_counter() - start

@@ -46,3 +46,11 @@ def test_check_reports_an_invalid_notebook(tmp_path, capsys):
     nbformat.write(nb, path)
     assert notebooks.main(["check", str(path)]) == 1
     assert "not a valid notebook: 'execution_count' is a required property" in capsys.readouterr().out
+
+
+def test_wrapped_table_keeps_long_strings_whole_and_its_bytes_stable():
+    long = "chosen: " + "a reason that runs on well past the fifty characters pandas shows " * 2
+    rows = [{"parameter": "dt", "value": 1 / 30, "source": long}, {"parameter": "x<y", "value": None, "source": "s"}]
+    page = notebooks.wrapped_table(rows).to_html()
+    assert long.strip() in page and "…" not in page and "0.0333333<" in page and "x&lt;y" in page
+    assert "white-space: normal" in page and notebooks.wrapped_table(rows).to_html() == page
