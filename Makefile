@@ -45,8 +45,13 @@ test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval (the
 notebooks: $(STAMP) ## re-execute notebooks (fast mode) and store the key-number outputs nbval checks
 	$(PY) -m lsa.notebooks refresh
 
-lab: $(STAMP) ## start JupyterLab on the notebooks
-	$(VENV)/bin/jupyter lab notebooks
+# Containers and class machines often run as root, which JupyterLab refuses without --allow-root.
+# lsa/lab_config holds the kit's JupyterLab defaults (no news pop-up, no update check).
+AS_ROOT = $(filter 0,$(shell id -u))
+lab: $(STAMP) ## start JupyterLab on the notebooks (as root with --allow-root; LAB_ARGS="..." adds options)
+	@if [ -n "$(AS_ROOT)" ]; then echo "make lab: running as root (a container or class machine?), so JupyterLab gets --allow-root"; fi
+	JUPYTER_CONFIG_PATH=$(CURDIR)/lsa/lab_config$${JUPYTER_CONFIG_PATH:+:$$JUPYTER_CONFIG_PATH} \
+	  $(VENV)/bin/jupyter lab notebooks $(if $(AS_ROOT),--allow-root) $(LAB_ARGS)
 
 STUDY ?= plane
 LOG_ROOT ?= data/raw
