@@ -135,12 +135,12 @@ def resolve() -> tuple[Path, Path, str | None]:
         _link_tree(shared, private)
         return private, shared, None
     if not root.is_dir():
-        why = "is missing"
+        shared, why = root, "is missing"
     else:
         if shared.is_dir() and os.access(shared, os.R_OK | os.X_OK):
             _link_tree(shared, private)  # what there is
         why = "is read-only and holds no complete build of these engines (python -m lsa.precompile)"
-    return private, shared, f"lsa: the shared engine cache {shared} {why}; the engines compile into {private} on first use (about a minute, once)"
+    return private, root / k, f"lsa: the shared engine cache {shared} {why}; the engines compile into {private} on first use (about a minute, once)"
 
 
 def configure() -> Path:
