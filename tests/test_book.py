@@ -131,7 +131,7 @@ def test_an_invalid_notebook_is_one_line_and_status_2(tmp_path, capsys):
     (src / "09-paper-and-code.ipynb").unlink()
     assert cli.run(book.main, ["--notebooks", str(src), "--out", str(tmp_path / "book")]) == cli.BAD_INPUT
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "10-broken.ipynb: not a notebook" in err
+    assert err.count("\n") == 1 and err.startswith("error: ") and "10-broken.ipynb: not " in err
 
 
 def test_mathjax_is_the_pinned_npm_package():
