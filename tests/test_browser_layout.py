@@ -60,14 +60,19 @@ LAYOUT_PROBLEMS = """([root, mustSee, frame]) => {
     }
   }
   const scope = document.querySelector(root) || document.body;
+  const edge = Math.min(view.right, scope.getBoundingClientRect().right);  // a notebook's output clips at its edge
   const texts = scope.querySelectorAll('label, button, .widget-label, .widget-html-content, .widget-readout');
   for (const e of texts) {
     if (!shown(e) || !e.textContent.trim()) continue;
-    const r = e.getBoundingClientRect();
     const name = JSON.stringify(e.textContent.trim().slice(0, 40));
     if (e.scrollWidth > e.clientWidth + 1 && getComputedStyle(e).overflowX !== 'visible')
       problems.push(`${name}: text cut off (${e.scrollWidth} px of text in ${e.clientWidth} px)`);
-    if (r.right > view.right + 1 || r.left < view.left - 1) problems.push(`${name}: past the edge, box ${box(r)}`);
+  }
+  for (const e of scope.querySelectorAll('label, button, .widget-label, .widget-html-content, canvas, img, input, .widget-slider')) {
+    const r = e.getBoundingClientRect();
+    if (!shown(e) || r.width === 0 || e.closest('.lsa-keys-sink')) continue;
+    const name = JSON.stringify(e.textContent.trim().slice(0, 40) || e.tagName.toLowerCase() + '.' + e.className);
+    if (r.right > edge + 1 || r.left < view.left - 1) problems.push(`${name}: past the edge, box ${box(r)}`);
   }
   return problems;
 }"""

@@ -263,6 +263,7 @@ def test_submitting_without_both_ratings_says_so_and_waits(tmp_path, monkeypatch
         await asyncio.sleep(0.15)
         assert not task.done() and session.rated is None
         app.r_collab.slider.value = 3
+        assert app.r_hint.value == ""  # both given: the early refusal is gone
         app.r_submit.click()
         await asyncio.wait_for(task, 2)
         assert session.rated == (7, 3)

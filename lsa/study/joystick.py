@@ -160,11 +160,13 @@ class KeyCapture:
         grab = ""
         if focus:  # a new element each request, so its onerror runs once: take the focus now
             self._focus_requests += 1
-            # and bring the whole view on screen (a laptop's short window had the arena below the fold at Start);
-            # 'nearest' scrolls no more than that, and not at all when the view is already in sight
+            # and bring the whole view on screen (a laptop's short window had the arena below the fold at Start),
+            # with what an app puts around it in an ``lsa-scroll-target`` box (the study's instruction line);
+            # 'nearest' scrolls no more than that, and not at all when it is already in sight
             grab = (f'<img src="data:," alt="" style="display:none" data-n="{self._focus_requests}" '
                     'onerror="this.parentNode.focus({preventScroll:true});'
-                    "this.closest('.lsa-keys-box').scrollIntoView({block:'nearest',inline:'nearest'})\">")
+                    "(this.closest('.lsa-scroll-target')||this.closest('.lsa-keys-box'))"
+                    ".scrollIntoView({block:'nearest',inline:'nearest'})\">")
         self.pad.value = (f'{self.STYLE}<div class="lsa-keys-pad" tabindex="0" '
                           f'onkeydown="{self.KEYDOWN}{report}" onkeyup="{self.KEYUP}{report}" '
                           f'onfocus="{report}" onblur="this.lsaHeld&&this.lsaHeld.clear();{report}">{grab}</div>')

@@ -375,7 +375,8 @@ def input_joystick(dim: int, keys: js.KeyCapture):
                        "it. Or drag the pads (left: over the table, right: height), or use a game controller "
                        "(left stick over the table, right stick height).</div>")
     return (js.AnyJoystick([gamepad, keyboard, on_plane, on_height]),
-            [w.HBox([plane_pad.canvas, height_pad.canvas]), help_text, _gamepad_line(gamepad)])
+            [w.HBox([plane_pad.canvas, height_pad.canvas], layout={"flex_flow": "row wrap"}),  # a narrow column
+             help_text, _gamepad_line(gamepad)])
 
 
 WIDE = {"description_width": "initial"}
@@ -514,21 +515,22 @@ class Rating:
     with both ends labelled, and no answer until the participant moves the slider (mouse or arrow keys) or
     confirms where it starts with its button. So an untouched default can never be submitted as a rating."""
 
-    def __init__(self, question: str, low: str, high: str, name: str):
+    def __init__(self, question: str, low: str, high: str, name: str, on_answer=None):
         lo, hi = RATING_RANGE
+        self.on_answer = on_answer
         self.start = (lo + hi) // 2
         self.slider = w.IntSlider(self.start, lo, hi, readout=False, continuous_update=True,
-                                  layout={"width": "auto", "flex": "1 1 auto", "min_width": "12em"})
+                                  layout={"width": "100%"})
         self.keep = w.Button(description=f"{self.start} is my answer", layout={"width": "max-content"})
         self.readout = w.HTML()
         self.answered, self._quiet = False, False
         self.slider.observe(self._moved, "value")
         self.keep.on_click(lambda _: self._set())
-        ends = [w.HTML(f"<small>{text}</small>", layout={"flex": "0 0 auto", "margin": "0 0.5em"})
-                for text in (f"{lo} = {low}", f"{hi} = {high}")]
-        self.widget = w.VBox([w.HTML(QUESTION.format(question)),
-                              w.HBox([ends[0], self.slider, ends[1]], layout={"width": "100%", "align_items": "center"}),
-                              w.HBox([self.readout, self.keep], layout={"align_items": "center"})],
+        # the ends' labels above the track's ends, so that the track keeps the full width in a narrow column
+        ends = w.HBox([w.HTML(f"<small>← {lo} = {low}</small>"), w.HTML(f"<small>{hi} = {high} →</small>")],
+                      layout={"width": "100%", "justify_content": "space-between"})
+        self.widget = w.VBox([w.HTML(QUESTION.format(question)), ends, self.slider,
+                              w.HBox([self.readout, self.keep], layout={"align_items": "center", "flex_flow": "row wrap"})],
                              layout={"width": "100%"})
         self.widget.add_class(name)
         self.reset()
@@ -552,6 +554,8 @@ class Rating:
     def _set(self) -> None:
         self.answered = True
         self._render()
+        if self.on_answer is not None:
+            self.on_answer()
 
     def _render(self) -> None:
         self.keep.layout.display = "none" if self.answered else None
@@ -589,14 +593,15 @@ class StudyApp:
         self.resume.observe(lambda change: self._show(self.code, change["new"]), "value")
         self.begin = w.Button(description="Begin session", button_style="primary")
         self.buttons = w.HBox([self.begin])
-        self.message = w.HTML(layout={"min_height": "1.6em"})
+        self.message = w.HTML(layout={"min_height": "1.6em", "max_width": "660px"})  # wraps over the view, not wider
         self.saved = w.HTML(layout={"min_height": "1.4em"})
         self.code_line = w.HTML()
         self.go = w.Button(description="Start trial", icon="play", button_style="primary",
                            layout={"display": "none"})
         goals = [(f"Goal {i}", i) for i in range(len(self.preset.goals))]
-        self.q_understood = w.ToggleButtons(options=[("Yes", True), ("No", False)], value=None)
-        self.q_goal = w.ToggleButtons(options=goals, value=None)
+        narrow = {"button_width": "6.5em"}  # two answers side by side in a laptop's narrow column
+        self.q_understood = w.ToggleButtons(options=[("Yes", True), ("No", False)], value=None, style=narrow)
+        self.q_goal = w.ToggleButtons(options=goals, value=None, style=narrow)
         self.q_submit = w.Button(description="Continue", button_style="success", disabled=True,
                                  tooltip=ANSWER_FIRST)
         self.q_hint = w.HTML(f"<small>{ANSWER_FIRST}</small>")
@@ -608,9 +613,9 @@ class StudyApp:
                                  self.q_goal, w.HBox([self.q_submit, self.q_hint], layout={"flex_flow": "row wrap"})],
                                 layout={"display": "none"})
         self.r_intuitive = Rating("How intuitive was the robot's behavior?", "not at all", "very",
-                                  "lsa-r-intuitive")
+                                  "lsa-r-intuitive", on_answer=self._rated)
         self.r_collab = Rating("How well did you collaborate with the robot?", "very poorly", "very well",
-                               "lsa-r-collab")
+                               "lsa-r-collab", on_answer=self._rated)
         self.r_submit = w.Button(description="Submit ratings", button_style="success")
         self.r_hint = w.HTML()
         self.ratings = w.VBox([self.r_intuitive.widget, self.r_collab.widget,
@@ -621,13 +626,15 @@ class StudyApp:
         self.form = w.HBox([self.participant, self.resume, self.code, self.buttons],
                            layout={"flex_flow": "row wrap", "align_items": "center"})
         self.export = ExportButton(self._own_session)
-        # the controls wrap under the view when the page is narrow, and take the width left beside it otherwise
+        # The controls take the width left beside the view (a notebook with its file browser open on a 1280 px
+        # laptop leaves ~14em), and wrap under it only when even that is missing. The instruction line sits on
+        # the view, and the two are scrolled into sight together when a trial starts (``lsa-scroll-target``).
         controls = w.VBox([self.go, self.questions, self.ratings, *input_widgets],
-                          layout={"flex": "1 1 22em", "min_width": "22em", "max_width": "48em"})
-        self.widget = w.VBox([self.form, self.message, self.code_line, self.saved,
-                              w.HBox([w.VBox([self.view.widget, *self.view.captions()], layout={"flex": "0 0 auto"}),
-                                      controls], layout={"flex_flow": "row wrap"}),
-                              self.export.widget])
+                          layout={"flex": "1 1 14em", "min_width": "14em", "max_width": "48em"})
+        stage = w.VBox([self.message, self.view.widget, *self.view.captions()], layout={"flex": "0 0 auto"})
+        stage.add_class("lsa-scroll-target")
+        self.widget = w.VBox([self.form, self.code_line, self.saved,
+                              w.HBox([stage, controls], layout={"flex_flow": "row wrap"}), self.export.widget])
         for widget, name in ((self.view.widget, "lsa-study-view"), (self.participant, "lsa-study-id"),
                              (self.resume, "lsa-study-resume"), (self.code, "lsa-study-code"),
                              (self.begin, "lsa-study-begin"), (self.code_line, "lsa-study-resume-code"),
@@ -652,6 +659,10 @@ class StudyApp:
         ready = self.q_understood.value is not None and self.q_goal.value is not None
         self.q_submit.disabled = not ready
         self.q_hint.value = "" if ready else f"<small>{ANSWER_FIRST}</small>"
+
+    def _rated(self) -> None:
+        if self.r_intuitive.value is not None and self.r_collab.value is not None:
+            self.r_hint.value = ""  # a "give both ratings first" from an early Submit no longer applies
 
     def _refuse(self, text: str) -> None:
         self.message.value = f"<b style='color:#b00'>{html.escape(text)}</b>"
