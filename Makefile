@@ -78,6 +78,17 @@ bench: $(STAMP) ## speed benchmarks: the kit against plain references, same run
 	$(PY) benchmarks/bench_arm.py
 	$(PY) benchmarks/bench_ui.py
 
+.PHONY: arm-scene bench-class
+ARM3D := lsa/study/arm3d
+arm-scene: ## rebuild the CR5 scene's browser module (lsa/study/arm3d/arm3d.js, committed) from its npm lock
+	@command -v npm >/dev/null || { echo "make arm-scene needs node and npm (Debian: apt-get install nodejs npm)"; exit 1; }
+	npm ci --prefix $(ARM3D) --no-audit --no-fund
+	npm run --prefix $(ARM3D) build
+
+bench-class: $(STAMP) ## a class on one server: 1, 4, 8 headless student kernels play live trials and a what-if (CPU, memory, bytes/s, lateness)
+	$(PY) benchmarks/bench_class.py --students 1 4 8
+	$(PY) benchmarks/bench_class.py --students 1 --hogs 1 2
+
 HUB_PROXY := deploy/node_modules/.bin/configurable-http-proxy
 
 hub-proxy: $(HUB_PROXY) ## install JupyterHub's proxy (configurable-http-proxy, pinned in deploy/package-lock.json) with npm

@@ -340,10 +340,10 @@ def test_cr5_study_in_the_browser(browser, lab):
     page.wait_for_function(
         "document.querySelector('.jp-Notebook-ExecutionIndicator')?.dataset.status === 'idle'", timeout=180_000)
     view.scroll_into_view_if_needed()
-    picture = view.locator("img.widget-image")
+    picture = view.locator(".lsa-arm3d canvas")  # the scene drawn in the browser (lsa.study.arm3d)
     assert picture.bounding_box()["width"] >= 640, "the camera view is too small to see the tool move"
     assert _truncated_labels(page) == []
-    before = picture.get_attribute("src")
+    before = view.locator(".lsa-arm3d").get_attribute("data-frame")
     start = page.locator(".lsa-play-start").first
     where = start.bounding_box()
     start.click()
@@ -353,7 +353,7 @@ def test_cr5_study_in_the_browser(browser, lab):
     page.mouse.move(5, 600)  # keys go to the view wherever the pointer is
     vx, vy, vz = _hold(page, "ArrowRight", 2.0)  # right in the picture: away from the robot, +x
     page.screenshot(path=shots / "06-cr5-camera.png")
-    assert picture.get_attribute("src") != before, "the camera view did not update"
+    assert view.locator(".lsa-arm3d").get_attribute("data-frame") != before, "the camera view did not update"
     assert vx > 20.0, f"the right arrow did not move the tool point along +x: {vx:.1f} mm/s"
     vx, vy, vz = _hold(page, "ArrowUp", 2.0)  # up in the picture: away from the viewer, +y
     assert vy > 10.0, f"the up arrow did not move the tool away from the viewer (+y): {vy:.1f} mm/s"
@@ -367,10 +367,10 @@ def test_cr5_study_in_the_browser(browser, lab):
     page.screenshot(path=shots / "07-cr5-gamepad-up.png")
     assert vz_stick - vz_released > 15.0, (vz_released, vz_stick)
     start.click()
-    # the study form before a session: a real picture, never a broken-image icon
-    study = page.locator(".lsa-study-view img.widget-image").first
+    # the study form before a session: the scene and its caption, never a broken-image icon
+    study = page.locator(".lsa-study-view .lsa-arm3d canvas").first
     study.scroll_into_view_if_needed()
-    assert page.evaluate("e => e.complete && e.naturalWidth > 0", study.element_handle())
+    page.locator(".lsa-study-view .lsa-arm3d-banner", has_text="Start trial").wait_for(timeout=10_000)
     page.screenshot(path=shots / "07b-cr5-study-form.png")
     page.context.close()
 
@@ -514,3 +514,119 @@ def test_participant_app_in_voila_from_the_form_to_the_saved_log(browser):
         page.locator(".lsa-study-begin").click()
         page.locator(".lsa-study-message", has_text="Trial 2 of 6").wait_for(timeout=10_000)
         page.close()
+
+
+# WebGL refused, as in a browser without it: the CR5 scene cannot start and the app must fall back to the picture
+NO_WEBGL = """
+const _getContext = HTMLCanvasElement.prototype.getContext;
+HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
+  return /webgl/i.test(kind) ? null : _getContext.call(this, kind, ...rest);
+};
+"""
+
+
+def _scene_pixels(page, canvas, points) -> list[list[int]]:
+    """RGB of the scene's canvas at CSS pixel ``points`` (the canvas keeps its last drawing buffer)."""
+    return page.evaluate("""([c, points]) => {
+        const copy = document.createElement('canvas'); copy.width = c.width; copy.height = c.height;
+        const ctx = copy.getContext('2d'); ctx.drawImage(c, 0, 0);
+        const k = c.width / c.clientWidth;
+        return points.map(([x, y]) => Array.from(ctx.getImageData(Math.round(x * k), Math.round(y * k), 1, 1).data.slice(0, 3)));
+    }""", [canvas.element_handle(), points])
+
+
+def test_cr5_trial_in_the_browser_drawn_scene(browser):
+    """A CR5 participant plays a trial in Voilà on the scene three.js draws in the browser: labelled goal boxes in
+    the study's colours where pybullet's camera sees them, frames arriving while the keys steer, the trial logged.
+    Then a browser without WebGL gets the camera picture and one line saying why."""
+    import numpy as np
+
+    from lsa.sim.worlds.arm import BOX_SIZE, STUDY_GOAL_COLOURS, TABLE_TOP
+    from lsa.study.session import CR5
+
+    work = Path(tempfile.mkdtemp(prefix="lsa-voila-cr5-"))
+    shots, root = _artifacts(work), work / "logs"
+    with running_study("cr5", root) as url:
+        page = browser.new_page(viewport={"width": 1440, "height": 900})
+        page.goto(url)
+        ident = page.locator(".lsa-study-id input")
+        ident.wait_for(timeout=120_000)
+        scene = page.locator(".lsa-study-view .lsa-arm3d canvas")
+        scene.wait_for(timeout=60_000)
+        page.locator(".lsa-arm3d-banner", has_text="Start trial").wait_for(timeout=10_000)
+        page.screenshot(path=shots / "20-cr5-scene-form.png")
+        box = scene.bounding_box()
+        assert box["width"] >= 640 and box["height"] >= 480, box
+        assert page.locator(".lsa-study-view img.widget-image").count() == 0, "the picture is shown, not the scene"
+        assert page.locator(".lsa-arm3d-notice").inner_text().strip() == ""
+        # the goal boxes where pybullet's own camera projects them, in the study's colours, labelled
+        world = CR5.make_world(CR5.preset)
+        try:
+            centres = np.column_stack([world.goals[:, :2], np.full(2, TABLE_TOP + BOX_SIZE / 2)])
+            pixels = world.project(centres, int(box["width"]), int(box["height"]))
+        finally:
+            world.close()
+        seen = _scene_pixels(page, scene, pixels.tolist())
+        for i, (rgb, want) in enumerate(zip(seen, STUDY_GOAL_COLOURS, strict=True)):
+            hue = np.asarray(want[:3]) * 255
+            # shading darkens a face, never changes which channel leads
+            assert np.argmax(rgb) == np.argmax(hue) and np.argmin(rgb) == np.argmin(hue), (i, rgb, hue)
+        labels = page.locator(".lsa-arm3d-label")
+        assert labels.all_inner_texts() == ["Goal 0", "Goal 1"]
+        for i, label in enumerate(labels.all()):
+            tag = label.bounding_box()
+            inside = box["x"] <= tag["x"] and tag["x"] + tag["width"] <= box["x"] + box["width"]
+            assert inside and box["y"] <= tag["y"], (i, tag, box)
+            # Goal 0 (left box) labelled to its left, Goal 1 to its right
+            centre_x = box["x"] + pixels[i][0]
+            assert (tag["x"] + tag["width"] < centre_x) if i == 0 else (tag["x"] > centre_x), (i, tag, centre_x)
+
+        ident.fill("P902")
+        page.locator(".lsa-study-begin").click()
+        page.locator(".lsa-study-go").click()
+        page.locator(".lsa-study-view .lsa-keys-pad:focus").wait_for(timeout=10_000)
+        goal = 0 if "Goal 0" in page.locator(".lsa-study-message").inner_text() else 1
+        frame0 = int(page.locator(".lsa-arm3d").get_attribute("data-frame"))
+        ratings = page.locator(".lsa-r-box")
+        # toward the boxes: right (+x), S lowers the tool; Goal 1 also lies toward the viewer (down arrow)
+        keys = ["ArrowRight", "s"] + (["ArrowDown"] if goal == 1 else [])
+        for key in keys:
+            page.keyboard.down(key)
+        try:
+            time.sleep(3.0)
+            page.screenshot(path=shots / "21-cr5-scene-playing.png")
+            frame1 = int(page.locator(".lsa-arm3d").get_attribute("data-frame"))
+            assert frame1 > frame0 + 10, f"the scene got frames {frame0} then {frame1}: it did not follow the arm"
+            deadline = time.time() + 70
+            while not ratings.is_visible() and time.time() < deadline:
+                time.sleep(0.25)
+        finally:
+            for key in keys:
+                page.keyboard.up(key)
+        assert ratings.is_visible(), "the CR5 trial never ended"
+        page.screenshot(path=shots / "22-cr5-scene-ended.png")
+        for name in ("intuitive", "collab"):
+            page.locator(f".lsa-r-{name} button", has_text="is my answer").click()
+        page.locator(".lsa-r-submit").click()
+        record = root / "cr5" / "P902" / "trial-001.json"
+        page.locator(".lsa-study-saved", has_text="Trial 1 of").wait_for(timeout=20_000)
+        logged = json.loads(record.read_text())
+        assert logged["participant"] == "P902" and logged["synthetic"] is False
+        assert page.locator(".lsa-study-view img.widget-image").count() == 0, "the scene fell back during play"
+        page.close()
+
+        # no WebGL: the camera picture instead, and one line saying why
+        context = browser.new_context(viewport={"width": 1440, "height": 900})
+        context.add_init_script(NO_WEBGL)
+        page = context.new_page()
+        page.goto(url)
+        page.locator(".lsa-study-id input").wait_for(timeout=120_000)
+        notice = page.locator(".lsa-arm3d-notice", has_text="camera picture")
+        notice.wait_for(timeout=30_000)
+        assert "no WebGL in this browser" in notice.inner_text()
+        assert notice.bounding_box()["height"] < 30, "the reason takes more than one line"
+        picture = page.locator(".lsa-study-view img.widget-image")
+        picture.wait_for(timeout=30_000)
+        page.wait_for_function("e => e.complete && e.naturalWidth > 0", arg=picture.element_handle(), timeout=30_000)
+        page.screenshot(path=shots / "23-cr5-no-webgl-fallback.png")
+        context.close()

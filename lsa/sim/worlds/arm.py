@@ -28,12 +28,17 @@ TABLE_TOP = 0.325  # m, base frame; the goal boxes (5 cm cubes) stand on it
 BOX_SIZE = 0.05  # m
 PHYSICS_HZ = 240
 MAX_LEAD = 0.005  # m: the reference waits for a tool that cannot follow (no wind-up)
+# The table (a box standing on the floor beside the arm); lsa.study.arm3d draws the same one in the browser
+TABLE_CENTRE = (0.70, 0.0, TABLE_TOP / 2)
+TABLE_HALF_EXTENTS = (0.25, 0.40, TABLE_TOP / 2)
+TABLE_COLOUR = (0.76, 0.65, 0.52, 1.0)
 
 
 # Where the camera stands: beside the table, facing the boxes, as a person watching the arm
 # would. On screen +x (away from the robot) runs to the right and +y away from the viewer
 # (up the picture); ``lsa.study.joystick.KeyboardJoystick.KEYS_ARM`` maps the arrows to match.
-CAMERA = {"eye": (0.50, -0.82, 0.98), "target": (0.50, -0.03, 0.42), "up": (0, 0, 1), "fov": 45.0}
+CAMERA = {"eye": (0.50, -0.82, 0.98), "target": (0.50, -0.03, 0.42), "up": (0, 0, 1), "fov": 45.0,
+          "near": 0.05, "far": 4.0}
 
 # Goal box colours (RGBA). The scene figure (notebook 04, ``fig:robot_setup`` (a)) keeps its purple and blue;
 # the study apps use Okabe-Ito orange and blue, which stay apart under every common colour-vision deficiency
@@ -97,10 +102,9 @@ class ArmWorld(World):
         self.tool_link = c.getNumJoints(self.robot) - 1
         for j in range(6):  # POSITION_CONTROL ignores the URDF's velocity limits unless told
             c.changeDynamics(self.robot, j, maxJointVelocity=float(cr5.JOINT_VELOCITY[j]))
-        half = [0.25, 0.40, TABLE_TOP / 2 - 0.0]
-        table_col = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half)
-        table_vis = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=half, rgbaColor=[0.76, 0.65, 0.52, 1])
-        c.createMultiBody(0, table_col, table_vis, basePosition=[0.70, 0.0, TABLE_TOP / 2])
+        table_col = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=TABLE_HALF_EXTENTS)
+        table_vis = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=TABLE_HALF_EXTENTS, rgbaColor=TABLE_COLOUR)
+        c.createMultiBody(0, table_col, table_vis, basePosition=TABLE_CENTRE)
         for goal, colour in zip(self.goals, self.goal_colours, strict=False):
             # visual only: the tool point may enter a goal region without pushing the box away
             vis = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=[BOX_SIZE / 2] * 3, rgbaColor=colour)
@@ -149,7 +153,8 @@ class ArmWorld(World):
         c = self.client
         view = c.computeViewMatrix(cameraEyePosition=CAMERA["eye"], cameraTargetPosition=CAMERA["target"],
                                    cameraUpVector=CAMERA["up"])
-        proj = c.computeProjectionMatrixFOV(fov=CAMERA["fov"], aspect=width / height, nearVal=0.05, farVal=4.0)
+        proj = c.computeProjectionMatrixFOV(fov=CAMERA["fov"], aspect=width / height, nearVal=CAMERA["near"],
+                                           farVal=CAMERA["far"])
         return view, proj
 
     def render(self, width: int = 320, height: int = 240) -> np.ndarray:

@@ -1,0 +1,223 @@
+"""A class on one server: N headless students, each in their own kernel, play a live 2D and a live CR5 trial
+and move a what-if slider, all at once, as a lesson starts.
+
+Each student is a real kernel (jupyter_client, as tests/test_live_kernel.py) with no frontend: the live apps
+run their asyncio loop exactly as in JupyterLab, steered by a scripted stick. Reported per student, for each
+part of the lesson:
+
+* CPU: the kernel's CPU time over the part's wall time, as a share of one core;
+* memory: the kernel's resident set at the end of the lesson (MB);
+* to the browser: bytes of widget (comm) messages on the kernel's iopub channel per second, JSON as sent
+  (header, parent header, metadata, content, buffers), and for the CR5 trial the 3D scene's own share;
+* frame lateness: median and 95th percentile over the trial's frames (s), pictures the view dropped, and
+  wall time the clock gave up (a stall of more than 2 s; it should stay 0).
+
+``--hogs K`` starts K CPU-bound processes (``python -c 'while True: pass'``) beside the class for the time it
+plays: the measurement of "live play keeps time under load".
+
+    .venv/bin/python benchmarks/bench_class.py --students 1 4 8
+    .venv/bin/python benchmarks/bench_class.py --students 1 --hogs 1 2
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import threading
+import time
+
+from machine import describe
+
+# Aims (issue 26): per live CR5 student at most 5 % of a core and 10 kB/s; CR5 lateness at most 40 ms at the
+# 95th percentile with one CPU-bound process beside it on 2 cores.
+CR5_CPU_AIM, CR5_BYTES_AIM, CR5_P95_AIM = 0.05, 10_000, 0.040
+
+SETUP = """
+import asyncio, json, time
+import numpy as np
+from lsa import study
+from lsa.study import joystick as js, live
+from lsa.study.whatif import WhatIfApp
+import psutil
+_me = psutil.Process()
+"""
+
+# One live trial as PlayApp runs it in JupyterLab, the scripted stick in the joystick's place; the cell awaits
+# the loop's task on the kernel's own event loop, so the loop runs as it would with a browser attached.
+PLAY = """
+app = live.PlayApp(study.{design}, lam=study.{design}.preset.lambdas[-1], goal=1)
+app.joystick = js.toward_goal()
+_c0, _t0 = time.process_time(), time.perf_counter()
+app.start()
+try:
+    await asyncio.wait_for(asyncio.shield(app.task), {limit})
+except asyncio.TimeoutError:
+    app.stop()
+_wall, _cpu = time.perf_counter() - _t0, time.process_time() - _c0
+_late = app.trial.frames()["lateness"].to_numpy()
+_scene = getattr(app.view, "scene", None)
+print("RESULT", json.dumps({{"wall": _wall, "cpu": _cpu, "frames": len(_late), "sim_time": app.trial.time,
+    "late_median": float(np.median(_late)), "late_p95": float(np.percentile(_late, 95)),
+    "late_max": float(_late.max()), "dropped": getattr(app.view, "dropped", 0), "lost": app.clock.lost,
+    "scene_comm": _scene.model_id if _scene is not None else None}}))
+"""
+
+WHATIF = """
+_c0, _t0 = time.process_time(), time.perf_counter()
+whatif = WhatIfApp("plane")
+_first = time.perf_counter() - _t0
+_knob = whatif.sliders["beta_min"]
+_knob.value = round(_knob.value + _knob.step, 6)
+_wall, _cpu = time.perf_counter() - _t0, time.process_time() - _c0
+print("RESULT", json.dumps({{"wall": _wall, "cpu": _cpu, "first_draw": _first, "release": whatif.timing["total"],
+    "rss_mb": _me.memory_info().rss / 1e6}}))
+"""
+
+
+def message_bytes(msg: dict) -> int:
+    """A message's size as the kernel sends it: its four JSON parts and its binary buffers."""
+    parts = (msg["header"], msg["parent_header"], msg["metadata"], msg["content"])
+    return sum(len(json.dumps(p, default=str)) for p in parts) + sum(len(b) for b in msg.get("buffers") or [])
+
+
+def run_cell(kc, code: str, timeout: float) -> tuple[dict | None, dict[str, int]]:
+    """Execute ``code``; return the dict it printed after RESULT and the comm bytes seen per comm id meanwhile."""
+    msg_id = kc.execute(code)
+    result, out, comm = None, [], {}
+    deadline = time.monotonic() + timeout
+    while True:
+        msg = kc.get_iopub_msg(timeout=max(1.0, deadline - time.monotonic()))
+        kind, content = msg["msg_type"], msg["content"]
+        if kind == "comm_open":  # a widget's state, once: the 3D scene's carries its module and the URDF
+            comm["open"] = comm.get("open", 0) + message_bytes(msg)
+        elif kind == "comm_msg":
+            key = content.get("comm_id", "")
+            comm[key] = comm.get(key, 0) + message_bytes(msg)
+            comm["messages"] = comm.get("messages", 0) + 1
+        if msg["parent_header"].get("msg_id") != msg_id:
+            continue
+        if kind == "stream":
+            out.append(content["text"])
+        elif kind == "error":
+            raise RuntimeError("\n".join(content["traceback"])[-2000:])
+        elif kind == "status" and content["execution_state"] == "idle":
+            break
+    for line in "".join(out).splitlines():
+        if line.startswith("RESULT "):
+            result = json.loads(line[7:])
+    return result, comm
+
+
+def student(index: int, barrier: threading.Barrier, results: list, limit: float) -> None:
+    from jupyter_client.manager import start_new_kernel
+
+    env = {k: v for k, v in os.environ.items() if k != "LSA_HEADLESS"}
+    km = kc = None
+    row: dict = {"student": index}
+    try:
+        km, kc = start_new_kernel(kernel_name="python3", env=env, startup_timeout=limit)
+        run_cell(kc, SETUP, limit)
+        barrier.wait(timeout=limit)  # the lesson starts for everyone at once
+        for part, design in (("2d", "PLANE"), ("cr5", "CR5")):
+            res, comm = run_cell(kc, PLAY.format(design=design, limit=limit / 4), limit)
+            once, messages = comm.pop("open", 0), comm.pop("messages", 0)
+            res.update(opened_bytes=once, messages=messages, bytes_per_s=sum(comm.values()) / res["wall"],
+                       scene_bytes_per_s=comm.get(res.pop("scene_comm") or "", 0) / res["wall"])
+            row[part] = res
+        res, comm = run_cell(kc, WHATIF.format(), limit)
+        res["opened_bytes"] = comm.pop("open", 0)
+        comm.pop("messages", 0)
+        res["bytes_per_s"] = sum(comm.values()) / res["wall"]
+        row["whatif"] = res
+    except Exception as err:  # noqa: BLE001 - one student's failure is reported, the others still count
+        row["error"] = f"{type(err).__name__}: {str(err)[-300:]}"
+        barrier.abort()
+    finally:
+        if kc is not None:
+            kc.stop_channels()
+        if km is not None:
+            km.shutdown_kernel(now=True)
+        results.append(row)
+
+
+def class_of(n: int, hogs: int, limit: float) -> list[dict]:
+    hog_procs = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(hogs)]
+    try:
+        barrier, results = threading.Barrier(n), []
+        threads = [threading.Thread(target=student, args=(i, barrier, results, limit), daemon=True) for i in range(n)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join(timeout=limit * 3)
+        return sorted(results, key=lambda r: r["student"])
+    finally:
+        for p in hog_procs:
+            p.kill()
+            p.wait()
+
+
+def report(n: int, hogs: int, rows: list[dict]) -> None:
+    print(f"\n{n} student(s), {hogs} CPU-bound process(es) beside them:")
+    good = [r for r in rows if "error" not in r]
+    for r in rows:
+        if "error" in r:
+            print(f"  student {r['student']}: FAILED {r['error']}")
+            continue
+        line = [f"  student {r['student']}:"]
+        for part in ("2d", "cr5"):
+            p = r[part]
+            line.append(f"{part} CPU {p['cpu'] / p['wall']:5.1%} of a core, {p['bytes_per_s'] / 1000:5.1f} kB/s"
+                        + (f" (scene {p['scene_bytes_per_s'] / 1000:.1f})" if part == "cr5" else "")
+                        + f" + {p['opened_bytes'] / 1000:.0f} kB once"
+                        + f", lateness median {p['late_median'] * 1000:.1f} ms p95 {p['late_p95'] * 1000:.1f} ms,"
+                        f" {p['frames']} frames, dropped {p['dropped']}, lost {p['lost']:.2f} s;")
+        wi = r["whatif"]
+        line.append(f"what-if first draw {wi['first_draw']:.1f} s, release {wi['release']:.2f} s,"
+                    f" CPU {wi['cpu'] / wi['wall']:.0%}; kernel RSS {wi['rss_mb']:.0f} MB")
+        print("\n    ".join(line))
+    if good:
+        cr5 = [r["cr5"] for r in good]
+        cpu = statistics.median(p["cpu"] / p["wall"] for p in cr5)
+        rate = statistics.median(p["bytes_per_s"] for p in cr5)
+        scene = statistics.median(p["scene_bytes_per_s"] for p in cr5)
+        p95 = max(p["late_p95"] for p in cr5)
+        rss = max(r["whatif"]["rss_mb"] for r in good)
+        print(f"  CR5 per student (median): CPU {cpu:.1%} of a core (aim {CR5_CPU_AIM:.0%}), "
+              f"{rate / 1000:.1f} kB/s to the browser, of which the 3D scene {scene / 1000:.1f} kB/s "
+              f"(aim {CR5_BYTES_AIM / 1000:.0f} kB/s); worst CR5 lateness p95 {p95 * 1000:.1f} ms"
+              + (f" (aim {CR5_P95_AIM * 1000:.0f} ms with one CPU-bound process)" if hogs == 1 else "")
+              + f"; largest kernel {rss:.0f} MB resident")
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--students", type=int, nargs="+", default=[1, 4, 8])
+    parser.add_argument("--hogs", type=int, nargs="+", default=[0])
+    parser.add_argument("--limit", type=float, default=240.0,
+                        help="seconds any one step (kernel start, a trial, the what-if) may take")
+    parser.add_argument("--json", help="also write every row here")
+    args = parser.parse_args(argv)
+    if any(n < 1 for n in args.students) or any(h < 0 for h in args.hogs) or args.limit <= 0:
+        print(f"bench_class: --students must be ≥ 1, --hogs ≥ 0, --limit > 0 (got {args.students}, {args.hogs}, "
+              f"{args.limit})", file=sys.stderr)
+        return 2
+    print(describe())
+    print("(timings on a loaded machine vary; compare students and settings within one run)")
+    everything = []
+    for hogs in args.hogs:
+        for n in args.students:
+            rows = class_of(n, hogs, args.limit)
+            report(n, hogs, rows)
+            everything.append({"students": n, "hogs": hogs, "rows": rows})
+    if args.json:
+        with open(args.json, "w") as out:
+            json.dump(everything, out, indent=1)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
