@@ -1,7 +1,16 @@
 """lsa.stats.fit: maximum-likelihood β_r of Eq. 4, its intervals, recovery on synthetic frames, the command."""
 
+import json
+import os
+import subprocess
+import sys
+import types
+from pathlib import Path
+
+import numba as nb
 import numpy as np
 import pytest
+import scipy.special
 
 import lsa
 from lsa import fit as fit_command
@@ -32,6 +41,59 @@ def test_beta_r_is_recovered_inside_its_interval_in_at_least_90_percent_of_50_se
         assert est.converged, est.note
         inside.append(est.beta_r_lo <= 3000.0 <= est.beta_r_hi)
     assert np.mean(inside) >= 0.9, f"covered in {np.mean(inside):.0%} of seeds"
+
+
+def small_recovery():
+    """Notebook 10's recovery, small (three seeds), its numbers as exact hex strings."""
+    form = fit.form_of(PAPER.replace(n_directions=(32, "test"), n_speeds=(2, "test")))
+    rows = []
+    for seed in range(3):
+        est = fit.fit(form, _data(form, seed), GOALS)
+        rows.append([v.hex() for v in (est.beta_r, est.beta_r_lo, est.beta_r_hi, est.loglik)])
+    return rows
+
+
+def _recovery_elsewhere(**env):
+    """``small_recovery`` in a fresh process with ``env`` (numba reads its settings once, at import)."""
+    code = f"import json, sys; sys.path.insert(0, {str(Path(__file__).parent)!r}); import test_fit; " \
+           "print(json.dumps(test_fit.small_recovery()))"
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                         env={**os.environ, **env})
+    return json.loads(run.stdout)
+
+
+def test_the_recovery_has_the_same_bits_at_one_and_two_threads_and_on_a_generic_cpu(tmp_path):
+    # issue 29: the recovery figure differed on an AVX-512 machine. The generic CPU (SSE2, no FMA) stands for
+    # another SIMD width: a fastmath reduction gave other last bits there, and the optimiser's stopping point
+    # turned them into estimates 1e-8 apart. Compiled for it in a folder of its own, so no machine code is reused.
+    nb.set_num_threads(min(2, nb.config.NUMBA_NUM_THREADS))  # two threads wherever there are two cores
+    try:
+        two = small_recovery()
+    finally:
+        nb.set_num_threads(nb.config.NUMBA_NUM_THREADS)
+    assert _recovery_elsewhere(NUMBA_NUM_THREADS="1", OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1") == two
+    assert _recovery_elsewhere(NUMBA_CPU_NAME="generic", LSA_NUMBA_CACHE=str(tmp_path)) == two
+
+
+def _last_bit_off(f):
+    """``f`` with 1 ULP more in every 7th element, as numpy's own AVX-512 exp and log loops differ from libm's."""
+    def g(*args, **kwargs):
+        out = np.array(f(*args, **kwargs), dtype=float)
+        flat = out.reshape(-1)
+        flat[::7] = np.nextafter(flat[::7], np.inf)
+        return out if out.ndim else out[()]
+    return g
+
+
+def test_the_recovery_does_not_depend_on_numpys_exp_and_log(small_paper_form, monkeypatch):
+    data = [_data(small_paper_form, seed) for seed in range(3)]
+    exact = [fit.fit(small_paper_form, d, GOALS) for d in data]
+    other_cpu = types.ModuleType("numpy_on_another_cpu")
+    other_cpu.__dict__.update({k: getattr(np, k) for k in dir(np) if not k.startswith("__")})
+    other_cpu.exp, other_cpu.log = _last_bit_off(np.exp), _last_bit_off(np.log)
+    monkeypatch.setattr(fit, "np", other_cpu)
+    monkeypatch.setattr(scipy.special, "logsumexp", _last_bit_off(scipy.special.logsumexp))
+    assert [fit.fit(small_paper_form, d, GOALS) for d in data] == exact
 
 
 def test_the_interval_is_where_twice_the_drop_is_chi2(small_paper_form):

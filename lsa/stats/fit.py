@@ -27,6 +27,13 @@ independent; consecutive frames of a trial are not, so on real logs they are
 narrower than a trial-level bootstrap would give. The held-out log-likelihood
 per frame (5 folds by trial) is the honest comparison.
 
+Same bits on every CPU (issue 29): the optimisers' stopping points turn a last-bit change of the likelihood
+into a change of the estimates (up to 6e-8 of β_r), which the recovery figure's PDF shows. So the likelihood
+is computed and summed in loop order in compiled code without ``fastmath`` (whose reassociation follows the
+CPU's SIMD width and FMA), and every exp and log is the C library's (``math``), not numpy's, whose loops are
+its own on AVX-512 CPUs. glibc picks its exp and log by CPU as well, one for every x86-64 CPU with FMA; on
+a CPU without FMA some interval ends move by 2e-14 of themselves, far below what a figure draws.
+
 Command line::
 
     python -m lsa.fit cr5 --data DIR --out FILE.csv
@@ -41,7 +48,6 @@ import numba as nb
 import numpy as np
 import pandas as pd
 import scipy.optimize
-import scipy.special
 import scipy.stats
 
 from lsa.core.assist import user_model
@@ -160,34 +166,26 @@ class GoalLikelihood:
         return _log_z(self.action_progress, self.model.action_speeds, beta_r, lambda_e)[0]
 
     def per_frame(self, beta_r: float, lambda_e: float) -> np.ndarray:
-        return self._terms(beta_r, lambda_e, derivatives=False)
+        return self._terms(beta_r, lambda_e)[0]
 
     def total(self, beta_r: float, lambda_e: float) -> float:
-        return float(self.per_frame(beta_r, lambda_e).sum())
+        return _ordered_sum(self.per_frame(beta_r, lambda_e))
 
     def score(self, beta_r: float, lambda_e: float) -> tuple[float, float, float]:
         """The total log-likelihood and its first and second derivatives in β_r."""
-        return self._terms(beta_r, lambda_e, derivatives=True)
+        terms = self._terms(beta_r, lambda_e)
+        return _ordered_sum(terms[0]), _ordered_sum(terms[1]), _ordered_sum(terms[2])
 
-    def _terms(self, beta_r, lambda_e, derivatives):
-        reward = self.progress - lambda_e * self.speed[:, None]
-        ell, d1, d2 = beta_r * reward, reward, np.zeros_like(reward)
+    def _terms(self, beta_r, lambda_e):
         if self.form.normalised:
-            log_z, mean, var = _log_z(self.action_progress, self.model.action_speeds, beta_r, lambda_e)
-            ell, d1, d2 = ell - log_z, d1 - mean, -var
-        log_p = ell - scipy.special.logsumexp(ell, axis=1, keepdims=True)
-        rows = np.arange(ell.shape[0]), self.data.goal
-        log_post = log_p[rows]
-        if not derivatives:
-            return log_post
-        p = np.exp(log_p)
-        mean_d1 = (p * d1).sum(axis=1)
-        grad = d1[rows] - mean_d1
-        hess = d2[rows] - (p * d2).sum(axis=1) - ((p * d1**2).sum(axis=1) - mean_d1**2)
-        return float(log_post.sum()), float(grad.sum()), float(hess.sum())
+            log_z = _log_z(self.action_progress, self.model.action_speeds, beta_r, lambda_e)
+        else:
+            log_z = np.zeros((3,) + self.progress.shape)
+        return _posterior_terms(self.progress, self.speed, log_z, self.data.goal, beta_r, lambda_e)
 
 
-@nb.njit(cache=True, fastmath=True)
+# The compiled helpers below are not fastmath and add in loop order: the same bits on every CPU (module doc).
+@nb.njit(cache=True)
 def _log_z(progress, speeds, beta_r, lambda_e):
     """log Z(s, θ) of Eq. 4 (``UserModel.log_normaliser_kernel`` on progress computed once), with its first two
     derivatives in β_r: E[r] and Var[r] of the reward r under π_H. ``progress`` is (N, G, M); returns (3, N, G)."""
@@ -209,6 +207,46 @@ def _log_z(progress, speeds, beta_r, lambda_e):
             mean = first / acc
             out[0, i, g], out[1, i, g], out[2, i, g] = top + math.log(acc), mean, second / acc - mean * mean
     return out
+
+
+@nb.njit(cache=True)
+def _posterior_terms(progress, speed, log_z, goal, beta_r, lambda_e):
+    """Per frame, log P(θ_u | s, a_H) and its first two derivatives in β_r, (3, N): ℓ(θ) = β_r r(θ) − log Z(s, θ)
+    with ``log_z`` as ``_log_z`` returns it (zeros for a form without Z), softmax over the goals."""
+    n, g_count = progress.shape
+    out = np.empty((3, n))
+    ell, d1 = np.empty(g_count), np.empty(g_count)
+    for i in range(n):
+        top = -math.inf
+        for g in range(g_count):
+            reward = progress[i, g] - lambda_e * speed[i]
+            ell[g] = beta_r * reward - log_z[0, i, g]
+            d1[g] = reward - log_z[1, i, g]
+            top = max(top, ell[g])
+        acc = 0.0
+        for g in range(g_count):
+            acc += math.exp(ell[g] - top)
+        log_sum = top + math.log(acc)
+        mean_d1, mean_d2, mean_sq = 0.0, 0.0, 0.0
+        for g in range(g_count):
+            p = math.exp(ell[g] - log_sum)
+            mean_d1 += p * d1[g]
+            mean_d2 -= p * log_z[2, i, g]
+            mean_sq += p * d1[g] * d1[g]
+        u = goal[i]
+        out[0, i] = ell[u] - log_sum
+        out[1, i] = d1[u] - mean_d1
+        out[2, i] = -log_z[2, i, u] - mean_d2 - (mean_sq - mean_d1 * mean_d1)
+    return out
+
+
+@nb.njit(cache=True)
+def _ordered_sum(x):
+    """Σ x in index order."""
+    acc = 0.0
+    for v in x:
+        acc += v
+    return acc
 
 
 def effort_cancels(form: ModelForm, data: Frames, goals, beta_r: float | None = None) -> float:
@@ -240,18 +278,18 @@ def _best_beta(like: GoalLikelihood, lambda_e: float, lo: float, hi: float):
     def terms(x):
         key = float(np.clip(x[0], lo - 1.0, hi + 1.0))  # past the range only to see that the optimum lies beyond
         if key not in cache:
-            b = np.exp(key)
+            b = math.exp(key)
             ll, g, h = like.score(b, lambda_e)
             cache[key] = (-ll, np.array([-b * g]), np.array([[-(b * b * h + b * g)]]))
         return cache[key]
 
-    start = float(np.clip(np.log(like.form.beta_r), lo, hi))
+    start = float(np.clip(math.log(like.form.beta_r), lo, hi))
     res = scipy.optimize.minimize(lambda x: terms(x)[0], [start], jac=lambda x: terms(x)[1],
                                   hess=lambda x: terms(x)[2], method="trust-exact", options={"gtol": 1e-6})
     x = float(res.x[0])
     if not lo <= x <= hi:  # the optimum lies beyond the search range: its edge is the best allowed value
         x = float(np.clip(x, lo, hi))
-        return x, like.total(np.exp(x), lambda_e), False
+        return x, like.total(math.exp(x), lambda_e), False
     # trust-exact stops short of gtol when the step shrinks below rounding; a zero-gradient point is still the optimum
     ok = bool(res.success) or abs(float(terms(res.x)[1][0])) < 1e-6 * max(1.0, abs(float(res.fun)))
     return x, -float(res.fun), ok
@@ -263,13 +301,13 @@ def _beta_bound(like: GoalLikelihood, lambda_e: float, best_x: float, best_ll: f
     target = best_ll - CHI2_95 / 2
 
     def gap(x):
-        b = np.exp(np.clip(x, min(best_x, edge) - 1.0, max(best_x, edge) + 1.0))
+        b = math.exp(np.clip(x, min(best_x, edge) - 1.0, max(best_x, edge) + 1.0))
         ll, g, _ = like.score(b, lambda_e)
         return ll - target, b * g
 
     if gap(edge)[0] > 0:
         return edge, False
-    b = np.exp(best_x)
+    b = math.exp(best_x)
     _, g, h = like.score(b, lambda_e)
     curvature = -(b * b * h + b * g)
     step = np.sqrt(CHI2_95 / max(curvature, 1e-12))
@@ -277,7 +315,7 @@ def _beta_bound(like: GoalLikelihood, lambda_e: float, best_x: float, best_ll: f
     res = scipy.optimize.root_scalar(gap, x0=start, fprime=True, method="newton", xtol=1e-9)
     if res.converged and min(best_x, edge) <= res.root <= max(best_x, edge) and (res.root - best_x) * (edge - best_x) > 0:
         return float(res.root), True
-    f = lambda x: like.total(np.exp(x), lambda_e)  # noqa: E731  (Newton strayed: bracket instead)
+    f = lambda x: like.total(math.exp(x), lambda_e)  # noqa: E731  (Newton strayed: bracket instead)
     return _profile_bound(f, best_x, best_ll, edge)
 
 
@@ -302,16 +340,16 @@ def fit(form: ModelForm, data: Frames, goals, *, fit_lambda_e: bool = False, who
     if fit_lambda_e and not form.normalised:
         raise ValueError(f"λ_e cancels in the {form.name!r} form (no Z): it cannot be fitted")
     like = GoalLikelihood(form, data, goals)
-    centre = np.log(form.beta_r)
+    centre = math.log(form.beta_r)
     lo, hi = centre - LOG_BETA_RANGE, centre + LOG_BETA_RANGE
     notes = []
     if fit_lambda_e:
-        res = scipy.optimize.minimize(lambda p: -like.total(np.exp(p[0]), p[1]), [centre, form.lambda_e],
+        res = scipy.optimize.minimize(lambda p: -like.total(math.exp(p[0]), p[1]), [centre, form.lambda_e],
                                       method="L-BFGS-B", bounds=[(lo, hi), (0.0, LAMBDA_E_MAX)])
         x, lam, ll, ok = float(res.x[0]), float(res.x[1]), -float(res.fun), bool(res.success)
         if not ok:
             notes.append(f"L-BFGS-B: {res.message}")
-        prof_b = lambda v: _best_lambda(like, np.exp(v))[1]  # noqa: E731
+        prof_b = lambda v: _best_lambda(like, math.exp(v))[1]  # noqa: E731
         prof_l = lambda v: _best_beta(like, v, lo, hi)[1]  # noqa: E731
         lam_lo, closed_lo = _profile_bound(prof_l, lam, ll, 0.0)
         lam_hi, closed_hi = _profile_bound(prof_l, lam, ll, LAMBDA_E_MAX)
@@ -339,7 +377,7 @@ def fit(form: ModelForm, data: Frames, goals, *, fit_lambda_e: bool = False, who
     if not (c_lo and c_hi):
         ok = False
         notes.append("β_r interval open at the search range")
-    return Estimate(float(np.exp(x)), float(np.exp(b_lo)), float(np.exp(b_hi)), lam, lam_lo, lam_hi, ll, ok,
+    return Estimate(math.exp(x), math.exp(b_lo), math.exp(b_hi), lam, lam_lo, lam_hi, ll, ok,
                     "; ".join(notes))
 
 
@@ -353,11 +391,11 @@ def lambda_e_profile(form: ModelForm, data: Frames, goals, values) -> pd.DataFra
     """Profile log-likelihood of λ_e: at each value, β_r at its best. Columns lambda_e, beta_r, loglik, drop
     (below the best value; the 95 % interval is where drop < CHI2_95 / 2 = 1.92)."""
     like = GoalLikelihood(form, data, goals)
-    centre = np.log(form.beta_r)
+    centre = math.log(form.beta_r)
     rows = []
     for v in values:
         x, ll, _ = _best_beta(like, float(v), centre - LOG_BETA_RANGE, centre + LOG_BETA_RANGE)
-        rows.append({"lambda_e": float(v), "beta_r": float(np.exp(x)), "loglik": ll})
+        rows.append({"lambda_e": float(v), "beta_r": math.exp(x), "loglik": ll})
     out = pd.DataFrame(rows)
     return out.assign(drop=out.loglik.max() - out.loglik)
 
@@ -379,9 +417,9 @@ def heldout_loglik(form: ModelForm, data: Frames, goals, folds: int = FOLDS, see
 
 def _point(form: ModelForm, data: Frames, goals) -> tuple[float, float]:
     like = GoalLikelihood(form, data, goals)
-    centre = np.log(form.beta_r)
+    centre = math.log(form.beta_r)
     x, _, _ = _best_beta(like, form.lambda_e, centre - LOG_BETA_RANGE, centre + LOG_BETA_RANGE)
-    return float(np.exp(x)), form.lambda_e
+    return math.exp(x), form.lambda_e
 
 
 def simulate_frames(form: ModelForm, goals, beta_r: float, lambda_e: float, n: int, seed: int, lo, hi) -> pd.DataFrame:
@@ -397,15 +435,35 @@ def simulate_frames(form: ModelForm, goals, beta_r: float, lambda_e: float, n: i
         raise ValueError(f"{form.name}: simulating Eq. 4 needs its action set (the form has no Z)")
     reward = model.reward_kernel(model.actions, s[:, None, :], goals, model.action_speeds)  # (N, M, G)
     reward = np.take_along_axis(reward, goal[:, None, None], axis=2)[..., 0]
-    p = np.exp(beta_r * reward - scipy.special.logsumexp(beta_r * reward, axis=1, keepdims=True))
-    pick = (p.cumsum(axis=1) < rng.uniform(size=(n, 1))).sum(axis=1)
-    a = model.actions[np.minimum(pick, len(model.actions) - 1)]
+    a = model.actions[_draw(beta_r * reward, rng.uniform(size=n))]
     axes = "xyz"[: goals.shape[1]]
     frames = pd.DataFrame({"participant": "S01", "trial": np.arange(1, n + 1),
                            **{f"s_{c}": s[:, i] for i, c in enumerate(axes)},
                            **{f"a_h_{c}": a[:, i] for i, c in enumerate(axes)}})
     trials = pd.DataFrame({"participant": "S01", "trial": np.arange(1, n + 1), "true_goal": goal})
     return frames, trials
+
+
+@nb.njit(cache=True)
+def _draw(x, u):
+    """Per row of ``x`` (N, M), the action whose cumulative softmax probability first reaches ``u``: an inverse-CDF
+    draw from exp(x) / Σ exp(x) with the C library's exp, summed in order (the module doc says why)."""
+    n, m_count = x.shape
+    pick = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        top = -math.inf
+        for j in range(m_count):
+            top = max(top, x[i, j])
+        acc = 0.0
+        for j in range(m_count):
+            acc += math.exp(x[i, j] - top)
+        log_sum = top + math.log(acc)
+        k, c = 0, math.exp(x[i, 0] - log_sum)
+        while c < u[i] and k < m_count - 1:
+            k += 1
+            c += math.exp(x[i, k] - log_sum)
+        pick[i] = k
+    return pick
 
 
 def fit_table(frames: pd.DataFrame, trials: pd.DataFrame, goals, forms, *, progress: bool = True) -> pd.DataFrame:
@@ -431,6 +489,6 @@ def fit_table(frames: pd.DataFrame, trials: pd.DataFrame, goals, forms, *, progr
                      "lambda_e_hi": est.lambda_e_hi, "frames": len(data),
                      "loglik_heldout": heldout_loglik(form, data, goals), "current_beta_r": form.beta_r,
                      "current_lambda_e": form.lambda_e, "loglik_current": current,
-                     "loglik_chance": -np.log(len(goals)), "converged": est.converged, "note": est.note,
+                     "loglik_chance": -math.log(len(goals)), "converged": est.converged, "note": est.note,
                      "source": form.source})
     return pd.DataFrame(rows)
