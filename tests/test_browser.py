@@ -483,6 +483,9 @@ def test_participant_app_in_voila_from_the_form_to_the_saved_log(browser):
             assert hidden not in text, f"the participant app shows {hidden!r}"
         ident.fill("P901")
         page.locator(".lsa-study-begin").click()
+        code = page.locator(".lsa-study-resume-code", has_text="Your resume code")
+        code.wait_for(timeout=10_000)
+        code = re.search(r"[A-Z2-9]{4}-[A-Z2-9]{4}", code.inner_text()).group(0)
         page.locator(".lsa-study-go").click()
         keys = page.locator(".lsa-study-view .lsa-keys-pad:focus")
         keys.wait_for(timeout=10_000)
@@ -501,7 +504,7 @@ def test_participant_app_in_voila_from_the_form_to_the_saved_log(browser):
         assert logged["participant"] == "P901" and logged["synthetic"] is False
         assert logged["understood"] is True and logged["inferred_goal_answer"] == 0
 
-        # the same ID again, in a fresh page: refused in the form's words, then resumed with its checkbox
+        # the same ID again, in a fresh page: refused in the form's words, then resumed with its checkbox and code
         page.reload()
         ident.wait_for(timeout=120_000)
         ident.fill("P901")
@@ -511,6 +514,7 @@ def test_participant_app_in_voila_from_the_form_to_the_saved_log(browser):
         assert "resume=True" not in message.inner_text() and "resume this participant" in message.inner_text()
         page.screenshot(path=shots / "13-voila-id-taken.png")
         page.locator(".lsa-study-resume input").check()
+        page.locator(".lsa-study-code input").fill(code)
         page.locator(".lsa-study-begin").click()
         page.locator(".lsa-study-message", has_text="Trial 2 of 6").wait_for(timeout=10_000)
         page.close()
