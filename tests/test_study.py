@@ -1,5 +1,7 @@
 """The study protocols, the session state machine and the joysticks (through the Python API)."""
 
+import io
+import zipfile
 from collections import Counter
 
 import numpy as np
@@ -209,6 +211,9 @@ def test_resuming_an_id_needs_its_resume_code_and_export_stays_with_its_owner(tm
         assert "your 1 saved trial(s) are kept" in other.saved.value
         name, data = other.export.export()
         assert name == "lsa-plane-P02.zip" and data
+        from lsa.study.session import RESUME_FILE
+
+        assert not any(n.endswith(RESUME_FILE) for n in zipfile.ZipFile(io.BytesIO(data)).namelist())
         other.participant.value = "P03"  # the form no longer names the open session's participant
         assert other.export.export() is None
         other.task.cancel()
