@@ -35,12 +35,15 @@ lock: ## regenerate environment.lock (hashed pins) from pyproject.toml
 lint: $(STAMP) ## ruff over lsa, tests, benchmarks and notebooks
 	$(VENV)/bin/ruff check lsa tests benchmarks notebooks
 
-# The browser tests' JupyterLab and nbval share one output folder, so the small synthetic cohorts the
-# notebooks read are simulated once per run, not once in each.
+# The small synthetic cohorts the notebooks read are simulated once, first, into one output folder that the
+# browser tests' JupyterLab and nbval share; then both pytest runs spread their files over both cores
+# (--dist loadfile keeps each file, and so each module-scoped server or notebook, on one worker).
+XDIST := -n 2 --dist loadfile
 test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval (the class server has its own: test-hub)
 	out=$$(mktemp -d) && \
-	LSA_TEST_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider --doctest-modules --ignore=tests/test_hub.py lsa tests && \
-	LSA_FAST=1 LSA_HEADLESS=1 LSA_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env notebooks
+	LSA_FAST=1 LSA_OUT=$$out $(PY) -c 'from lsa.study.cohorts import study_data; study_data("plane"); study_data("cr5")' && \
+	LSA_TEST_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(XDIST) --doctest-modules --ignore=tests/test_hub.py lsa tests && \
+	LSA_FAST=1 LSA_HEADLESS=1 LSA_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(XDIST) --nbval-lax --nbval-current-env notebooks
 
 notebooks: $(STAMP) ## re-execute notebooks (fast mode) and store the key-number outputs nbval checks
 	$(PY) -m lsa.notebooks refresh
