@@ -173,6 +173,8 @@ async def prepare_space(spawner):
     for line in filter(None, report.splitlines()):
         spawner.log.warning("%s: %s", spawner.user.name, line)
     spawner.environment.update(LSA_LOG_ROOT=str(home / LOGS))
+    if os.environ.get("LSA_CLASS_KEY"):  # the class key signs exports (README: what it does and does not prove)
+        spawner.environment["LSA_CLASS_KEY"] = os.environ["LSA_CLASS_KEY"]
 
 
 c.Spawner.pre_spawn_hook = prepare_space

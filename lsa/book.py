@@ -151,7 +151,7 @@ def summary_of(nb) -> tuple[str, str]:
 def read_valid(path: Path):
     """The notebook at ``path``, or one line saying why it is not a notebook nbformat accepts."""
     try:
-        nb = nbformat.reads(path.read_text(encoding="utf-8"), as_version=4, capture_validation_error={})
+        nb = cli.read_notebook(path)  # bounded JSON, a shape nbformat loads
         nbformat.validate(nb)
     except nbformat.ValidationError as err:
         raise LogError(f"{path}: not a valid notebook ({err.message}); `python -m lsa.notebooks check` "

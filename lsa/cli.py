@@ -3,18 +3,26 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from lsa.data.logs import LogError
+from lsa.data.logs import LogError, read_json
 
 BAD_INPUT = 2  # argparse's own status for a bad argument
 
 
+class _OneLine(argparse.ArgumentParser):
+    """argparse, but a bad argument is one line (argparse prints its usage too), exit status 2."""
+
+    def error(self, message: str):
+        self.exit(BAD_INPUT, f"error: {' '.join(message.split())} (see {self.prog} --help)\n")
+
+
 def parser(prog: str, description: str) -> argparse.ArgumentParser:
-    return argparse.ArgumentParser(prog=f"python -m {prog}", description=description)
+    return _OneLine(prog=f"python -m {prog}", description=description)
 
 
 def write_table(table, out) -> int:
@@ -24,6 +32,21 @@ def write_table(table, out) -> int:
     table.to_csv(out, index=False, float_format="%.6g")
     print(f"wrote {len(table)} rows to {out}")
     return 0
+
+
+def read_notebook(path):
+    """A notebook file as nbformat 4 (not yet validated), or LogError naming it: its JSON
+    bounded in size and depth as the kit's logs are, then a shape nbformat can load at all."""
+    import nbformat
+
+    value = read_json(path)
+    try:
+        if not isinstance(value, dict):
+            raise TypeError(f"a JSON {type(value).__name__}, not an object")
+        return nbformat.reads(json.dumps(value), as_version=4, capture_validation_error={})
+    except (ValueError, KeyError, TypeError, AttributeError, IndexError, nbformat.ValidationError) as exc:
+        why = (str(exc).strip().splitlines() or [""])[0]  # nbformat's messages run to many lines
+        raise LogError(f"{path}: not a notebook nbformat can read ({type(exc).__name__}: {why})") from None
 
 
 def _one_line(message, category, filename, lineno, file=None, line=None) -> None:

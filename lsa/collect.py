@@ -33,7 +33,8 @@ def main(argv=None) -> int:
     print(f"added {len(result.added)} participant(s) ({', '.join(result.added) or 'none'}); dataset "
           f"{result.name!r} in {result.out}: {result.participants} {result.study} participant(s), "
           f"{result.trials} trials, {kind}")
-    print(f"next: python -m lsa.analysis {result.study} --data {result.out} --out {result.out}/tests.csv")
+    # the results go beside the dataset: a file inside it is not part of the log layout
+    print(f"next: python -m lsa.analysis {result.study} --data {result.out} --out {result.out}-tests.csv")
     return 0
 
 

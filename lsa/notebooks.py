@@ -89,7 +89,7 @@ def invalid(nb) -> list[str]:
 
 def problems(path) -> list[str]:
     """Why a committed notebook is not clean (empty list when it is)."""
-    nb = nbformat.read(path, as_version=4)
+    nb = cli.read_notebook(path)
     found = [f"not a valid notebook: {why}" for why in invalid(nb)]
     if "widgets" in nb.metadata:
         found.append("stores widget state")

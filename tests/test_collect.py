@@ -3,6 +3,7 @@ dataset and analysed under its name, with every duplicate, mismatch and name ref
 
 from __future__ import annotations
 
+import hashlib
 import io
 import json
 import os
@@ -245,3 +246,138 @@ def test_beside_the_paper_the_published_cr5_logs_print_the_paper_numbers(tmp_pat
     for column in ("λ=0", "λ=1", "p"):
         assert table[f"paper {column}"].tolist() == table[f"kit {column}"].tolist()
     assert table["paper W"].astype(float).tolist() == table["kit W"].astype(float).tolist()
+
+
+def tree_digest(folder):
+    """sha256 over every entry below ``folder``, hidden ones too: names, kinds, bytes, links."""
+    h = hashlib.sha256()
+    for p in sorted(folder.rglob("*")):
+        kind = "link" if p.is_symlink() else "dir" if p.is_dir() else "file"
+        h.update(f"{p.relative_to(folder)}\0{kind}\0".encode())
+        h.update(os.readlink(p).encode() if kind == "link" else p.read_bytes() if kind == "file" else b"")
+    return h.hexdigest()
+
+
+def test_a_refused_collect_leaves_the_dataset_byte_identical_and_names_the_users_paths(machines, tmp_path, capsys):
+    """The issue's two cases: a stray notes.txt in the dataset, and a file where a participant's
+    folder goes. Each refusal comes before anything changes, and names the dataset's own path."""
+    z, f = machines["zips"], machines["folders"]
+    for what, stray, named in [("a stray file", "notes.txt", "notes.txt: a file that is not part of"),
+                               ("a file in place of a participant", "plane/P02", "plane/P02: in the way of")]:
+        out = tmp_path / what.replace(" ", "-")
+        assert run(collect_cmd, [z["P01"], "--study", "plane", "--out", out], capsys)[0] == 0
+        (out / stray).write_text("mine")
+        before = tree_digest(out)
+        status, err = run(collect_cmd, [z["P02"], f["P03"], "--study", "plane", "--out", out], capsys)
+        assert status == cli.BAD_INPUT and len(err) == 1 and f"{out / stray}{named[len(stray):]}" in err[0], err
+        assert tree_digest(out) == before, what
+        assert [p.name for p in tmp_path.iterdir() if ".collect-" in p.name] == []  # no work left beside it
+        (out / stray).unlink()
+        assert run(collect_cmd, [z["P02"], f["P03"], "--study", "plane", "--out", out], capsys)[0] == 0
+        assert sorted(logs.load_trials(out).participant.unique()) == list(IDS)
+
+
+def test_errors_about_a_zip_name_the_zip_not_a_staging_folder(machines, tmp_path, capsys):
+    unfinished = tmp_path / "plane" / "P01"
+    shutil.copytree(machines["folders"]["P01"], unfinished)
+    for p in unfinished.glob("trial-006*"):
+        p.unlink()
+    archive = tmp_path / "lsa-plane-P01.zip"
+    archive.write_bytes(export.export_session(unfinished, "plane", "P01"))
+    status, err = run(collect_cmd, [archive, "--study", "plane", "--out", tmp_path / "ds"], capsys)
+    assert status == cli.BAD_INPUT and len(err) == 1
+    assert f"{archive}:plane/P01: 5 of the session's 6 trials" in err[0] and f"include=['{archive}']" in err[0], err
+    assert "staging" not in err[0] and ".collect-" not in err[0]
+    assert run(collect_cmd, [archive, "--study", "plane", "--out", tmp_path / "ds", "--include", archive], capsys)[0] == 0
+
+
+def _declaring(src, dst, member, size):
+    """A copy of a zip whose central directory says ``member`` unpacks to ``size`` bytes (a zip
+    bomb's header: nothing of that size is made)."""
+    data = bytearray(src.read_bytes())
+    at = 0
+    while (at := data.find(b"PK\x01\x02", at + 1)) != -1:
+        n = int.from_bytes(data[at + 28:at + 30], "little")
+        if data[at + 46:at + 46 + n].decode() == member:
+            data[at + 24:at + 28] = size.to_bytes(4, "little")
+    dst.write_bytes(bytes(data))
+    return dst
+
+
+def test_zip_bombs_are_refused_by_their_declared_sizes_before_anything_is_unpacked(machines, tmp_path, capsys,
+                                                                                monkeypatch):
+    def unpacked(*args):
+        raise AssertionError("a member was unpacked")
+    z = machines["zips"]
+    bomb = _declaring(z["P01"], tmp_path / "bomb.zip", "plane/P01/trial-003-frames.csv", 960 << 20)
+    monkeypatch.setattr(zipfile.ZipFile, "open", unpacked)
+    status, err = run(collect_cmd, [bomb, "--study", "plane", "--out", tmp_path / "a"], capsys)
+    assert status == cli.BAD_INPUT and "'plane/P01/trial-003-frames.csv' unpacks to 960 MiB" in err[0], err
+    # across all inputs: one session fits the cap, all three together do not (sizes as declared)
+    sizes = {pid: collect.declared_size(z[pid]) for pid in IDS}
+    monkeypatch.setattr(collect, "MAX_INPUT_BYTES", sizes["P01"] + sizes["P02"] + 1)
+    status, err = run(collect_cmd, [*z.values(), "--study", "plane", "--out", tmp_path / "b"], capsys)
+    assert status == cli.BAD_INPUT and len(err) == 1 and err[0].startswith(f"error: {z['P03']}: with it the "
+                                                                         "sources unpack to over"), err
+    folders = list(machines["folders"].values())  # a folder's files count by their size on disk
+    status, err = run(collect_cmd, [z["P01"], *folders[1:], "--study", "plane", "--out", tmp_path / "c"], capsys)
+    assert status == cli.BAD_INPUT and f"{folders[2]}: with it the sources unpack to over" in err[0], err
+    assert not any((tmp_path / d).exists() for d in "abc")
+    monkeypatch.undo()
+    assert run(collect_cmd, [*z.values(), "--study", "plane", "--out", tmp_path / "d"], capsys)[0] == 0
+
+
+def test_deeply_nested_json_is_one_line_in_collect(machines, tmp_path, capsys):
+    deep = b"[" * 200000
+    folder = tmp_path / "logs" / "plane" / "P01"
+    shutil.copytree(machines["folders"]["P01"], folder)
+    (folder / "trial-002.json").write_bytes(deep)
+    no_manifest = edited_zip(machines["zips"]["P02"], tmp_path / "m.zip",
+                             lambda n, d: deep if n == export.MANIFEST else d)
+    out = tmp_path / "ds"
+    assert run(collect_cmd, [machines["zips"]["P03"], "--study", "plane", "--out", out], capsys)[0] == 0
+    for source, named in [(folder.parent.parent, f"{folder}/trial-002.json"), (no_manifest, f"{no_manifest}:lsa-export.json")]:
+        status, err = run(collect_cmd, [source, "--study", "plane", "--out", out], capsys)
+        assert status == cli.BAD_INPUT and len(err) == 1 and f"{named}: JSON nested 200000 deep" in err[0], err
+    (out / collect.DESCRIPTOR).write_bytes(deep)
+    status, err = run(collect_cmd, [machines["zips"]["P01"], "--study", "plane", "--out", out], capsys)
+    assert status == cli.BAD_INPUT and len(err) == 1 and "datapackage.json: JSON nested" in err[0], err
+
+
+def forged(src, dst):
+    """An export with one rating changed and every checksum recomputed, as a careful forger would."""
+    with zipfile.ZipFile(src) as zin:
+        members = {i.filename: zin.read(i) for i in zin.infolist()}
+    manifest = json.loads(members.pop(export.MANIFEST))
+    name = next(n for n in members if n.endswith("trial-006.json"))
+    record = json.loads(members[name])
+    record["intuitiveness"] = 10 if record["intuitiveness"] != 10 else 1
+    record["record_sha256"] = logs.record_checksum(record)
+    members[name] = json.dumps(record, indent=1).encode()
+    manifest["files"] = {n: export.sha256(d) for n, d in members.items()}
+    with zipfile.ZipFile(dst, "w") as zout:
+        for n, d in [(export.MANIFEST, json.dumps(manifest).encode()), *members.items()]:
+            zout.writestr(n, d)
+    return dst
+
+
+def test_with_the_class_key_a_forged_edit_is_refused(machines, tmp_path, capsys, monkeypatch):
+    """The checksums catch damage; a forger recomputes them. The class key's HMAC catches that."""
+    folder = machines["folders"]["P01"]
+    unsigned = machines["zips"]["P01"]
+    fake = forged(unsigned, tmp_path / "forged.zip")
+    assert run(collect_cmd, [fake, "--study", "plane", "--out", tmp_path / "no-key"], capsys)[0] == 0  # as the README says
+    monkeypatch.setenv("LSA_CLASS_KEY", "class of 2026: a long random secret")
+    signed = tmp_path / "signed.zip"
+    signed.write_bytes(export.export_session(folder, "plane", "P01"))
+    assert signed.read_bytes() == export.export_session(folder, "plane", "P01")  # same key, same bytes
+    refused = {"forged": (fake, "not signed with the class key (LSA_CLASS_KEY)"),
+               "unsigned": (unsigned, "not signed with the class key"),
+               "signed, then forged": (forged(signed, tmp_path / "re.zip"), "its signature does not match")}
+    for what, (source, message) in refused.items():
+        status, err = run(collect_cmd, [source, "--study", "plane", "--out", tmp_path / "key"], capsys)
+        assert status == cli.BAD_INPUT and len(err) == 1 and message in err[0], (what, err)
+    assert run(collect_cmd, [signed, "--study", "plane", "--out", tmp_path / "key"], capsys)[0] == 0
+    monkeypatch.setenv("LSA_CLASS_KEY", "another class's key")
+    status, err = run(collect_cmd, [signed, "--study", "plane", "--out", tmp_path / "other"], capsys)
+    assert status == cli.BAD_INPUT and "its signature does not match" in err[0]

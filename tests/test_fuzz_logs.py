@@ -211,3 +211,31 @@ def test_the_fuzz_ran_every_case_and_saw_both_outcomes(trees):
         assert run >= CASES[kind] and 0 < refused, (kind, run, refused)
     if "kit" in ran:
         assert ran["kit"][1] < ran["kit"][0]  # some damage (key order, the marker) leaves the numbers as they were
+
+
+@pytest.mark.parametrize("name", ["trial-002.json", "session.json", "datapackage.json"])
+@pytest.mark.parametrize("data", [b"[" * 200000, b'{"a":' * 100000, b'{"a": ' * 40 + b'"' + b"[" * 30 + b'"' + b"}" * 40])
+def test_deep_json_anywhere_in_a_tree_is_a_named_log_error(trees, tmp_path, name, data):
+    """json's recursive decoder dies with a RecursionError near depth 1000; the loaders refuse by
+    depth before parsing (brackets inside strings do not count), naming the file."""
+    root = tmp_path / "kit"
+    shutil.copytree(trees["kit"][0], root)
+    path = root / name if name == "datapackage.json" else root / "plane" / "S02" / name
+    path.write_bytes(data)
+    deep = data.startswith((b"[[", b'{"a":{'))  # the last: 40 deep, and 30 more inside a string
+    with pytest.raises(logs.LogError, match=str(path)) as refused:
+        logs.load_trials(root)
+    assert ("JSON nested" in str(refused.value)) == deep, refused.value  # refused as deep only when it is
+
+
+def test_json_is_bounded_in_depth_and_size_before_it_is_parsed(tmp_path):
+    assert logs.json_depth(b'{"a": [1, {"b": "]]]][[[["}], "c": "\\\\"}') == 3
+    assert logs.json_depth(b'"\\"[[[["') == 0 and logs.json_depth(b"") == 0
+    nested = b"[" * logs.MAX_JSON_DEPTH + b"]" * logs.MAX_JSON_DEPTH
+    assert logs.parse_json(nested, "ok") is not None
+    with pytest.raises(logs.LogError, match=f"too: JSON nested {logs.MAX_JSON_DEPTH + 1} deep"):
+        logs.parse_json(b"[" + nested + b"]", "too")
+    big = tmp_path / "big.json"
+    big.write_bytes(b'"' + b"x" * logs.MAX_JSON_BYTES + b'"')
+    with pytest.raises(logs.LogError, match=f"{big}: over {logs.MAX_JSON_BYTES >> 20} MiB"):
+        logs.read_json(big)

@@ -24,11 +24,17 @@ def _tree_bytes(root):
             if p.is_file() and not p.name.startswith(".")}
 
 
-def test_a_cohort_killed_mid_run_resumes_to_the_same_bytes(tmp_path):
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """One simulated participant, run without interruption."""
+    root = tmp_path_factory.mktemp("ref") / "synthetic"
+    cohorts.generate("plane", root, participants=1, progress=False)
+    return root
+
+
+def test_a_cohort_killed_mid_run_resumes_to_the_same_bytes(tmp_path, reference):
     """kill -9 while the participant is at trial 16 of 18 (as in the issue); the rerun gives the
     very same files as an uninterrupted run."""
-    reference = tmp_path / "ref" / "synthetic"
-    cohorts.generate("plane", reference, participants=1, progress=False)
     killed = tmp_path / "run" / "synthetic"
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     proc = subprocess.Popen([sys.executable, "-m", "lsa.cohorts", "plane", "--root", str(killed),
@@ -93,6 +99,26 @@ def test_a_folder_without_the_marker_is_never_written_into(tmp_path):
     (folder / "mine.txt").write_text("x")
     with pytest.raises(logs.LogError, match="exists without the kit's SYNTHETIC.txt"):
         cohorts.generate("plane", tmp_path / "synthetic", participants=1, progress=False)
+
+
+def test_a_run_killed_while_writing_the_marker_resumes_and_regenerates(tmp_path, reference):
+    """The kill leaves write_atomic's temporary marker (part of the kit's text) and nothing else:
+    both a resume and --regenerate clean it and go on; a temporary of other bytes stays refused."""
+    text = cohorts.MARKER_TEXT.encode()
+    for regenerate in (False, True):
+        root = tmp_path / f"killed-{regenerate}" / "synthetic"
+        folder = root / "plane" / "S01"
+        folder.mkdir(parents=True)
+        (folder / f".{logs.SYNTHETIC_MARKER}.0123456789ab.tmp").write_bytes(text[:17])
+        assert cohorts.generate("plane", root, participants=1, regenerate=regenerate, progress=False) == ["S01"]
+        assert _tree_bytes(root) == _tree_bytes(reference)
+        assert not [p for p in folder.iterdir() if p.name.endswith(".tmp")]
+    folder = tmp_path / "other" / "synthetic" / "plane" / "S01"
+    folder.mkdir(parents=True)
+    (folder / f".{logs.SYNTHETIC_MARKER}.0123456789ab.tmp").write_bytes(b"not the kit's marker")
+    with pytest.raises(logs.LogError, match="exists without the kit's SYNTHETIC.txt"):
+        cohorts.generate("plane", folder.parents[1], participants=1, progress=False)
+    assert (folder / f".{logs.SYNTHETIC_MARKER}.0123456789ab.tmp").exists()
 
 
 def test_a_lost_or_corrupt_session_file_stops_and_never_reseeds(tmp_path):

@@ -3,8 +3,11 @@
 The archive holds the participant folder as the logger wrote it
 (``<study>/<participant>/session.json``, ``trial-NNN.json``, ``trial-NNN-frames.csv``)
 and ``lsa-export.json``, which names the study and participant and gives every
-file's sha256, so the collect step (``lsa.data.collect``) can tell a damaged or
-edited copy from the original. Only completed trials go in, validated as the loader
+file's sha256, so the collect step (``lsa.data.collect``) can tell a damaged copy from
+the original. A checksum anyone can recompute does not stop a deliberate edit: with the
+class key set (``LSA_CLASS_KEY``, on the machines that record and the one that collects)
+the manifest also carries its HMAC-SHA256 under that key, and ``lsa.collect`` with the
+key refuses an export that is unsigned or was changed after export. Only completed trials go in, validated as the loader
 validates them; hidden files (the writer's lock, temporaries, interrupted frames it set
 aside) are the logger's own. The same folder always gives the same bytes (fixed
 timestamps, sorted members).
@@ -12,8 +15,11 @@ timestamps, sorted members).
 
 from __future__ import annotations
 
+import hashlib
+import hmac
 import io
 import json
+import os
 import zipfile
 from pathlib import Path
 
@@ -31,6 +37,21 @@ from lsa.data.logs import (
 MANIFEST = "lsa-export.json"
 FORMAT = "lsa-session-export/1"
 _EPOCH = (1980, 1, 1, 0, 0, 0)  # zip's earliest date: no wall clock in the bytes
+CLASS_KEY = "LSA_CLASS_KEY"  # the environment variable holding the class's signing key
+SIGNATURE = "hmac_sha256"
+
+
+def class_key() -> bytes | None:
+    """The class key from ``LSA_CLASS_KEY``, or None when it is not set."""
+    key = os.environ.get(CLASS_KEY, "")
+    return key.encode() if key else None
+
+
+def signature(manifest: dict, key: bytes) -> str:
+    """HMAC-SHA256 under ``key`` of the manifest (without its signature) as canonical JSON:
+    it lists every file's sha256, so it signs every byte of the export."""
+    body = {k: v for k, v in manifest.items() if k != SIGNATURE}
+    return hmac.new(key, json.dumps(body, sort_keys=True, separators=(",", ":")).encode(), hashlib.sha256).hexdigest()
 
 
 def archive_name(study: str, participant: str) -> str:
@@ -66,6 +87,8 @@ def export_session(folder, study: str, participant: str) -> bytes:
     manifest = {"format": FORMAT, "study": study, "participant": participant,
                 "trials": sum(1 for n in files if RECORD_NAME.fullmatch(n)), "exported_by": f"lsa {__version__}",
                 "files": {name: sha256(data) for name, data in members.items()}}
+    if (key := class_key()) is not None:
+        manifest[SIGNATURE] = signature(manifest, key)
     buf = io.BytesIO()
     with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as zf:
         for name, data in [(MANIFEST, json.dumps(manifest, indent=1).encode()), *members.items()]:

@@ -108,7 +108,8 @@ TRIAL_FILE_SCHEMA = {  # trial-NNN.json as written: the record plus the checksum
         "type": "string", "pattern": "^[0-9a-f]{64}$"},
         "record_sha256": {
             "description": "sha256 of the other fields as canonical JSON (keys sorted, separators ',' ':'): "
-                           "an edited or damaged value cannot pass as data",
+                           "a damaged value cannot pass as data; anyone can recompute it, so it does not stop a "
+                           "deliberate edit (an export signed with the class key does)",
             "type": "string", "pattern": "^[0-9a-f]{64}$"}},
     "required": [*TRIAL_FIELDS, "frames_sha256", "record_sha256"],
 }
@@ -175,14 +176,46 @@ def sha256(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
-def read_json(path: Path):
-    """Parse a JSON file strictly (UTF-8, no NaN/Infinity); LogError names the path."""
+# Bounds checked before any JSON is parsed: the kit's files are small and shallow (a published
+# CR5 log, the largest, is 1.4 MB; a datapackage.json nests 5 deep), while json's recursive
+# decoder dies with a RecursionError near depth 1000 and a huge file is held whole in memory.
+MAX_JSON_BYTES = 16 << 20
+MAX_JSON_DEPTH = 64
+_JSON_STRING = re.compile(rb'"(?:[^"\\]+|\\.)*"?')  # the closing quote optional: never backtracks
+_NOT_BRACKET = bytes(sorted(set(range(256)) - set(b"[]{}")))
+
+
+def json_depth(data: bytes) -> int:
+    """How deep the arrays and objects of JSON text ``data`` nest (brackets inside strings
+    do not count), found without parsing it."""
+    brackets = np.frombuffer(_JSON_STRING.sub(b"", data).translate(None, _NOT_BRACKET), np.uint8)
+    if not brackets.size:
+        return 0
+    return int(np.cumsum(np.where((brackets == ord("[")) | (brackets == ord("{")), 1, -1)).max())
+
+
+def parse_json(data: bytes, origin):
+    """Parse JSON bytes strictly (UTF-8, no NaN/Infinity, at most ``MAX_JSON_BYTES`` and
+    ``MAX_JSON_DEPTH`` deep); LogError names ``origin``."""
     def no_constants(name):
         raise ValueError(f"{name} is not a finite number")
+    if len(data) > MAX_JSON_BYTES:
+        raise LogError(f"{origin}: over {MAX_JSON_BYTES >> 20} MiB; not a file the kit writes")
+    few = data.count(b"[") + data.count(b"{") <= MAX_JSON_DEPTH  # a record: no scan needed
+    if not few and (depth := json_depth(data)) > MAX_JSON_DEPTH:
+        raise LogError(f"{origin}: JSON nested {depth} deep, over the {MAX_JSON_DEPTH} the kit reads; "
+                       "not a file the kit writes")
     try:
-        return json.loads(Path(path).read_bytes().decode("utf-8"), parse_constant=no_constants)
+        return json.loads(data.decode("utf-8"), parse_constant=no_constants)
     except (UnicodeDecodeError, ValueError) as exc:  # JSONDecodeError is a ValueError
-        raise LogError(f"{path}: not valid UTF-8 JSON ({exc})") from None
+        raise LogError(f"{origin}: not valid UTF-8 JSON ({exc})") from None
+
+
+def read_json(path: Path):
+    """Parse a JSON file by ``parse_json``'s rules, reading no more than its size cap."""
+    with open(path, "rb") as fh:
+        data = fh.read(MAX_JSON_BYTES + 1)  # bounded: a FIFO or /dev/zero reports no size
+    return parse_json(data, path)
 
 
 def _dumps(value: dict) -> str:

@@ -36,7 +36,7 @@ def fetch(dest, base_url: str = DEFAULT_BASE_URL, timeout: float = 60.0) -> list
         except (OSError, http.client.HTTPException, ValueError) as exc:  # URLError, IncompleteRead, bad URL
             raise LogError(f"could not download {url} into {target}: {type(exc).__name__}: {exc}") from None
         if name.endswith(".json"):
-            data = deidentify(data)
+            data = deidentify(data, url)
         if sha256(data) != digest:
             raise LogError(f"{url}: sha256 {sha256(data)[:12]}… does not match the pinned {digest[:12]}…; "
                            "nothing was written for this file")

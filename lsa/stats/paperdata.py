@@ -32,6 +32,7 @@ from lsa.data.logs import (
     LogError,
     check_participant_id,
     coerce_trials,
+    parse_json,
     read_json,
     validate,
 )
@@ -61,10 +62,11 @@ def default_data_dir() -> Path | None:
     return path if path.is_dir() else None
 
 
-def deidentify(raw: bytes) -> bytes:
+def deidentify(raw: bytes, origin="the download") -> bytes:
     """The published JSON without the participant's name, serialised as shipped here."""
-    data = json.loads(raw)
-    data.get("participant_info", {}).pop("name", None)
+    data = parse_json(raw, origin)  # bounded: a download is untrusted until its sha256 matches
+    if isinstance(data, dict) and isinstance(data.get("participant_info"), dict):
+        data["participant_info"].pop("name", None)
     return json.dumps(data, indent=1).encode()
 
 

@@ -15,6 +15,7 @@ in them only the kit's own files (anything else there stops it, named).
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 from tqdm.auto import tqdm
@@ -44,6 +45,21 @@ def is_synthetic_folder(folder: Path) -> bool:
     """True when ``folder`` carries the kit's synthetic marker with exactly the kit's bytes."""
     marker = Path(folder) / SYNTHETIC_MARKER
     return marker.is_file() and marker.read_bytes() == MARKER_TEXT.encode()
+
+
+# write_atomic's temporary name for the marker: a run killed while writing it leaves one behind
+_MARKER_TMP = re.compile(rf"\.{re.escape(SYNTHETIC_MARKER)}\.[0-9a-f]{{12}}\.tmp", re.ASCII)
+
+
+def clean_stale_marker(folder: Path) -> None:
+    """Remove what a run killed while writing the marker left: the temporary file, if it holds
+    the start of the kit's marker text and nothing else (anything else is left alone)."""
+    if not Path(folder).is_dir():
+        return
+    for p in Path(folder).iterdir():
+        if _MARKER_TMP.fullmatch(p.name) and p.is_file() and not p.is_symlink() \
+                and p.stat().st_size <= len(MARKER_TEXT.encode()) and MARKER_TEXT.encode().startswith(p.read_bytes()):
+            p.unlink()
 
 
 def remove_synthetic_folder(folder: Path) -> None:
@@ -86,7 +102,8 @@ def generate(name: str, root=SYNTHETIC_ROOT, participants: int | None = None, se
     bar = tqdm(total=n, desc=f"synthetic {name} cohort", unit="participant", disable=not progress)
     for k, pid in enumerate(participant_ids(n)):
         folder = root / design.name / pid
-        if regenerate and folder.exists():
+        clean_stale_marker(folder)
+        if regenerate and folder.exists() and any(folder.iterdir()):
             remove_synthetic_folder(folder)
         resume = folder.exists() and any(folder.iterdir())
         if resume and not is_synthetic_folder(folder):
