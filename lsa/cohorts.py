@@ -13,7 +13,9 @@ from pathlib import Path
 from lsa import cli
 from lsa.data import logs
 from lsa.sim.cohort import TOLERANCES, agreement
-from lsa.study.cohorts import SYNTHETIC_ROOT, designs, generate
+from lsa.study.cohorts import DIGESTS, SYNTHETIC_ROOT, check_digests, designs, generate
+
+DEFAULT_SEED = 2026
 
 
 def main(argv=None) -> int:
@@ -21,13 +23,19 @@ def main(argv=None) -> int:
     parser.add_argument("study", choices=["all", *designs()])
     parser.add_argument("--root", type=Path, default=SYNTHETIC_ROOT)
     parser.add_argument("--participants", type=int, help="cohort size (default: the paper's)")
-    parser.add_argument("--seed", type=int, default=2026)
+    parser.add_argument("--seed", type=int, default=DEFAULT_SEED)
     parser.add_argument("--regenerate", action="store_true", help="rewrite existing synthetic participants")
     args = parser.parse_args(argv)
     for name in designs() if args.study == "all" else [args.study]:
         done = generate(name, args.root, args.participants, args.seed, args.regenerate)
         print(f"{name}: simulated {len(done)} participant(s) into {args.root / name}")
         folder = args.root / name
+        if args.seed == DEFAULT_SEED:
+            changed = check_digests(name, args.root)
+            if changed:
+                raise SystemExit(f"{name}: {', '.join(changed)} differ from the bytes in {DIGESTS.name} (same seed, "
+                                 "same bytes); a change to the simulation must come with new digests")
+            print(f"{name}: every participant's bytes match {DIGESTS.name}")
         check = agreement(name, logs.load_trials(folder), logs.load_frames(folder), seed=args.seed)
         print(check.line())
         if not check.holds():

@@ -14,8 +14,12 @@ in them only the kit's own files (anything else there stops it, named).
 
 from __future__ import annotations
 
+import hashlib
+import json
+import multiprocessing
 import os
 import re
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 from tqdm.auto import tqdm
@@ -89,38 +93,99 @@ def participant_ids(n: int) -> list[str]:
     return [f"S{k:02d}" for k in range(1, n + 1)]
 
 
+def _simulate_participant(name: str, root: Path, k: int, seed: int, regenerate: bool,
+                          params: ParticipantParams) -> str | None:
+    """Participant ``k`` of the cohort, from scratch or resumed; its ID if it simulated trials now, else None.
+
+    Its bytes depend only on ``seed`` and ``k``, so participants may run in any order and in any process."""
+    design = designs()[name]
+    pid = participant_ids(k + 1)[k]
+    folder = root / design.name / pid
+    clean_stale_marker(folder)
+    if regenerate and folder.exists() and any(folder.iterdir()):
+        remove_synthetic_folder(folder)
+    resume = folder.exists() and any(folder.iterdir())
+    if resume and not is_synthetic_folder(folder):
+        raise LogError(f"{folder} exists without the kit's {SYNTHETIC_MARKER}; the cohort is not written "
+                       "into a folder it did not create")
+    folder.mkdir(parents=True, exist_ok=True)
+    if not resume:
+        write_atomic(folder / SYNTHETIC_MARKER, lambda fh: fh.write(MARKER_TEXT))
+    session = study.StudySession(design, root, pid, seed=seed * 1000 + k, resume=True, synthetic=True,
+                                 source=SOURCE)
+    try:
+        if session.finished:
+            return None
+        study.run_session(session, SimulatedParticipant(seed=seed * 1000 + 500 + k, params=params))
+        return pid
+    finally:
+        session.close()
+
+
+def _die_with_parent() -> None:
+    """A worker ends when the command that started it is killed (Linux), as a single process would: no orphan
+    goes on writing, holding a participant's lock, while the user resumes."""
+    try:
+        import ctypes
+        import signal
+
+        ctypes.CDLL(None).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
 def generate(name: str, root=SYNTHETIC_ROOT, participants: int | None = None, seed: int = 2026,
              regenerate: bool = False, params: ParticipantParams = DEFAULT_PARAMS,
-             progress: bool = True) -> list[str]:
-    """Simulate one study's cohort; returns the IDs simulated now (skipped ones excluded)."""
+             progress: bool = True, workers: int | None = None) -> list[str]:
+    """Simulate one study's cohort; returns the IDs simulated now (skipped ones excluded), in ID order.
+
+    Participants are independent, so ``workers`` processes (default: one per core) simulate them side by side;
+    every participant's files are the same bytes whatever the number of workers."""
     root = Path(root)
     if "synthetic" not in root.parts:
         raise ValueError(f"synthetic cohorts go under a path containing 'synthetic' as a folder name, got {root}")
-    design = designs()[name]
+    designs()[name]  # an unknown study stops here, before any process starts
     n = COHORT_SIZES[name] if participants is None else participants
-    done = []
+    workers = min(n, os.cpu_count() or 1) if workers is None else min(n, workers)
     bar = tqdm(total=n, desc=f"synthetic {name} cohort", unit="participant", disable=not progress)
-    for k, pid in enumerate(participant_ids(n)):
-        folder = root / design.name / pid
-        clean_stale_marker(folder)
-        if regenerate and folder.exists() and any(folder.iterdir()):
-            remove_synthetic_folder(folder)
-        resume = folder.exists() and any(folder.iterdir())
-        if resume and not is_synthetic_folder(folder):
-            raise LogError(f"{folder} exists without the kit's {SYNTHETIC_MARKER}; the cohort is not written "
-                           "into a folder it did not create")
-        folder.mkdir(parents=True, exist_ok=True)
-        if not resume:
-            write_atomic(folder / SYNTHETIC_MARKER, lambda fh: fh.write(MARKER_TEXT))
-        session = study.StudySession(design, root, pid, seed=seed * 1000 + k, resume=True, synthetic=True,
-                                     source=SOURCE)
-        if not session.finished:
-            study.run_session(session, SimulatedParticipant(seed=seed * 1000 + 500 + k, params=params))
-            done.append(pid)
-        session.close()
-        bar.update()
+    jobs = [(name, root, k, seed, regenerate, params) for k in range(n)]
+    if workers <= 1:
+        simulated = []
+        for job in jobs:
+            simulated.append(_simulate_participant(*job))
+            bar.update()
+    else:
+        context = multiprocessing.get_context("spawn")  # no forked copy of numba's threads or pybullet
+        with ProcessPoolExecutor(workers, mp_context=context, initializer=_die_with_parent) as pool:
+            futures = [pool.submit(_simulate_participant, *job) for job in jobs]
+            for _ in as_completed(futures):
+                bar.update()
+            simulated = [f.result() for f in futures]
     bar.close()
-    return done
+    return [pid for pid in simulated if pid is not None]
+
+
+# sha256 of every simulated participant's files at the default seed and parameters, from the kit that first
+# wrote them; make data and tests/test_cohorts_bytes.py hold new runs to them (same seed, same bytes)
+DIGESTS = Path(__file__).with_name("synthetic_digests.json")
+
+
+def participant_digest(folder) -> str:
+    """sha256 over a participant folder's files, names and bytes, in name order (hidden files, such as the
+    writer's lock, are not data and are left out)."""
+    h = hashlib.sha256()
+    for p in sorted(Path(folder).iterdir()):
+        if p.is_file() and not p.name.startswith("."):
+            h.update(p.name.encode() + b"\0" + hashlib.sha256(p.read_bytes()).digest())
+    return h.hexdigest()
+
+
+def check_digests(name: str, root) -> list[str]:
+    """The participants under ``root / name`` whose bytes differ from ``DIGESTS`` (those it lists), by ID."""
+    expected = json.loads(DIGESTS.read_text())[name]
+    folder = Path(root) / name
+    return [pid for pid, digest in expected.items()
+            if (folder / pid).is_dir() and participant_digest(folder / pid) != digest]
 
 
 FAST_SIZES = {"plane": 4, "cr5": 3}  # LSA_FAST=1: small cohorts, for nbval in `make test`
