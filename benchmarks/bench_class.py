@@ -66,6 +66,28 @@ print("RESULT", json.dumps({{"wall": _wall, "cpu": _cpu, "frames": len(_late), "
     "scene_comm": _scene.model_id if _scene is not None else None}}))
 """
 
+# A participant's CR5 trial in the study app (what `make study STUDY=cr5` serves): Begin, Start trial, the
+# scripted stick to the goal; it ends where the ratings appear.
+STUDY = """
+import tempfile
+app = live.StudyApp(study.CR5, root=tempfile.mkdtemp(prefix="bench-class-"), per_condition=1)
+app.joystick = js.toward_goal()
+app.start("S{index:02d}")
+await asyncio.sleep(0.2)
+_c0, _t0 = time.process_time(), time.perf_counter()
+app.go.click()
+_n = 0
+while app.ratings.layout.display == "none" and time.perf_counter() - _t0 < {limit}:
+    await asyncio.sleep(0.1)
+_wall, _cpu = time.perf_counter() - _t0, time.process_time() - _c0
+_late = app.session.trial.frames()["lateness"].to_numpy()
+app.task.cancel()
+print("RESULT", json.dumps({{"wall": _wall, "cpu": _cpu, "frames": len(_late), "sim_time": app.session.trial.time,
+    "late_median": float(np.median(_late)), "late_p95": float(np.percentile(_late, 95)),
+    "late_max": float(_late.max()), "dropped": app.view.dropped, "lost": app.clock.lost,
+    "scene_comm": getattr(app.view.scene, "model_id", None)}}))
+"""
+
 WHATIF = """
 _c0, _t0 = time.process_time(), time.perf_counter()
 whatif = WhatIfApp("plane")
@@ -122,8 +144,10 @@ def student(index: int, barrier: threading.Barrier, results: list, limit: float)
         km, kc = start_new_kernel(kernel_name="python3", env=env, startup_timeout=limit)
         run_cell(kc, SETUP, limit)
         barrier.wait(timeout=limit)  # the lesson starts for everyone at once
-        for part, design in (("2d", "PLANE"), ("cr5", "CR5")):
-            res, comm = run_cell(kc, PLAY.format(design=design, limit=limit / 4), limit)
+        for part, code in (("2d", PLAY.format(design="PLANE", limit=limit / 4)),
+                           ("cr5", PLAY.format(design="CR5", limit=limit / 4)),
+                           ("cr5-study", STUDY.format(index=index, limit=limit / 4))):
+            res, comm = run_cell(kc, code, limit)
             once, messages = comm.pop("open", 0), comm.pop("messages", 0)
             res.update(opened_bytes=once, messages=messages, bytes_per_s=sum(comm.values()) / res["wall"],
                        scene_bytes_per_s=comm.get(res.pop("scene_comm") or "", 0) / res["wall"])
@@ -168,10 +192,10 @@ def report(n: int, hogs: int, rows: list[dict]) -> None:
             print(f"  student {r['student']}: FAILED {r['error']}")
             continue
         line = [f"  student {r['student']}:"]
-        for part in ("2d", "cr5"):
+        for part in ("2d", "cr5", "cr5-study"):
             p = r[part]
             line.append(f"{part} CPU {p['cpu'] / p['wall']:5.1%} of a core, {p['bytes_per_s'] / 1000:5.1f} kB/s"
-                        + (f" (scene {p['scene_bytes_per_s'] / 1000:.1f})" if part == "cr5" else "")
+                        + (f" (scene {p['scene_bytes_per_s'] / 1000:.1f})" if part != "2d" else "")
                         + f" + {p['opened_bytes'] / 1000:.0f} kB once"
                         + f", lateness median {p['late_median'] * 1000:.1f} ms p95 {p['late_p95'] * 1000:.1f} ms,"
                         f" {p['frames']} frames, dropped {p['dropped']}, lost {p['lost']:.2f} s;")
@@ -180,13 +204,13 @@ def report(n: int, hogs: int, rows: list[dict]) -> None:
                     f" CPU {wi['cpu'] / wi['wall']:.0%}; kernel RSS {wi['rss_mb']:.0f} MB")
         print("\n    ".join(line))
     if good:
-        cr5 = [r["cr5"] for r in good]
+        cr5 = [r["cr5-study"] for r in good]
         cpu = statistics.median(p["cpu"] / p["wall"] for p in cr5)
         rate = statistics.median(p["bytes_per_s"] for p in cr5)
         scene = statistics.median(p["scene_bytes_per_s"] for p in cr5)
         p95 = max(p["late_p95"] for p in cr5)
         rss = max(r["whatif"]["rss_mb"] for r in good)
-        print(f"  CR5 per student (median): CPU {cpu:.1%} of a core (aim {CR5_CPU_AIM:.0%}), "
+        print(f"  CR5 study trial per student (median): CPU {cpu:.1%} of a core (aim {CR5_CPU_AIM:.0%}), "
               f"{rate / 1000:.1f} kB/s to the browser, of which the 3D scene {scene / 1000:.1f} kB/s "
               f"(aim {CR5_BYTES_AIM / 1000:.0f} kB/s); worst CR5 lateness p95 {p95 * 1000:.1f} ms"
               + (f" (aim {CR5_P95_AIM * 1000:.0f} ms with one CPU-bound process)" if hogs == 1 else "")

@@ -108,6 +108,7 @@ def test_picture_mode_by_setting(monkeypatch):
     monkeypatch.setenv("LSA_ARM_VIEW", "picture")
     view = live.make_view(CR5)
     assert view.mode == "picture" and "LSA_ARM_VIEW=picture" in view.notice.value
+    assert view.scene is None and view.stage.children == (view.image,)  # the module is not even sent
 
 
 def test_a_browser_that_never_draws_gets_the_picture(view, world):

@@ -98,10 +98,18 @@ class Arm3DView(ArmView):
     def __init__(self, design, size=(480, 360), width_px: int = 640, mode: str | None = None):
         super().__init__(design, size=size, width_px=width_px)
         self.picture_every = ArmView.every
-        # 10 frames/s at 30 Hz control (the browser eases between them at its own repaint rate), the line under
-        # the view 2 times/s: each message costs ~0.6 kB of headers, and a student's budget is 10 kB/s
-        self.every, self.text_every = 3, 15
+        self.text_every = 15  # the line under the 3D view: 2 times/s
         self.dropped = 0
+        self.notice = w.HTML(layout={"width": f"{width_px}px"})
+        self.notice.add_class("lsa-arm3d-notice")
+        # room for the teaching overlay's two lines from the start, so turning it on never pushes the controls
+        self.overlay_text.layout.min_height = "5em"
+        self.stage = w.Box([self.image])
+        self.widget = self.keys.overlay(self.stage)
+        self.mode, self.scene = "picture", None
+        if (mode or os.environ.get("LSA_ARM_VIEW", "3d")) == "picture":  # nor is the scene's module sent
+            self._notify("LSA_ARM_VIEW=picture")
+            return
         height_px = int(width_px * size[1] / size[0])
         world = design.make_world(design.preset)
         try:
@@ -113,18 +121,12 @@ class Arm3DView(ArmView):
         self.scene = SceneWidget(urdf=_urdf()[0], scene=scene_description(design.preset.goals, colours,
                                                                           (width_px, height_px)),
                                  frame=start, layout={"width": f"{width_px}px", "height": f"{height_px}px"})
-        self.stage = w.Box([self.scene])
-        self.widget = self.keys.overlay(self.stage)
-        self.notice = w.HTML(layout={"width": f"{width_px}px"})
-        # room for the teaching overlay's two lines from the start, so turning it on never pushes the controls
-        self.overlay_text.layout.min_height = "5em"
-        self.notice.add_class("lsa-arm3d-notice")
-        self.mode = "3d"
         self.scene.observe(lambda change: change["new"] and self.fall_back(f"{change['new'][:60]} in this browser"),
                            "error")
-        mode = mode or os.environ.get("LSA_ARM_VIEW", "3d")
-        if mode == "picture":
-            self.fall_back("LSA_ARM_VIEW=picture")
+        # 10 frames/s at 30 Hz control (the browser eases between them at its own repaint rate): each message
+        # costs ~0.6 kB of headers, and a student's budget is 10 kB/s
+        self.mode, self.every = "3d", 3
+        self.stage.children = (self.scene,)
 
     def fall_back(self, reason: str) -> None:
         """Show the camera picture instead of the scene from now on, with one line saying why."""
@@ -132,8 +134,11 @@ class Arm3DView(ArmView):
             return
         self.mode, self.every = "picture", self.picture_every
         self.stage.children = (self.image,)
-        self.notice.value = f"<small>The camera picture, not the 3D scene: {html.escape(reason)}.</small>"
+        self._notify(reason)
         self.placeholder()
+
+    def _notify(self, reason: str) -> None:
+        self.notice.value = f"<small>The camera picture, not the 3D scene: {html.escape(reason)}.</small>"
 
     def captions(self) -> list:
         return [self.notice, *super().captions()]
