@@ -63,3 +63,39 @@ def test_the_authors_order_acts_on_the_updated_belief():
     rec = system.step(s, push)
     np.testing.assert_array_equal(rec.belief, system.belief)  # b^{t+1}, the one it acted on
     assert rec.belief[1] > 0.5
+
+
+@pytest.mark.parametrize("name", ["PAPER_2D", "AUTHORS_2D", "PAPER_CR5", "AUTHORS_CR5"])
+def test_a_step_has_the_bits_of_its_equations_called_one_by_one(name):
+    """The step's one pass over the push, the candidates and both normalisers changes no number."""
+    preset = getattr(lsa, name)
+    system = lsa.SharedAutonomy.from_preset(preset, lam=5.0)
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        b = rng.dirichlet(np.ones(2))
+        s = rng.uniform(preset.workspace_lo, preset.workspace_hi)
+        a_h = rng.normal(0, preset.vmax / 2, preset.dim)
+        system.reset(b)
+        rec = system.step(s, a_h)
+        after = lsa.update_belief(b, system.model, a_h, s, system.goals, preset.belief_floor, preset.floor_kind)
+        after = after if rec.updated else b
+        acted_on = after if preset.update_order == "update-then-act" else b
+        ev = system.policy.evaluate(s, system.goals, acted_on)
+        np.testing.assert_array_equal(rec.a_r, ev.action)
+        np.testing.assert_array_equal(rec.evaluation.score, ev.score)
+        np.testing.assert_array_equal(system.belief, after)
+        beta = system.authority.beta(acted_on[ev.target], np.linalg.norm(system.goals[ev.target] - s))
+        np.testing.assert_allclose(rec.action, system.authority.blend(a_h, ev.action, beta), rtol=0, atol=1e-12)
+
+
+def test_a_judge_with_another_action_set_gets_its_own_pass():
+    preset = lsa.PAPER_2D
+    model = lsa.core.assist.user_model(preset)
+    judge = lsa.UserModel(beta_r=0.1, lambda_e=0.01, dt=1.0, actions=lsa.action_grid(50.0, 2, 36, 2))
+    policy = lsa.LegiblePolicy(judge, lam=5.0, vmax=preset.vmax, q_horizon=preset.h_q, q_unit=preset.q_unit)
+    authority = lsa.SharedAutonomy.from_preset(preset, lam=5.0).authority
+    system = lsa.SharedAutonomy(model, policy, authority, preset.goals_array())
+    s, push = preset.start_array(), np.array([40.0, 20.0])
+    rec = system.step(s, push)
+    np.testing.assert_array_equal(rec.a_r, policy.act(s, system.goals, [0.5, 0.5]))
+    np.testing.assert_array_equal(system.belief, lsa.update_belief([0.5, 0.5], model, push, s, system.goals))

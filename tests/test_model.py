@@ -118,3 +118,24 @@ def test_bad_inputs_name_themselves(tiny_model):
         lsa.update_belief([1.0], tiny_model, np.zeros(2), np.zeros(2), goals)
     with pytest.raises(ValueError, match="belief must be a probability distribution"):
         lsa.update_belief([1.5, -0.5], tiny_model, np.zeros(2), np.zeros(2), goals)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_a_model_stack_gives_each_model_its_own_log_prob_and_log_z_bit_for_bit(dim):
+    """One pass for the model and Eq. 7's judge: the same numbers as each model's own Eq. 4, to the last bit."""
+    rng = np.random.default_rng(dim)
+    model = lsa.UserModel(beta_r=3.0, lambda_e=0.01, dt=1 / 30, actions=lsa.action_grid(50.0, dim))
+    judge = model.scaled(1.0)
+    goals, s, a = rng.uniform(0, 800, (3, dim)), rng.uniform(0, 800, dim), rng.normal(0, 40, (9, dim))
+    log_pi, log_z = lsa.core.model.ModelStack([model, judge]).log_likelihoods(a, s, goals)
+    assert log_pi.shape == (2, 3, 9) and log_z.shape == (2, 3)
+    for i, m in enumerate((model, judge)):
+        np.testing.assert_array_equal(log_pi[i], m.log_prob(a, s, goals).T)
+        np.testing.assert_array_equal(log_z[i], m.log_normaliser(s, goals))
+
+
+def test_a_model_stack_needs_one_action_set():
+    model = lsa.UserModel(beta_r=3.0, lambda_e=0.01, dt=1 / 30, actions=lsa.action_grid(50.0, 2))
+    other = lsa.UserModel(beta_r=3.0, lambda_e=0.01, dt=1 / 30, actions=lsa.action_grid(40.0, 2))
+    with pytest.raises(ValueError, match="one action set"):
+        lsa.core.model.ModelStack([model, other])

@@ -9,7 +9,7 @@ import numpy as np
 from lsa.core import checks
 from lsa.core.authority import Authority
 from lsa.core.legibility import Evaluation, LegiblePolicy
-from lsa.core.model import UserModel, action_grid, norm, update_belief_kernel
+from lsa.core.model import ModelStack, UserModel, action_grid, norm, update_belief_kernel
 from lsa.core.presets import FLOOR_KINDS, UPDATE_ORDERS, StudyPreset
 
 
@@ -57,6 +57,13 @@ class SharedAutonomy:
         self.belief_floor = checks.in_range("belief_floor", belief_floor, 0.0, 1.0 / n, hi_open=True)
         self.floor_kind = checks.one_of("floor_kind", floor_kind, FLOOR_KINDS)
         self.update_order = checks.one_of("update_order", update_order, UPDATE_ORDERS)
+        # Eq. 2's model and Eq. 7's judge, scored in one pass if they share an action set (one model if the judge
+        # is the model), else one pass each.
+        judges = (model,) if policy.model is model else (model, policy.model)
+        try:
+            self._passes = (ModelStack(judges),)
+        except ValueError:
+            self._passes = tuple(ModelStack([m]) for m in judges)
         self.reset()
 
     @classmethod
@@ -83,27 +90,49 @@ class SharedAutonomy:
         """Eq. 1: one step; act, fuse with a_H^t and update the belief, in ``update_order``."""
         s = checks.finite_array("s", s, dim=self.policy.dim, ndim=1)
         a_h = checks.finite_array("a_h", a_h, dim=self.policy.dim, ndim=1)
-        log_z = self.model.log_normaliser_kernel(s, self.goals)  # shared by Eqs. 7 and 2 at this state
-        updated = bool(norm(a_h) >= self.authority.eps)
-        if self.update_order == "update-then-act" and updated:
-            self._update(s, a_h, log_z)
+        rel = self.goals - s  # θ − s, for Eqs. 5, 8, 9 and 13
+        lengths = norm(np.vstack([rel, a_h]))
+        dist, speed = lengths[:-1], lengths[-1]  # ‖θ − s‖ per goal, ‖a_H‖
+        updated = bool(speed >= self.authority.eps)
+        update_first = self.update_order == "update-then-act" and updated
+        target = int(np.argmax(self.belief))
+        # One pass of Eqs. 4-5 scores the push and, unless the update comes first (θ* may change), the candidates;
+        # it sums log Z for the model (Eq. 2) and the judge (Eq. 7), once if they are one model.
+        cands = None if update_first else self.policy.candidates_along_kernel(rel[target], dist[target])
+        moves = a_h[None] if cands is None else np.vstack([a_h, cands])
+        log_prob, log_z = self._log_likelihoods(moves, rel, dist)
+        if update_first:
+            self._update(log_prob[0, :, 0])
+            target = int(np.argmax(self.belief))
+            cands = self.policy.candidates_along_kernel(rel[target], dist[target])
+            judged, _ = self._log_likelihoods(cands, rel, dist, log_z)
+        else:
+            judged = log_prob[..., 1:]
         b = self.belief
-        judge_log_z = log_z if self.policy.model is self.model else self.policy.model.log_normaliser_kernel(s, self.goals)
-        ev = self.policy.evaluate_kernel(s, self.goals, b, judge_log_z)
-        target = ev.target
-        distance = float(norm(self.goals[target] - s))
+        ev = self.policy.choose_kernel(cands, judged[-1].T, s, self.goals[target], target)  # the judge is last
         auth = self.authority
         beta = float(auth.beta_kernel(auth.confidence_modulation_kernel(b[target]),
-                                      auth.distance_modulation_kernel(distance)))
-        action = auth.blend_kernel(a_h, ev.action, beta)
+                                      auth.distance_modulation_kernel(dist[target])))
+        action = auth.blend_kernel(a_h, ev.action, beta, speed)
         if self.update_order == "act-then-update" and updated:
-            self._update(s, a_h, log_z)
+            self._update(log_prob[0, :, 0])
         return StepRecord(action=action, a_h=a_h, a_r=ev.action, beta=beta, belief=b,
                           theta_star=target, legibility=float(ev.legibility[ev.best]),
-                          distance=distance, updated=updated, evaluation=ev)
+                          distance=float(dist[target]), updated=updated, evaluation=ev)
 
-    def _update(self, s, a_h, log_z) -> None:
-        log_lik = self.model.log_prob_kernel(a_h, s, self.goals, log_z)
+    def _log_likelihoods(self, moves, rel, dist, log_z=None):
+        """log π_H of ``moves`` as (models, goals, moves) and log Z as (models, goals): the model first, the judge last."""
+        speed, first = norm(moves), 0
+        parts = []
+        for models in self._passes:
+            given = None if log_z is None else log_z[first:first + len(models.models)]
+            parts.append(models.log_likelihoods_kernel(moves, speed, rel, dist, given))
+            first += len(models.models)
+        if len(parts) == 1:
+            return parts[0]
+        return tuple(np.concatenate(arrays) for arrays in zip(*parts, strict=True))
+
+    def _update(self, log_lik) -> None:
         self.belief = update_belief_kernel(self.belief, log_lik, self.belief_floor, self.floor_kind)
 
 

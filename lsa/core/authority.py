@@ -80,7 +80,8 @@ class Authority:
             raise ValueError(f"beta must be in [0, 1], got {beta!r}")
         return self.blend_kernel(a_h, a_r, beta)
 
-    def blend_kernel(self, a_h, a_r, beta):
+    def blend_kernel(self, a_h, a_r, beta, speed=None):
+        """Eq. 10 on checked inputs; ``speed`` is ‖a_H‖ when the caller has it."""
         beta = np.asarray(beta)[..., None]
-        released = norm(a_h)[..., None] < self.eps
+        released = (norm(a_h) if speed is None else np.asarray(speed))[..., None] < self.eps
         return np.where(released, a_r, beta * a_h + (1.0 - beta) * a_r)

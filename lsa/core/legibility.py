@@ -204,16 +204,23 @@ class LegiblePolicy:
 
     def candidates_kernel(self, s, goal):
         offset = goal - s
-        dist = norm(offset)
+        return self.candidates_along_kernel(offset, norm(offset))
+
+    def candidates_along_kernel(self, offset, dist):
+        """A_R around ``offset`` = θ* − s, whose length ``dist`` is known."""
         # On the goal itself the direction is undefined; any fixed one keeps results finite.
-        axis = offset / dist if dist > 0 else np.eye(goal.shape[0])[0]
+        axis = offset / dist if dist > 0 else np.eye(offset.shape[0])[0]
         return self.local_candidates @ self._frame(axis)
 
     def evaluate_kernel(self, s, goals, b, log_z) -> Evaluation:
         """Eqs. 7-9 for every candidate; ``log_z`` is the model's log Z at s (Eq. 4)."""
         target = int(np.argmax(b))
         cands = self.candidates_kernel(s, goals[target])
-        leg = legibility_kernel(self.model.log_prob_kernel(cands, s, goals, log_z), target)
-        q = task_value_kernel(cands, s, goals[target], self.q_horizon)
+        return self.choose_kernel(cands, self.model.log_prob_kernel(cands, s, goals, log_z), s, goals[target], target)
+
+    def choose_kernel(self, cands, log_prob, s, goal, target: int) -> Evaluation:
+        """Eq. 8 over candidates whose log π_H (K, G) the judge has given: L (Eq. 7), Q (Eq. 9), the best."""
+        leg = legibility_kernel(log_prob, target)
+        q = task_value_kernel(cands, s, goal, self.q_horizon)
         score = self.lam * leg + q / self.q_unit
         return Evaluation(cands, leg, q, score, int(np.argmax(score)), target)

@@ -44,16 +44,25 @@ def unit_directions(n: int, dim: int) -> np.ndarray:
     return np.column_stack([r * np.cos(phi), r * np.sin(phi), z])
 
 
+TINY = np.finfo(float).tiny
+# Squared lengths between these bounds come out of the plain formula with the bits of the rescaled one:
+# every term that could overflow, or round differently when rescaled, is far too small to move the sum.
+PLAIN_SQUARES = (2.0**-1000, 2.0**1000)
+
+
 def norm(x: np.ndarray) -> np.ndarray:
     """Euclidean norm over the last axis, finite for every finite input up to 1e300.
 
     Each row is divided by a power of two near its largest component before
     squaring: exact, so the result has the bits of the plain formula wherever
-    that one does not overflow.
+    that one does not overflow. (When no squared length is near the ends of the
+    float range, the plain formula is used: the same bits, fewer steps.)
     """
     x = np.asarray(x, dtype=float)
-    exponent = np.frexp(np.max(np.abs(x), axis=-1, initial=0.0))[1]
-    scale = np.ldexp(1.0, exponent)
+    squares = np.einsum("...d,...d->...", x, x)
+    if squares.size and PLAIN_SQUARES[0] <= squares.min() and squares.max() <= PLAIN_SQUARES[1]:
+        return np.sqrt(squares)
+    scale = _power_of_two(np.abs(x).max(axis=-1, initial=0.0))
     y = x / scale[..., None]
     return scale * np.sqrt(np.einsum("...d,...d->...", y, y))
 
@@ -62,14 +71,31 @@ def _max_abs(x) -> float:
     return float(np.max(np.abs(x), initial=0.0))
 
 
-def _power_of_two(x: float) -> float:
-    """The power of two nearest above ``x`` (1 for 0): dividing by it is exact."""
-    return float(np.ldexp(1.0, int(np.frexp(x)[1]))) if x > 0 else 1.0
+def _power_of_two(x):
+    """The power of two nearest above ``x``, elementwise (1 for 0): dividing by it is exact."""
+    return np.ldexp(1.0, np.frexp(x)[1])
 
 
 def _logsumexp(x: np.ndarray, axis: int) -> np.ndarray:
     m = np.max(x, axis=axis, keepdims=True)
     return np.squeeze(m, axis) + np.log(np.sum(np.exp(x - m), axis=axis))
+
+
+def _logsumexp_last(x: np.ndarray) -> np.ndarray:
+    """log Σ exp over the last axis, each sum in the order ``_logsumexp`` adds the action axis of an (M, G)
+    array: numpy adds the rows of an (M, C) array in order, so the terms go in as (M, everything else)."""
+    m = np.max(x, axis=-1)
+    terms = np.exp(x - m[..., None])
+    sums = np.ascontiguousarray(terms.reshape(-1, terms.shape[-1]).T).sum(axis=0)
+    return m + np.log(sums.reshape(m.shape))
+
+
+def _progress(gain, before, scale):
+    """‖θ − s‖ − ‖θ − (s + Δt·a)‖ from gain = ‖θ − s‖² − ‖θ − (s + Δt·a)‖² and before = ‖θ − s‖, both in units of
+    ``scale``: dividing the gain by the sum of the two distances gives their difference exactly, without
+    cancelling two large numbers."""
+    after = np.sqrt(np.maximum(before**2 - gain, 0.0))
+    return scale * (gain / np.maximum(before + after, TINY))
 
 
 class UserModel:
@@ -157,13 +183,9 @@ class UserModel:
         # exact in floating point, so ordinary inputs give the same bits, and 1e300 stays finite.
         scale = _power_of_two(max(_max_abs(rel), self.dt * _max_abs(speed)))
         rel, a, reach = rel / scale, a / scale, self.dt * (speed[..., None] / scale)
-        before = norm(rel)
-        # ‖θ−s‖² − ‖θ−s−Δt·a‖² = 2Δt a·(θ−s) − Δt²‖a‖²; dividing by the sum of the two
-        # distances gives their difference exactly, without cancelling two large numbers.
+        # ‖θ−s‖² − ‖θ−s−Δt·a‖² = 2Δt a·(θ−s) − Δt²‖a‖²
         gain = 2.0 * self.dt * np.einsum("...d,...gd->...g", a, rel) - reach**2
-        after = np.sqrt(np.maximum(before**2 - gain, 0.0))
-        progress = scale * (gain / np.maximum(before + after, np.finfo(float).tiny))
-        return progress - self.lambda_e * speed[..., None]
+        return _progress(gain, norm(rel), scale) - self.lambda_e * speed[..., None]
 
     def log_normaliser_kernel(self, s, goals):
         if not self.normalised:
@@ -180,6 +202,85 @@ class UserModel:
         if d != self.dim:
             raise ValueError(f"goals are {d}-D but the model's actions are {self.dim}-D")
         return goals, checks.finite_array("s", s, dim=d), checks.finite_array("a", a, dim=d)
+
+
+class ModelStack:
+    """User models that share one action set, stacked on a leading axis so that Eqs. 4-5 score them in one pass.
+
+    They may differ in β_r, Δt and λ_e: the robot's model of the user (Eq. 2) and the judge of Eq. 7, who looks
+    over its own horizon (``UserModel.scaled``). Results are (models, goals, moves), moves last, so that the sums
+    over the action set run along contiguous memory.
+
+    Examples
+    --------
+    >>> import numpy as np, lsa
+    >>> model = lsa.UserModel(beta_r=3.0, lambda_e=0.01, dt=1/30, actions=lsa.action_grid(50.0, 2))
+    >>> stack = lsa.core.model.ModelStack([model, model.scaled(1.0)])
+    >>> log_pi, log_z = stack.log_likelihoods(np.array([[50.0, 0.0]]), np.array([100.0, 300.0]),
+    ...                                       np.array([[650.0, 290.0], [680.0, 310.0]]))
+    >>> log_pi.shape, log_z.shape
+    ((2, 2, 1), (2, 2))
+    """
+
+    def __init__(self, models):
+        self.models = tuple(models)
+        if not self.models:
+            raise ValueError("models: need at least one user model")
+        first = self.models[0]
+        for m in self.models[1:]:
+            same_set = m.normalised == first.normalised and (
+                not first.normalised or m.actions is first.actions or np.array_equal(m.actions, first.actions))
+            if not same_set:
+                raise ValueError("models: all must normalise over one action set (or none normalise)")
+        self.dt, self.beta_r, self.lambda_e = (np.array([getattr(m, k) for m in self.models])[:, None, None]
+                                               for k in ("dt", "beta_r", "lambda_e"))
+        self.normalised = first.normalised
+        self.two_dt, self.max_dt = 2.0 * self.dt, float(self.dt.max())
+
+    def log_likelihoods(self, a, s, goals) -> tuple[np.ndarray, np.ndarray]:
+        """Eq. 4 for every model, goal and move: log π_H(a | s, θ) as (H, G, N), and each model's log Z (H, G).
+
+        ``a`` is (N, D) and ``s`` (D,); each model's entries are those of its own ``log_prob`` and
+        ``log_normaliser``.
+        """
+        goals, s, a = self.models[0]._inputs(a, s, goals)
+        if s.ndim != 1 or a.ndim != 2:
+            raise ValueError(f"need one state (D,) and moves (N, D), got shapes {s.shape} and {a.shape}")
+        rel = goals - s
+        return self.log_likelihoods_kernel(a, norm(a), rel, norm(rel))
+
+    def log_likelihoods_kernel(self, a, speed, rel, dist, log_z=None) -> tuple[np.ndarray, np.ndarray]:
+        """Kernel of ``log_likelihoods``, given ‖a‖, θ − s and ‖θ − s‖.
+
+        Each model's log Z is summed over the action set in the same array operation as the moves' rewards,
+        unless ``log_z`` (H, G) is given.
+        """
+        n_actions = 0
+        if log_z is None and self.normalised:
+            first = self.models[0]
+            n_actions = first.actions.shape[0]
+            a, speed = np.concatenate([first.actions, a]), np.concatenate([first.action_speeds, speed])
+        exponent = self.beta_r * self.rewards_kernel(a, speed, rel, dist)  # β_r R, (H, G, M + N)
+        if log_z is None:
+            log_z = _logsumexp_last(exponent[..., :n_actions]) if n_actions else np.zeros(exponent.shape[:2])
+        return exponent[..., n_actions:] - log_z[..., None], log_z
+
+    def rewards_kernel(self, a, speed, rel, dist) -> np.ndarray:
+        """Kernel of Eq. 5 for every model (its Δt and λ_e), goal and move: R as (H, G, N).
+
+        ``a`` (N, D) are the moves and ``speed`` their norms, ``rel`` = θ − s (G, D) and ``dist`` its norms:
+        the numbers of ``UserModel.reward_kernel``, moves last.
+        """
+        # Each move's lengths are divided by a power of two near the largest of them (‖θ − s‖, Δt‖a‖) before
+        # squaring: exact, so ordinary inputs keep their bits, and a push of 1e300 does not flush the others to 0.
+        farthest = dist.max()
+        scale = _power_of_two(np.maximum(farthest, self.max_dt * speed))  # (N,)
+        unit = _power_of_two(farthest)  # no larger than any move's scale
+        # a·(θ − s) in units of scale²: the offsets divided by ``unit``, then the exact factor unit / scale
+        dot = np.einsum("nd,gd->gn", a / scale[:, None], rel / unit) * (unit / scale)
+        reach = self.dt * (speed / scale)  # Δt‖a‖, (H, 1, N)
+        gain = self.two_dt * dot - reach**2
+        return _progress(gain, dist[:, None] / scale, scale) - self.lambda_e * speed
 
 
 def update_belief(belief, model: UserModel, a_h, s, goals, floor: float = 1e-6, floor_kind: str = "mix") -> np.ndarray:
