@@ -102,6 +102,9 @@ $(HUB_PROXY): deploy/package.json deploy/package-lock.json
 	@test -x $@ && touch $@
 
 hub: $(STAMP) $(HUB_PROXY) ## run the class server: JupyterHub, one server and kernel per student (deploy/README.md)
+	@# the compiled engines once for the class, where every student's kernel reads them (lsa.sim.cache);
+	@# if the build fails each kernel compiles its own, so the hub starts anyway
+	-$(PY) -m lsa.precompile
 	$(VENV)/bin/jupyterhub -f deploy/jupyterhub_config.py
 
 test-hub: $(STAMP) $(HUB_PROXY) ## the class server's test: JupyterHub, two students in headless Chromium, both logs collected

@@ -80,7 +80,8 @@ c.Spawner.start_timeout = c.Spawner.http_timeout = 180  # a busy 2-core server s
 c.JupyterHub.allow_named_servers = False
 # extra options for every student's server, e.g. the browser test's --LabApp.expose_app_in_browser=True
 c.Spawner.args = os.environ.get("LSA_HUB_SERVER_ARGS", "").split()
-c.Spawner.env_keep = ["PATH", "PYTHONPATH", "VIRTUAL_ENV", "LANG", "LC_ALL"]
+# LSA_NUMBA_CACHE: a class-wide folder of compiled engines (lsa.sim.cache), read by every kernel
+c.Spawner.env_keep = ["PATH", "PYTHONPATH", "VIRTUAL_ENV", "LANG", "LC_ALL", "LSA_NUMBA_CACHE"]
 c.Authenticator.username_pattern = ID_PATTERN
 c.Authenticator.allow_all = False
 users = set(filter(None, os.environ.get("LSA_HUB_USERS", "").split(",")))
