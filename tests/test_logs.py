@@ -32,11 +32,12 @@ def _frames(n=3, mark=0.0):
 
 
 def _participant(root, pid="P01", trials=2, study="plane"):
-    """A complete participant: its session file and ``trials`` trials."""
+    """A complete participant: its session file and ``trials`` trials (seeded by its ID: two
+    simulated participants with one seed, frames and answers would be one copied twice)."""
     log = logs.TrialLogger(root, study, pid)
     logs.write_session(log.folder, SESSION | {"trials": trials})
     for k in range(trials):
-        log.write(_record(duration=10.0 + k), _frames(3 + k))
+        log.write(_record(duration=10.0 + k, seed=int(pid[1:]) * 1000 + k + 1), _frames(3 + k))
     log.close()
     return log.folder
 

@@ -3,18 +3,22 @@
 import http.server
 import json
 import os
+import re
 import shutil
 import threading
 import warnings
 from functools import partial
 
+import numpy as np
 import pandas as pd
 import pytest
 from conftest import cr5_data_dir
 
 from lsa import analysis as analysis_cli
+from lsa import cli
+from lsa import replay as replay_cli
 from lsa.data.logs import LogError
-from lsa.stats import fetch, paperdata
+from lsa.stats import analysis, fetch, paperdata
 
 DATA = cr5_data_dir()
 needs_data = pytest.mark.skipif(DATA is None and not os.environ.get("CI"),
@@ -198,27 +202,135 @@ def test_a_removed_frame_with_its_effort_recomputed_is_caught_by_the_manifest(tm
     assert len(trials) == 150
 
 
+def _as_id(src, pid, new, *, keep=False):
+    """Participant ``pid`` of a CR5 folder under the ID ``new`` (JSON and spreadsheet), moved or
+    (``keep``) copied."""
+    data = json.loads((src / f"{pid}.json").read_text())
+    data["participant_info"]["participant_id"] = new
+    (src / f"{new}.json").write_text(json.dumps(data, indent=1))
+    sheet = pd.read_excel(src / f"Scores_{pid}.xlsx", sheet_name="Data").assign(Participant_ID=new)
+    sheet.to_excel(src / f"Scores_{new}.xlsx", sheet_name="Data", index=False)
+    if not keep:
+        (src / f"{pid}.json").unlink()
+        (src / f"Scores_{pid}.xlsx").unlink()
+
+
+def _new_ids(tmp_path, keep=2, rename=True):
+    """The first ``keep`` published participants alone; ``rename``: as Q<id>, a class's own
+    recordings in the authors' format."""
+    src = _copy(tmp_path)
+    for pid in paperdata.PARTICIPANTS[keep:]:
+        (src / f"{pid}.json").unlink()
+        (src / f"Scores_{pid}.xlsx").unlink()
+    for pid in paperdata.PARTICIPANTS[:keep] if rename else ():
+        _as_id(src, pid, "Q" + pid[1:])
+    return src
+
+
 @needs_data
 def test_other_cr5_logs_in_the_same_format_skip_only_the_manifest(tmp_path):
     """A class's own recordings: new IDs, not in the manifest, every other check applies."""
-    src = _copy(tmp_path)
-    for path in sorted(src.glob("P*.json"))[2:]:
-        pid = path.stem
-        path.unlink()
-        (src / f"Scores_{pid}.xlsx").unlink()
-    for path in sorted(src.glob("P*.json")):
-        new = "Q" + path.stem[1:]
-        _rounds(path, lambda d, new=new: d["participant_info"].update(participant_id=new))
-        path.rename(src / f"{new}.json")
-        sheet = pd.read_excel(src / f"Scores_{path.stem}.xlsx", sheet_name="Data").assign(Participant_ID=new)
-        sheet.to_excel(src / f"Scores_{new}.xlsx", sheet_name="Data", index=False)
-        (src / f"Scores_{path.stem}.xlsx").unlink()
+    src = _new_ids(tmp_path)
     trials, _ = paperdata.read_cr5_study(src)
     assert sorted(trials.participant.unique()) == ["Q20260223_193332", "Q20260223_194028"]
     (src / "notes.txt").write_text("room 2")
     with pytest.raises(LogError, match="notes.txt: not a CR5 participant file"):
         paperdata.read_cr5_study(src)
     assert len(paperdata.read_cr5_study(src, include=[src / "notes.txt"])[0]) == 20
+    narrowed = [src / "Q20260223_194028.json", src / "Scores_Q20260223_194028.xlsx", src / "notes.txt"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # not the published release: include may narrow it, silently
+        assert paperdata.read_cr5_study(src, include=narrowed)[0].participant.unique().tolist() == ["Q20260223_193332"]
+
+
+def _cli(module, argv, capsys):
+    """A command as the shell runs it: exit status, stderr lines, stdout."""
+    status = cli.run(module.main, [str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return status, err.strip().splitlines(), out
+
+
+@needs_data
+def test_include_cannot_silently_drop_a_published_participant(tmp_path, capsys):
+    """Issue 22, failure 2: --include on the published release left a participant unread, exit 0, n = 14."""
+    src = _copy(tmp_path)
+    left_out = [src / f"{FIRST}.json", src / f"Scores_{FIRST}.xlsx"]
+    with pytest.raises(LogError, match=rf"{FIRST}.json is left unread \(named in include\).*--allow-modified"):
+        paperdata.read_cr5_study(src, include=left_out)
+    out = tmp_path / "x.csv"
+    argv = ["cr5", "--data", src, "--out", out, *(a for p in left_out for a in ("--include", p))]
+    status, err, _ = _cli(analysis_cli, argv, capsys)
+    assert status == cli.BAD_INPUT and len(err) == 1 and f"{FIRST}.json is left unread" in err[0]
+    assert not out.exists()
+    status, err, _ = _cli(analysis_cli, [*argv, "--allow-modified"], capsys)  # on purpose: said, and labelled
+    assert status == 0 and len(err) == 1 and err[0].startswith("warning:") and "left unread" in err[0]
+    table = pd.read_csv(out)
+    assert set(table["data"]) == {analysis.SUBSET_LABEL} and table.n.iloc[0] == 14
+    (src / f"{FIRST}.json").unlink()  # removed rather than left out: the same label
+    (src / f"Scores_{FIRST}.xlsx").unlink()
+    status, err, _ = _cli(analysis_cli, ["cr5", "--data", src, "--out", out, "--allow-modified"], capsys)
+    assert status == 0 and set(pd.read_csv(out)["data"]) == {analysis.SUBSET_LABEL}
+
+
+@needs_data
+def test_one_participant_under_two_new_ids_is_counted_once(tmp_path, capsys):
+    """Issue 22, failure 3: a CR5-format folder holding one participant twice (files not
+    identical: another ID inside) was read as two people."""
+    src = _new_ids(tmp_path)
+    _as_id(src, "Q20260223_193332", "Q20990101_000000", keep=True)
+    _rounds(src / "Q20990101_000000.json", lambda d: d.update(completion_time="later"))  # provenance, not content
+    with pytest.raises(LogError, match=r"Q20990101_000000.json: round 1 is the same trial as .*Q20260223_193332.json: "
+                                       r"round 1 \(same frames and answers\)"):
+        paperdata.read_cr5_study(src)
+    status, err, _ = _cli(analysis_cli, ["cr5", "--data", src, "--out", tmp_path / "x.csv"], capsys)
+    assert status == cli.BAD_INPUT and len(err) == 1 and "is the same trial as" in err[0]
+
+
+@needs_data
+def test_durations_agree_within_the_stated_tolerance(tmp_path):
+    """Issue 22, failure 11: a spreadsheet saved again rounds a duration's last bit
+    (7.350000000000001 against 7.3500000000000005) and was refused; a real difference still is."""
+    src = _copy(tmp_path)
+    path = src / f"Scores_{FIRST}.xlsx"
+    sheet = pd.read_excel(path, sheet_name="Data")
+    resaved = sheet.assign(Duration_sec=np.nextafter(sheet.Duration_sec, np.inf))
+    assert (resaved.Duration_sec != sheet.Duration_sec).all()
+    resaved.to_excel(path, sheet_name="Data", index=False)
+    with pytest.warns(paperdata.ModifiedDataWarning):  # a changed file, but the same durations
+        trials, _ = paperdata.read_cr5_study(src, allow_modified=True)
+    assert len(trials) == 150
+    sheet.assign(Duration_sec=sheet.Duration_sec + 0.01).to_excel(path, sheet_name="Data", index=False)
+    with pytest.raises(LogError, match=rf"Scores_{FIRST}.xlsx: Round \d+ Duration_sec=.* but the JSON has"), \
+            pytest.warns(paperdata.ModifiedDataWarning):
+        paperdata.read_cr5_study(src, allow_modified=True)
+    assert 0 < paperdata.DURATION_TOLERANCE_S < 1 / 30  # well under a frame
+
+
+def _every_frame(key, value):
+    def edit(data):
+        for fr in data["rounds"][1]["frames"]:
+            fr[key] = value(fr[key])
+    return edit
+
+
+@needs_data
+@pytest.mark.parametrize("edit, message", [
+    (_every_frame("position", lambda v: v[:2]), r"'position' is \[[^]]*\], expected 3 numbers"),
+    (_every_frame("user_input", lambda v: v + [0.0]), r"'user_input' is .*, expected 3 numbers"),
+    (_every_frame("beliefs", lambda v: v[0]), r"'beliefs' is [0-9.]+, expected 2 numbers \(one per goal\)"),
+    (_every_frame("beliefs", lambda v: [v[0]]), r"'beliefs' is \[[0-9.]+\], expected 2 numbers"),
+    (_every_frame("beta", lambda v: [v, v]), r"'beta' is \[.*\], expected one number"),
+])
+@pytest.mark.parametrize("command", ["analysis", "replay"])
+def test_frames_of_the_wrong_shape_are_one_line(tmp_path, capsys, edit, message, command):
+    """Issue 22, failure 8: 2-element positions or scalar beliefs in every frame of a round
+    were an IndexError in lsa.analysis and lsa.replay."""
+    src = _new_ids(tmp_path, keep=2, rename=False)
+    _rounds(src / f"{FIRST}.json", edit)
+    module = {"analysis": analysis_cli, "replay": replay_cli}[command]
+    status, err, _ = _cli(module, ["cr5", "--data", src, "--out", tmp_path / "x.csv", "--allow-modified"], capsys)
+    assert status == cli.BAD_INPUT and len(err) == 2 and err[0].startswith("warning: "), err  # 2 of 15: said
+    assert re.search(rf"^error: .*{FIRST}.json: round 2 has a frame whose {message}", err[1]), err[1]
 
 
 @needs_data

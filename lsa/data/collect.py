@@ -82,7 +82,6 @@ DESCRIPTOR = "datapackage.json"
 MAX_INPUT_BYTES = 512 << 20  # all sources of one collect, unpacked: a paper-protocol session is ~2 MB
 MAX_FILE_BYTES = 64 << 20  # one file of a session: a trial's frames table is under 1 MB
 LOCK_NAME = ".collect.lock"
-IDENTITY = ("participant", "trial", "record_sha256")  # what a renamed copy changes
 
 
 @dataclass
@@ -100,18 +99,6 @@ class Session:
     @property
     def synthetic(self) -> bool:
         return any(f.record["synthetic"] for f in self.trials)
-
-    def fingerprints(self) -> dict[str, str]:
-        """Record name -> sha256 of the trial without its identity (participant, trial number,
-        the record's own checksum): its frames and every other field. Equal fingerprints are
-        one trial logged twice."""
-        out = {}
-        for name in self.files:
-            if RECORD_NAME.fullmatch(name):
-                rec = {k: v for k, v in json.loads(self.files[name]).items() if k not in IDENTITY}
-                frames = self.files.get(name.replace(".json", "-frames.csv"), b"")
-                out[name] = sha256(json.dumps(rec, sort_keys=True).encode() + b"\0" + frames)
-        return out
 
 
 @dataclass
@@ -285,15 +272,7 @@ def _refuse_duplicates(new: list[Session], old: list[Session]) -> tuple[list[Ses
         else:
             add.append(s)
     everyone = [*old, *add]
-    refuse_duplicates(f for s in everyone for f in s.trials)
-    owner: dict[str, str] = {}
-    for s in everyone:
-        for name, digest in s.fingerprints().items():
-            here = f"{s.source}/{name}"
-            if digest in owner:
-                raise LogError(f"{here} is the same trial as {owner[digest]} (same frames and answers); "
-                               f"a copied trial is counted once, so remove the copy")
-            owner[digest] = here
+    refuse_duplicates(f for s in everyone for f in s.trials)  # a renamed copy's frames and answers too
     kinds = {s.synthetic: s for s in everyone}
     if len(kinds) == 2:
         raise LogError(f"{kinds[True].source} is synthetic (simulated participants) and {kinds[False].source} "

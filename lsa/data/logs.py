@@ -15,7 +15,8 @@ The rules every reader shares, so that nothing is silently lost or counted twice
   name matches its ``trial``, its folder its ``participant`` and ``study``, and it
   carries the sha256 of its frames file and of its own values;
 * loaders refuse repeated (study, participant, trial), identical files under two
-  names, and folders or files the layout does not have, unless named in ``include``.
+  names, one trial's frames and answers under two names (``lsa.data.fingerprint``), and
+  folders or files the layout does not have, unless named in ``include``.
 
 ``read_participant`` and ``refuse_duplicates`` are the building blocks (``python -m
 lsa.collect`` reuses them); ``load_trials`` and ``load_frames`` apply them to a tree.
@@ -39,6 +40,8 @@ import jsonschema
 import numpy as np
 import pandas as pd
 from filelock import FileLock, Timeout
+
+from lsa.data.fingerprint import trial_fingerprint
 
 STUDIES = ("plane", "cr5")  # the kit's study designs (lsa.study.session): the only study folders
 
@@ -537,7 +540,10 @@ def check_participant_id_of(folder: Path) -> None:
 
 def refuse_duplicates(files: Iterable[TrialFile]) -> None:
     """Refuse trials that would be counted twice: the same (study, participant, trial),
-    or identical record bytes under two names (content hash). LogError names both files."""
+    identical record bytes under two names, or one trial's content (frames and answers,
+    ``lsa.data.fingerprint``) under another participant or trial number, as a renamed and
+    edited copy has it. LogError names both files."""
+    files = list(files)
     by_key, by_hash = {}, {}
     for f in files:
         key = (f.record["study"], f.record["participant"], f.record["trial"])
@@ -547,6 +553,18 @@ def refuse_duplicates(files: Iterable[TrialFile]) -> None:
                 raise LogError(f"{f.path} and {seen[k]}: {what} twice; remove one copy "
                                "(the statistics would count it twice)")
             seen[k] = f.path
+    refuse_same_content((f.path, trial_fingerprint(f.record, f.frames.read_bytes())) for f in files)
+
+
+def refuse_same_content(trials: Iterable[tuple]) -> None:
+    """Refuse two trials with one content fingerprint (``lsa.data.fingerprint.trial_fingerprint``):
+    ``trials`` are (where, fingerprint) pairs, ``where`` naming each in the message."""
+    owner = {}
+    for where, digest in trials:
+        if digest in owner:
+            raise LogError(f"{where} is the same trial as {owner[digest]} (same frames and answers); "
+                           "a copied trial is counted once, so remove the copy")
+        owner[digest] = where
 
 
 def participant_folders(root, include: Iterable = ()) -> list[Path]:

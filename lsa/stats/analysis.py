@@ -198,11 +198,14 @@ def load_study_trials(study: str, data, include=(), allow_modified: bool = False
     """Trials of ``study`` from a folder of kit logs, or (cr5) of the authors' published logs,
     with the loaders' refusals (``include`` and ``allow_modified`` are the ways past them)."""
     data = Path(data)
-    if study == "cr5" and any(data.glob("P*.json")):
+    if study == "cr5" and data.is_dir() and paperdata.is_cr5_folder(data):
         trials, _ = paperdata.read_cr5_study(data, include=include, allow_modified=allow_modified)
         return trials
     trials = logs.load_trials(data, include=include)
     return trials[trials.study == study]
+
+
+SUBSET_LABEL = "subset"  # the name of fewer published CR5 participants than the paper analysed
 
 
 def dataset_label(trials: pd.DataFrame, folder) -> tuple[bool, str | None]:
@@ -210,6 +213,10 @@ def dataset_label(trials: pd.DataFrame, folder) -> tuple[bool, str | None]:
 
     Synthetic when any trial came from a simulated participant; the name is that of a
     dataset collected by ``lsa.collect`` (``folder`` is the dataset or its study folder),
-    else None.
+    ``SUBSET_LABEL`` for some but not all of the published CR5 participants
+    (``paperdata.published_subset``: their tests are not the paper's), else None.
     """
-    return bool(trials["synthetic"].any()), collect.dataset_name(folder)
+    name = collect.dataset_name(folder)
+    if name is None and paperdata.published_subset(trials):
+        name = SUBSET_LABEL
+    return bool(trials["synthetic"].any()), name

@@ -26,6 +26,7 @@ import pandas as pd
 from lsa.core.measures import control_effort
 from lsa.core.presets import length_factor
 from lsa.data import paths
+from lsa.data.fingerprint import trial_fingerprint
 from lsa.data.logs import (
     TRIAL_FIELDS,
     TRIAL_SCHEMA,
@@ -34,6 +35,7 @@ from lsa.data.logs import (
     coerce_trials,
     parse_json,
     read_json,
+    refuse_same_content,
     validate,
 )
 
@@ -48,6 +50,12 @@ PARTICIPANTS = (
     "P20260225_172511", "P20260225_173221", "P20260225_173757",
 )
 MANIFEST_FILE = Path(__file__).with_name("cr5_manifest.json")
+SOURCE = f"{REPO}@{COMMIT[:7]} (authors' published logs)"  # the trials' ``source``
+# The spreadsheet's Duration_sec and the JSON's duration were written from one number, but a
+# spreadsheet saved again (pandas, a spreadsheet program) may round its last bits: 7.350000000000001
+# against 7.3500000000000005. A frame is 33 ms, so a real disagreement is never within 1 µs.
+DURATION_TOLERANCE_S = 1e-6
+N_GOALS = 2  # a CR5 log's beliefs: one per goal (AUTHORS_GOALS)
 
 
 def manifest() -> dict[str, str]:
@@ -85,6 +93,13 @@ def verify(folder) -> None:
             raise LogError(f"{path}: sha256 does not match the pinned release ({digest[:12]}…)")
 
 
+def published_subset(trials: pd.DataFrame) -> bool:
+    """True when ``trials`` hold some of the published participants but not all: a copy
+    narrowed by ``include`` or with files removed, read with ``allow_modified``."""
+    published = set(trials.loc[trials.source == SOURCE, "participant"]) & set(PARTICIPANTS)
+    return 0 < len(published) < len(PARTICIPANTS)
+
+
 class ModifiedDataWarning(UserWarning):
     """A changed copy of the published CR5 logs is being analysed (``allow_modified``)."""
 
@@ -98,17 +113,21 @@ def read_cr5_study(folder=None, *, length_unit: str = "m", include=(),
     recomputed from the frames by Eq. 14. Ratings come from the spreadsheets.
     Every cross-check runs, always: each file's name agrees with its participant ID
     (which must pass ``check_participant_id``), round numbers are unique and match
-    the file's trial sequence and spreadsheet rows, λ, goal and duration agree
-    between spreadsheet and JSON, each round has the frames it says it has and the
-    ``avg_user_effort`` they give, no two files are identical, and the folder holds
-    nothing else.
+    the file's trial sequence and spreadsheet rows, λ and goal agree between
+    spreadsheet and JSON (duration within ``DURATION_TOLERANCE_S``), each round has the
+    frames it says it has (3-D positions and actions, one belief per goal) and the
+    ``avg_user_effort`` they give, no two files are identical, no round has another
+    round's frames and ratings (``lsa.data.fingerprint``: one participant copied under
+    a second ID), and the folder holds nothing else.
 
     When the files carry the published participants' IDs, the folder must also be
-    the published release: every pinned file present with its pinned sha256 and no
-    other participant. A difference is a LogError naming the file, unless
+    the published release: every pinned file present with its pinned sha256, every
+    published participant read (none left out by ``include``) and no other
+    participant. A difference is a LogError naming the file, unless
     ``allow_modified``, which turns it into a one-line ``ModifiedDataWarning`` so that
-    a deliberately changed copy can be analysed. Folders of other CR5 logs in this
-    format (a new study, a class's recordings) skip only the manifest.
+    a deliberately changed copy can be analysed; fewer participants than published
+    make the analysis tables say "subset" (``published_subset``). Folders of other CR5
+    logs in this format (a new study, a class's recordings) skip only the manifest.
 
     Parameters
     ----------
@@ -116,7 +135,8 @@ def read_cr5_study(folder=None, *, length_unit: str = "m", include=(),
         Default: ``default_data_dir()``.
     include : iterable of paths
         Files or folders in ``folder`` to accept although they are not participant
-        files; they are left unread.
+        files; they are left unread. In the published release, leaving a participant
+        unread is a change like any other (see ``allow_modified``).
     allow_modified : bool
         Analyse a copy of the published logs that differs from the pinned release.
 
@@ -131,13 +151,15 @@ def read_cr5_study(folder=None, *, length_unit: str = "m", include=(),
         raise LogError("published CR5 logs not found: set LSA_CR5_DATA or run `make fetch-paper-data`")
     json_paths = _participant_files(folder, {Path(p).resolve() for p in include})
     _check_against_manifest(folder, [p.stem for p in json_paths], allow_modified)
-    trials, frames, origins = [], [], []
+    trials, frames, origins, contents = [], [], [], []
     scale = length_factor("mm", length_unit)
     for path in json_paths:
-        t, f = _read_participant(path, scale, length_unit)
+        t, f, c = _read_participant(path, scale, length_unit)
         trials += t
         frames.append(f)
         origins += [path] * len(t)
+        contents += c
+    refuse_same_content(contents)
     table = coerce_trials(pd.DataFrame(trials, columns=list(TRIAL_FIELDS)), origins)
     return table, pd.concat(frames, ignore_index=True)
 
@@ -167,6 +189,11 @@ def _participant_files(folder: Path, include: set) -> list[Path]:
     return json_paths
 
 
+def is_cr5_folder(folder) -> bool:
+    """Does ``folder`` hold logs in the authors' format (``<ID>.json`` files), not the kit's layout?"""
+    return any(p.suffix == ".json" and _is_id(p.stem) and p.is_file() for p in Path(folder).iterdir())
+
+
 def _is_id(text: str) -> bool:
     try:
         check_participant_id(text)
@@ -176,11 +203,14 @@ def _is_id(text: str) -> bool:
 
 
 def _check_against_manifest(folder: Path, pids: list[str], allow_modified: bool) -> None:
-    """A folder with the published IDs must be the pinned release, or an explicitly allowed change."""
+    """A folder with the published IDs must be the pinned release, or an explicitly allowed change.
+    ``pids`` are the participants that will be read: the published set, all of them."""
     if not set(pids) & set(PARTICIPANTS):
         return  # other CR5 logs in the same format: every check but this one
     pinned = manifest()
     problems = [f"{name} is missing" for name in pinned if not (folder / name).exists()]
+    problems += [f"{pid}.json is left unread (named in include)" for pid in PARTICIPANTS
+                 if pid not in pids and (folder / f"{pid}.json").exists()]
     problems += [f"{name} differs from the pinned release (sha256)" for name in pinned
                  if (folder / name).exists() and sha256((folder / name).read_bytes()) != pinned[name]]
     problems += [f"{pid}.json is not one of the published participants" for pid in pids if pid not in PARTICIPANTS]
@@ -231,7 +261,7 @@ def _read_participant(path: Path, scale: float, length_unit: str):
     scores = _read_scores(path.with_name(f"Scores_{pid}.xlsx"), pid)
     if sorted(scores) != sorted(numbers):
         raise LogError(f"Scores_{pid}.xlsx: rounds {sorted(scores)} but {path.name} has rounds {sorted(numbers)}")
-    trials, frames = [], []
+    trials, frames, contents = [], [], []
     for n, rnd in zip(numbers, rounds, strict=True):
         where = f"round {n}"
         raw = _field(rnd, "frames", path, where)
@@ -247,8 +277,9 @@ def _read_participant(path: Path, scale: float, length_unit: str):
         lam, goal = _number(rnd, "task_weight", path, where), _number(rnd, "target_goal", path, where, int)
         duration = _number(rnd, "duration", path, where)
         score = scores[n]
-        for col, value in (("Task_Weight", lam), ("Target_Goal", goal), ("Duration_sec", duration)):
-            if score[col] != value:  # the authors wrote both from one number: equal to the last bit
+        for col, value, tolerance in (("Task_Weight", lam, 0.0), ("Target_Goal", goal, 0.0),
+                                      ("Duration_sec", duration, DURATION_TOLERANCE_S)):
+            if not _agrees(score[col], value, tolerance):
                 raise LogError(f"Scores_{pid}.xlsx: Round {n} {col}={score[col]} but the JSON has {value}")
         plan = planned[n]
         if (_number(plan, "task_weight", path, "trial_sequence"),
@@ -259,13 +290,20 @@ def _read_participant(path: Path, scale: float, length_unit: str):
             reached_goal=None, duration=duration, control_effort=effort, understood=None,
             inferred_goal_answer=None, robot_goal_at_pause=None, intuitiveness=score["Intuitiveness_Score"],
             collaboration=score["Collaboration_Score"], length_unit=length_unit, seed=None,
-            synthetic=False, source=f"{REPO}@{COMMIT[:7]} (authors' published logs)")
+            synthetic=False, source=SOURCE)
         trials.append(validate(_plain(record), TRIAL_SCHEMA, f"{path}: {where}"))
+        contents.append((f"{path}: {where}", trial_fingerprint(trials[-1], frame)))
         frame.insert(0, "trial", n)
         frame.insert(0, "participant", pid)
         frame.insert(0, "study", "cr5")
         frames.append(frame)
-    return trials, pd.concat(frames, ignore_index=True)
+    return trials, pd.concat(frames, ignore_index=True), contents
+
+
+def _agrees(cell, value: float, tolerance: float) -> bool:
+    """A spreadsheet cell holds a number within ``tolerance`` of the JSON's (never a text or NaN cell)."""
+    number = isinstance(cell, (int, float, np.integer, np.floating)) and not isinstance(cell, (bool, np.bool_))
+    return number and abs(float(cell) - value) <= tolerance
 
 
 def _plain(record: dict) -> dict:
@@ -277,20 +315,31 @@ def _plain(record: dict) -> dict:
     return out
 
 
+VECTORS = ("position", "user_input", "robot_action", "combined_action")  # per frame, x y z in mm
+
+
 def _frame_table(raw: list, path: Path, where: str, scale: float) -> pd.DataFrame:
     try:
         t = pd.to_datetime([fr["time"] for fr in raw])
-        vec = {key: np.asarray([fr[key] for fr in raw], dtype=float) * scale
-               for key in ("position", "user_input", "robot_action", "combined_action")}
+        vec = {key: np.asarray([fr[key] for fr in raw], dtype=float) * scale for key in VECTORS}
         beliefs = np.asarray([fr["beliefs"] for fr in raw], dtype=float)
         beta = np.asarray([fr["beta"] for fr in raw], dtype=float)
-    except (KeyError, TypeError, ValueError) as exc:
+    except (KeyError, TypeError, ValueError, OverflowError) as exc:
         raise LogError(f"{path}: {where} has a malformed frame ({type(exc).__name__}: {exc})") from None
+    shapes = {**{key: (v.shape, (len(raw), 3), "3 numbers (x, y, z)") for key, v in vec.items()},
+              "beliefs": (beliefs.shape, (len(raw), N_GOALS), f"{N_GOALS} numbers (one per goal)"),
+              "beta": (beta.shape, (len(raw),), "one number")}
+    for key, (shape, need, what) in shapes.items():
+        if shape != need:
+            bad = next((fr[key] for fr in raw if np.shape(fr[key]) != need[1:]), raw[0][key])
+            raise LogError(f"{path}: {where} has a frame whose {key!r} is {bad!r}, expected {what}")
+    if not all(np.isfinite(v).all() for v in (*vec.values(), beliefs, beta)):
+        raise LogError(f"{path}: {where} has a frame with a number that is not finite")
     cols = {"t": (t - t[0]).total_seconds().to_numpy(), "lateness": np.nan}
     for key, name in (("position", "s"), ("user_input", "a_h"), ("robot_action", "a_r"), ("combined_action", "a")):
         for i, axis in enumerate("xyz"):
             cols[f"{name}_{axis}"] = vec[key][:, i]
-    for i in range(beliefs.shape[1]):
+    for i in range(N_GOALS):
         cols[f"belief_{i}"] = beliefs[:, i]
     cols.update(theta_star=beliefs.argmax(axis=1), beta=beta, legibility=np.nan)
     return pd.DataFrame(cols)
