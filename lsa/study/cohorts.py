@@ -165,8 +165,10 @@ def generate(name: str, root=SYNTHETIC_ROOT, participants: int | None = None, se
     return [pid for pid in simulated if pid is not None]
 
 
-# sha256 of every simulated participant's files at the default seed and parameters, from the kit that first
-# wrote them; make data and tests/test_cohorts_bytes.py hold new runs to them (same seed, same bytes)
+# sha256 of every simulated participant's files at the default seed and parameters; make data and
+# tests/test_cohorts_bytes.py hold new runs to them (same seed, same bytes). S01-S04 (plane) and S01-S03 (CR5)
+# were written one at a time by the kit before make data ran on both cores (d27d7f7), the rest by the first
+# two-worker make data, which reproduced those first ones byte for byte.
 DIGESTS = Path(__file__).with_name("synthetic_digests.json")
 
 
