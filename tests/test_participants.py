@@ -76,10 +76,9 @@ def test_the_same_seed_gives_the_same_participant():
 
 
 def test_cohorts_are_balanced_labelled_and_byte_identical(tmp_path):
-    for root in (tmp_path / "a" / "synthetic", tmp_path / "b" / "synthetic"):
-        assert cohorts.generate("plane", root, participants=2, progress=False) == ["S01", "S02"]
-    files = sorted(p.relative_to(tmp_path / "a") for p in (tmp_path / "a").rglob("*") if p.is_file())
-    assert files and all((tmp_path / "a" / f).read_bytes() == (tmp_path / "b" / f).read_bytes() for f in files)
+    assert cohorts.generate("plane", tmp_path / "a" / "synthetic", participants=2, progress=False) == ["S01", "S02"]
+    # byte-identical to the bytes the kit committed (a second run here could only repeat this run's process)
+    assert cohorts.check_digests("plane", tmp_path / "a" / "synthetic") == []
     trials = logs.load_trials(tmp_path / "a" / "synthetic")
     assert len(trials) == 36 and trials.synthetic.all() and trials.source.str.contains("synthetic").all()
     assert Counter(trials[trials.phase == 1].lam) == {0.0: 10, 5.0: 10, 10.0: 10}
