@@ -48,8 +48,9 @@ needs_root = pytest.mark.skipif(bool(NOT_ROOT) and not CI, reason=NOT_ROOT)
 STUDENT = "s07"
 
 
-def load(monkeypatch, class_root: Path, euid: int | None = None, **env: str):
-    """The config as JupyterHub runs it: its ``c`` and the umask it leaves the hub with."""
+def load(monkeypatch, class_root: Path, euid: int | None = None, kit: Path | None = None, **env: str):
+    """The config as JupyterHub runs it: its ``c`` and the umask it leaves the hub with. ``kit``: run it as the
+    config of a kit at that folder (the notebooks it copies come from there)."""
     for name in [n for n in os.environ if n.startswith("LSA_HUB") or n in ("LSA_CLASS_ROOT", "LSA_PROXY_API_PORT")]:
         monkeypatch.delenv(name)
     for name, value in {"LSA_CLASS_ROOT": str(class_root), **env}.items():
@@ -59,7 +60,8 @@ def load(monkeypatch, class_root: Path, euid: int | None = None, **env: str):
     c = Config()
     before = os.umask(0o022)  # a typical shell's, so that a config that sets none is seen
     try:
-        exec(compile(CONFIG.read_text(), str(CONFIG), "exec"), {"get_config": lambda: c, "__file__": str(CONFIG)})
+        where = kit / "deploy" / CONFIG.name if kit else CONFIG
+        exec(compile(CONFIG.read_text(), str(CONFIG), "exec"), {"get_config": lambda: c, "__file__": str(where)})
     finally:
         umask = os.umask(before)
     return c, umask
@@ -89,6 +91,12 @@ def tree(monkeypatch):
     (base / "victim" / "sub").mkdir(parents=True)
     (base / "victim" / "secret").write_text("root's\n")
     (base / "victim" / "sub" / "key").write_text("root's too\n")
+    # the kit as a class server holds it, readable by students: a checkout may sit in a private folder (mktemp's)
+    shutil.copytree(CONFIG.parents[1] / "notebooks", base / "kit" / "notebooks")
+    for folder, _, files in os.walk(base / "kit"):
+        os.chmod(folder, 0o755)
+        for name in files:
+            os.chmod(Path(folder) / name, 0o644)
     account = pwd.struct_passwd((STUDENT, "x", uid, uid, "", str(home), "/bin/sh"))
     real = pwd.getpwnam
     fake = lambda name: account if name == STUDENT else real(name)  # noqa: E731
@@ -109,7 +117,7 @@ def _has_account(uid: int) -> bool:
 
 def spawn(monkeypatch, tree) -> dict:
     """Load the config in pam mode, as root, and run its pre-spawn hook for s07; the spawner's environment."""
-    c, _ = load(monkeypatch, tree.base / "class", LSA_HUB_USERS=STUDENT)
+    c, _ = load(monkeypatch, tree.base / "class", kit=tree.base / "kit", LSA_HUB_USERS=STUDENT)
     spawner = SimpleNamespace(user=SimpleNamespace(name=STUDENT), environment={}, log=logging.getLogger(__name__))
     done = c.Spawner.pre_spawn_hook(spawner)
     if inspect.isawaitable(done):
