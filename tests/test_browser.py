@@ -467,14 +467,22 @@ def running_study(study: str, root: Path):
         yield url
 
 
-def test_participant_app_in_voila_from_the_form_to_the_saved_log(browser):
-    work = Path(tempfile.mkdtemp(prefix="lsa-voila-"))
+@contextlib.contextmanager
+def participant_page(browser, study: str, prefix: str):
+    """``make study`` for ``study`` on a fresh log root, and a 1440 × 900 page showing its form, ready for an ID:
+    the page, its ID field, the server's URL, the screenshot folder and the log root."""
+    work = Path(tempfile.mkdtemp(prefix=prefix))
     shots, root = _artifacts(work), work / "logs"
-    with running_study("plane", root) as url:
+    with running_study(study, root) as url:
         page = browser.new_page(viewport={"width": 1440, "height": 900})
         page.goto(url)
         ident = page.locator(".lsa-study-id input")
         ident.wait_for(timeout=120_000)
+        yield page, ident, url, shots, root
+
+
+def test_participant_app_in_voila_from_the_form_to_the_saved_log(browser):
+    with participant_page(browser, "plane", "lsa-voila-") as (page, ident, _, shots, root):
         page.screenshot(path=shots / "10-voila-form.png")
         text = page.inner_text("body")
         # a participant sees no code, no overlay, no belief, no λ
@@ -548,13 +556,7 @@ def test_cr5_trial_in_the_browser_drawn_scene(browser):
     from lsa.sim.worlds.arm import BOX_SIZE, STUDY_GOAL_COLOURS, TABLE_TOP
     from lsa.study.session import CR5
 
-    work = Path(tempfile.mkdtemp(prefix="lsa-voila-cr5-"))
-    shots, root = _artifacts(work), work / "logs"
-    with running_study("cr5", root) as url:
-        page = browser.new_page(viewport={"width": 1440, "height": 900})
-        page.goto(url)
-        ident = page.locator(".lsa-study-id input")
-        ident.wait_for(timeout=120_000)
+    with participant_page(browser, "cr5", "lsa-voila-cr5-") as (page, ident, url, shots, root):
         scene = page.locator(".lsa-study-view .lsa-arm3d canvas")
         scene.wait_for(timeout=60_000)
         page.locator(".lsa-arm3d-banner", has_text="Start trial").wait_for(timeout=10_000)
