@@ -93,13 +93,24 @@ def participant_ids(n: int) -> list[str]:
     return [f"S{k:02d}" for k in range(1, n + 1)]
 
 
-def _simulate_participant(name: str, root: Path, k: int, seed: int, regenerate: bool,
+def _complete(design: study.StudyDesign, root: Path, pid: str, session_seed: int) -> bool:
+    """Whether a simulated participant's session is already whole, so that no process need start for it."""
+    clean_stale_marker(root / design.name / pid)
+    if not is_synthetic_folder(root / design.name / pid):
+        return False
+    session = study.StudySession(design, root, pid, seed=session_seed, resume=True, synthetic=True, source=SOURCE)
+    try:
+        return session.finished
+    finally:
+        session.close()
+
+
+def _simulate_participant(name: str, root: Path, k: int, pid: str, seed: int, regenerate: bool,
                           params: ParticipantParams) -> str | None:
-    """Participant ``k`` of the cohort, from scratch or resumed; its ID if it simulated trials now, else None.
+    """Participant ``k`` (``pid``) of the cohort, from scratch or resumed; its ID if it simulated trials now, else None.
 
     Its bytes depend only on ``seed`` and ``k``, so participants may run in any order and in any process."""
     design = designs()[name]
-    pid = participant_ids(k + 1)[k]
     folder = root / design.name / pid
     clean_stale_marker(folder)
     if regenerate and folder.exists() and any(folder.iterdir()):
@@ -144,11 +155,13 @@ def generate(name: str, root=SYNTHETIC_ROOT, participants: int | None = None, se
     root = Path(root)
     if "synthetic" not in root.parts:
         raise ValueError(f"synthetic cohorts go under a path containing 'synthetic' as a folder name, got {root}")
-    designs()[name]  # an unknown study stops here, before any process starts
+    design = designs()[name]  # an unknown study stops here, before any process starts
     n = COHORT_SIZES[name] if participants is None else participants
-    workers = min(n, os.cpu_count() or 1) if workers is None else min(n, workers)
     bar = tqdm(total=n, desc=f"synthetic {name} cohort", unit="participant", disable=not progress)
-    jobs = [(name, root, k, seed, regenerate, params) for k in range(n)]
+    jobs = [(name, root, k, pid, seed, regenerate, params) for k, pid in enumerate(participant_ids(n))
+            if regenerate or not _complete(design, root, pid, seed * 1000 + k)]
+    bar.update(n - len(jobs))
+    workers = min(len(jobs), os.cpu_count() or 1) if workers is None else min(len(jobs), workers)
     if workers <= 1:
         simulated = []
         for job in jobs:
