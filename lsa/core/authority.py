@@ -82,6 +82,8 @@ class Authority:
 
     def blend_kernel(self, a_h, a_r, beta, speed=None):
         """Eq. 10 on checked inputs; ``speed`` is ‖a_H‖ when the caller has it."""
+        if a_h.ndim == 1 and speed is not None:  # one step: a branch, not a row-wise np.where
+            return a_r.copy() if speed < self.eps else beta * a_h + (1.0 - beta) * a_r
         beta = np.asarray(beta)[..., None]
         released = (norm(a_h) if speed is None else np.asarray(speed))[..., None] < self.eps
         return np.where(released, a_r, beta * a_h + (1.0 - beta) * a_r)

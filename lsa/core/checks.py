@@ -15,7 +15,7 @@ def finite_array(name: str, value, *, dim: int | None = None, ndim: int | None =
         raise ValueError(f"{name} must have {ndim} dimension(s), got shape {arr.shape}")
     if dim is not None and (arr.ndim == 0 or arr.shape[-1] != dim):
         raise ValueError(f"{name} has shape {arr.shape}; its last axis must be {dim} to match the goals")
-    if not np.all(np.isfinite(arr)):
+    if not np.isfinite(arr).all():
         raise ValueError(f"{name} must be finite, got {value!r}")
     return arr
 

@@ -25,7 +25,8 @@ def legibility(model: UserModel, a, s, goals, target: int) -> np.ndarray:
 
 def legibility_kernel(log_prob: np.ndarray, target: int) -> np.ndarray:
     """Kernel of Eq. 7 on log π_H over goals (last axis) already computed."""
-    others = np.delete(log_prob, target, axis=-1)
+    others = log_prob.copy()  # the target's column masked out: cheaper than np.delete, and max is exact either way
+    others[..., target] = -np.inf
     return log_prob[..., target] - others.max(axis=-1)
 
 

@@ -8,6 +8,8 @@ depends on which.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from lsa.core import checks
@@ -275,7 +277,7 @@ class ModelStack:
         # squaring: exact, so ordinary inputs keep their bits, and a push of 1e300 does not flush the others to 0.
         farthest = dist.max()
         scale = _power_of_two(np.maximum(farthest, self.max_dt * speed))  # (N,)
-        unit = _power_of_two(farthest)  # no larger than any move's scale
+        unit = math.ldexp(1.0, math.frexp(farthest)[1])  # _power_of_two of one number; no larger than any move's scale
         # a·(θ − s) in units of scale²: the offsets divided by ``unit``, then the exact factor unit / scale
         dot = np.einsum("nd,gd->gn", a / scale[:, None], rel / unit) * (unit / scale)
         reach = self.dt * (speed / scale)  # Δt‖a‖, (H, 1, N)
