@@ -114,3 +114,21 @@ def test_notebook_03s_first_cell_loads_only_the_2d_study():
 def test_the_heavy_module_probe_sees_an_import():
     """The check itself can fail: the paper's tests pull in the statistics stack."""
     assert "pingouin" in _heavy_modules_after("import lsa.stats.analysis")
+
+
+# What `import lsa` must not load (issue 23): each took seconds, for names a user of the core never needs.
+NOT_AT_IMPORT = ("jsonschema", "pandas", "pybullet", "numba")
+
+
+def test_import_lsa_loads_only_the_core():
+    probe = f"import sys, lsa\nprint(sorted({{m.split('.')[0] for m in sys.modules}} & {set(NOT_AT_IMPORT)!r}))\n"
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    assert ast.literal_eval(out.stdout.splitlines()[-1]) == []
+
+
+def test_the_lazy_names_of_lsa_load_on_first_use_and_a_wrong_name_is_an_attribute_error():
+    probe = ("import sys, lsa\nprint(lsa.check_participant_id('P01'), lsa.CR5_URDF.name, 'jsonschema' in sys.modules)\n"
+             "from lsa import check_participant_id, CR5_URDF\n"
+             "try:\n    lsa.no_such_name\nexcept AttributeError as e:\n    print(e)\n")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    assert out.stdout.splitlines() == ["P01 cr5.urdf True", "module 'lsa' has no attribute 'no_such_name'"]
