@@ -80,3 +80,33 @@ def beside_paper(study: str, tests: pd.DataFrame) -> pd.DataFrame:
             row[f"kit p_corr {a} vs {b}"] = _p(posthoc.loc[key, "p_corr"]) if key in posthoc.index else "(no post hoc)"
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+PLANE_LAMS, CR5_LAMS = ("0", "5", "10"), ("0", "1")
+
+
+def paper_numbers() -> pd.DataFrame:
+    """Every number of §IV-B and §V-B that the kit predicts, one row each: ``study, measure, lam, paper``.
+
+    ``measure`` is a measure (a mean per condition, rates as fractions) or ``measure:statistic``
+    (``friedman_chi2``, ``change_pct``, ``pearson_r``, ``spearman_rho``); ``lam`` is a condition, a
+    contrast like ``0->1`` (the change from the first to the second), the conditions a test spans
+    (``0,5,10``) or ``all`` (every rated trial).
+    """
+    rows = []
+    for ref in PLANE.itertuples():
+        for lam in PLANE_LAMS:
+            text = getattr(ref, f"lam_{lam}")
+            if text:
+                value = float(text.split()[0]) / (100 if text.endswith("%") else 1)
+                rows.append(("plane", ref.measure, lam, value))
+        rows.append(("plane", f"{ref.measure}:friedman_chi2", ",".join(PLANE_LAMS), ref.chi2))
+    rows.append(("plane", "control_effort:change_pct", "0->5,10", -PLANE_EFFORT_REDUCTION_PCT))
+    rows += [("plane", f"ratings:{k}_{'r' if k == 'pearson' else 'rho'}", "all", v)
+             for k, v in PLANE_CORRELATION.items()]
+    for ref in CR5.itertuples():
+        rows += [("cr5", ref.measure, "0", ref.mean_0), ("cr5", ref.measure, "1", ref.mean_1),
+                 ("cr5", f"{ref.measure}:change_pct", "0->1", float(ref.change_pct))]
+    rows += [("cr5", f"ratings:{k}_{'r' if k == 'pearson' else 'rho'}", "all", v)
+             for k, v in CR5_CORRELATION.items()]
+    return pd.DataFrame(rows, columns=["study", "measure", "lam", "paper"])

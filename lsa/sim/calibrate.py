@@ -1,0 +1,511 @@
+"""The 2D study by simulation-based inference, and every paper number predicted with an interval (issue 25 items 4-5).
+
+Everything simulated here is SYNTHETIC. The paper's 2D participants left no frames, only the aggregates of §IV-B.
+What the CR5 frames tell about people (how hard they push, where they aim, when they let go) comes from the
+participant model (``ParticipantModel``: today ``Single(FITTED_CR5)``, fitted on the real CR5 frames by
+``lsa.sim.fitted``). What they cannot tell is calibrated on a declared subset of §IV-B's numbers
+(``CALIBRATION_SUBSET``) by pyabc's ABC-SMC, whose result is a posterior (a pyabc ``History``), not a point:
+
+* how people answer the midpoint questions (``answer_confidence``);
+* how they read motion on the 2D screen (``observer_beta_r``) and aim the 2D study's stick (``direction_sd``).
+
+Every other §IV-B and §V-B number is held out and predicted by the posterior predictive: whole cohorts of the
+paper's size (20 on the plane, 15 on the CR5), each from a posterior draw and a fresh seed, analysed as the paper
+analyses its people (``lsa.stats.analysis``'s aggregation). Ratings are never simulated by a stated experience
+model here: they are drawn from the ordinal models fitted on the 150 real rated CR5 trials (``lsa.stats.ratings``)
+on what each simulated participant saw in its trial.
+"""
+
+from __future__ import annotations
+
+import logging
+import tempfile
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+import pandas as pd
+import scipy.stats
+
+from lsa.core.presets import AUTHORS_CR5, PAPER_2D, PAPER_CR5
+from lsa.data.protocol import COHORT_SIZES
+from lsa.sim import fitted
+from lsa.sim.cohort import simulate_study
+from lsa.sim.participants import ParticipantParams
+from lsa.stats import analysis, ratings, reported
+
+# The parameters the CR5 frames cannot tell: name -> (prior low, prior high, why it is calibrated on the 2D study).
+# Priors are uniform; observer_beta_r is calibrated on a log2 scale (it spans an order of magnitude).
+CALIBRATED = {
+    "log2_observer_beta_r": (-1.0, 4.5, "how sharply people read the agent's motion on the 2D screen: the CR5 frames "
+                                        "show pushes and releases, never what a person believed the robot meant"),
+    "answer_confidence": (0.5, 0.99, "how sure a person must be to answer 'yes, it understood': only the 2D study "
+                                     "asked the midpoint questions"),
+    "direction_sd": (0.02, 1.2, "aiming error on the 2D study's analog stick (rad): the CR5 frames' 63 degrees RMS "
+                                "come from driving the arm one axis at a time, which a 2D thumb stick does not force"),
+}
+# observer_beta_r is snapped to a grid of 2^(k/3): the engine tabulates Eq. 4's log Z once per β and keeps 32
+# tables, so a continuous β would rebuild a table (about 1.5 s) for every simulated cohort.
+BETA_GRID = 3
+
+# Declared before any held-out number was looked at, and never chosen by fit: the §IV-B numbers the calibration
+# sees. Understanding per λ is the midpoint answer itself (answer_confidence, observer_beta_r); the effort change
+# is the only §IV-B number about the stick (direction_sd). Prediction accuracy, the ratings, every Friedman χ²
+# and all of §V-B are held out.
+CALIBRATION_SUBSET = (
+    ("plane", "understanding_rate", "0"),
+    ("plane", "understanding_rate", "5"),
+    ("plane", "understanding_rate", "10"),
+    ("plane", "control_effort:change_pct", "0->5,10"),
+)
+# Distance units: rates as they are, the effort change in fractions (−47 % -> −0.47), so that one unit means the
+# same in each. A cohort of 20 scatters each of the four by about 0.05 (a rate of 100 answers: √(p(1−p)/100)),
+# so a root-sum-square distance of 0.12 is within the scatter of cohorts of the paper's size.
+EPSILON_TARGET = 0.12
+MIN_ACCEPTANCE = 0.02  # below this the sampler is searching, not converging: stop and say so
+
+
+@dataclass(frozen=True)
+class Budget:
+    """How much to simulate: ABC population and generations, posterior predictive cohorts per study, and the
+    real trials per held-out CR5 participant to check against (None: all)."""
+
+    population: int
+    generations: int
+    plane_cohorts: int
+    cr5_cohorts: int
+    check_trials: int | None
+    max_simulations: int
+
+
+FULL = Budget(population=48, generations=5, plane_cohorts=60, cr5_cohorts=40, check_trials=None, max_simulations=900)
+QUICK = Budget(population=6, generations=1, plane_cohorts=3, cr5_cohorts=2, check_trials=1, max_simulations=30)
+
+
+class ParticipantModel(Protocol):
+    """Who the simulated participants are: each cohort draws one ``ParticipantParams`` per participant."""
+
+    name: str
+
+    def cohort_params(self, n: int, seed: int) -> list[ParticipantParams]:
+        """The parameters of a cohort's ``n`` participants (seeded)."""
+
+    def fit(self, trials: pd.DataFrame, frames: pd.DataFrame, participants) -> ParticipantModel:
+        """The same kind of model fitted on the real CR5 ``participants`` only (a fold)."""
+
+
+@dataclass(frozen=True)
+class Single:
+    """One ``ParticipantParams`` for every participant (the hand-set or the single fitted participant)."""
+
+    params: ParticipantParams = fitted.FITTED_CR5
+    name: str = "fitted participant (lsa.sim.fitted.FITTED_CR5)"
+
+    def cohort_params(self, n: int, seed: int) -> list[ParticipantParams]:
+        return [self.params] * int(n)
+
+    def fit(self, trials, frames, participants) -> Single:
+        keep = set(participants)
+        beh = fitted.behaviour_frames(frames[frames.participant.isin(keep)], trials[trials.participant.isin(keep)],
+                                      AUTHORS_CR5)
+        params, _ = fitted.fit_behaviour(beh, AUTHORS_CR5, base=self.params)
+        return replace(self, params=params, name=f"{self.name}, refitted on {len(keep)} participants")
+
+
+def overlay(people: list[ParticipantParams], theta: dict) -> list[ParticipantParams]:
+    """Each participant with the 2D study's calibrated parameters ``theta`` (``CALIBRATED``'s names)."""
+    beta = float(2.0 ** (np.round(BETA_GRID * float(theta["log2_observer_beta_r"])) / BETA_GRID))
+    return [replace(p, observer_beta_r=beta, answer_confidence=float(theta["answer_confidence"]),
+                    direction_sd=float(theta["direction_sd"])) for p in people]
+
+
+_EXACT_BETAS: set = set()  # β whose tabulated log Z misses the engine's tolerance: summed exactly instead
+
+
+def cohort(study: str, people: list[ParticipantParams], seed: int, phases=(1, 2), frames: bool = False):
+    """A SYNTHETIC cohort of ``study`` on the engine, participant k with ``people[k]``.
+
+    One engine call when everyone shares parameters; otherwise one per participant, each with its own seed,
+    relabelled S01, S02, ... (the engine runs one ``ParticipantParams`` per batch).
+    """
+    preset = PAPER_2D if study == "plane" else PAPER_CR5
+
+    def run(params, n, s):
+        kind = "exact" if (study, params.observer_beta_r) in _EXACT_BETAS else "auto"
+        try:
+            return simulate_study(study, preset, participants=n, seed=s, params=params, phases=phases,
+                                  frames=frames, normaliser=kind)
+        except ValueError as err:
+            if kind == "exact" or "tabulated log Z" not in str(err):
+                raise
+            _EXACT_BETAS.add((study, params.observer_beta_r))
+            return run(params, n, s)
+
+    if all(p == people[0] for p in people):
+        out = run(people[0], len(people), seed)
+        return out.trials, out.frames
+    parts_t, parts_f = [], []
+    for k, params in enumerate(people):
+        out = run(params, 1, seed * 1000 + k)
+        pid = f"S{k + 1:02d}"
+        parts_t.append(out.trials.assign(participant=pid))
+        if frames:
+            parts_f.append(out.frames.assign(participant=pid))
+    return pd.concat(parts_t, ignore_index=True), (pd.concat(parts_f, ignore_index=True) if frames else None)
+
+
+# -- the paper's statistics of one cohort ------------------------------------------------------------------------
+
+def _wide(trials: pd.DataFrame, measure: str) -> pd.DataFrame:
+    long = analysis.per_participant(trials, [measure])
+    return long.pivot(index="participant", columns="lam", values="value")
+
+
+def _friedman(wide: pd.DataFrame) -> float:
+    """Friedman's χ² (ties corrected, as pingouin's Q); 0 when no participant ranks the conditions apart."""
+    w = wide.dropna().to_numpy(float)
+    if len(w) < 2 or np.all(w == w[:, :1]):
+        return 0.0
+    return float(scipy.stats.friedmanchisquare(*w.T).statistic)
+
+
+def _correlations(rated: pd.DataFrame) -> dict:
+    both = rated[["intuitiveness", "collaboration"]].astype(float).dropna()
+    if len(both) < 3 or both.std().min() == 0:
+        return {("ratings:pearson_r", "all"): np.nan, ("ratings:spearman_rho", "all"): np.nan}
+    return {("ratings:pearson_r", "all"): float(scipy.stats.pearsonr(both.intuitiveness, both.collaboration)[0]),
+            ("ratings:spearman_rho", "all"): float(scipy.stats.spearmanr(both.intuitiveness, both.collaboration)[0])}
+
+
+def plane_numbers(trials: pd.DataFrame) -> dict:
+    """§IV-B's numbers of one 2D cohort (phases 1 and 2, ratings filled in): {(measure, lam): value}."""
+    t = analysis.add_derived_measures(trials)
+    out = {}
+    for phase, measures in ((1, ("understanding_rate", "prediction_accuracy", "control_effort")),
+                            (2, ("intuitiveness", "collaboration"))):
+        part = t[t.phase == phase]
+        for m in measures:
+            wide = _wide(part, m)
+            if m != "control_effort":
+                out |= {(m, f"{lam:g}"): float(wide[lam].mean()) for lam in wide}
+            out[(f"{m}:friedman_chi2", "0,5,10")] = _friedman(wide)
+            if m == "control_effort":
+                legible = wide[[c for c in wide if c > 0]].to_numpy().mean()
+                out[("control_effort:change_pct", "0->5,10")] = 100 * (legible / wide[wide.columns[0]].mean() - 1)
+    return out | _correlations(t[t.phase == 2])
+
+
+def cr5_numbers(trials: pd.DataFrame) -> dict:
+    """§V-B's numbers of one CR5 cohort (ratings filled in): {(measure, lam): value}."""
+    t = analysis.add_derived_measures(trials)
+    out = {}
+    for m in analysis.CR5_MEASURES:
+        wide = _wide(t, m)
+        c0, c1 = wide.columns
+        out |= {(m, "0"): float(wide[c0].mean()), (m, "1"): float(wide[c1].mean()),
+                (f"{m}:change_pct", "0->1"): 100 * (wide[c1].mean() / wide[c0].mean() - 1)}
+    return out | _correlations(t)
+
+
+# -- ratings, predicted ------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class RatingPredictor:
+    """Both ratings drawn from their ordinal models (``lsa.stats.ratings``, fitted on the real rated CR5 trials),
+    coupled by a Gaussian copula: people who rate one question high rate the other high too, beyond what the
+    trial's features explain. ``rho`` is that coupling, the correlation of the real ratings' normal scores
+    (each rating's mid-point probability integral transform under its model)."""
+
+    models: dict
+    rho: float
+
+    @classmethod
+    def fit(cls, real_trials: pd.DataFrame, real_frames: pd.DataFrame) -> RatingPredictor:
+        table = ratings.trial_features(real_trials, real_frames)
+        models = {r: ratings.fit_rating(table, r) for r in ratings.RATINGS}
+        scores = []
+        for r, model in models.items():
+            cdf = np.cumsum(model.probabilities(table), axis=1)
+            k = table[r].astype(int).to_numpy() - 1
+            below = np.where(k > 0, cdf[np.arange(len(k)), np.maximum(k - 1, 0)], 0.0)
+            scores.append(scipy.stats.norm.ppf(np.clip((below + cdf[np.arange(len(k)), k]) / 2, 1e-9, 1 - 1e-9)))
+        return cls(models, float(np.corrcoef(*scores)[0, 1]))
+
+    def sample(self, table: pd.DataFrame, rng) -> dict:
+        """One draw of each rating per row of ``table`` (``ratings.FEATURES`` columns)."""
+        z = rng.standard_normal((2, len(table)))
+        z[1] = self.rho * z[0] + np.sqrt(1 - self.rho**2) * z[1]
+        out = {}
+        for r, u in zip(ratings.RATINGS, scipy.stats.norm.cdf(z), strict=True):
+            model = self.models[r]
+            cdf = np.cumsum(model.probabilities(table), axis=1)
+            out[r] = model.levels[np.minimum((cdf < u[:, None]).sum(axis=1), len(model.levels) - 1)]
+        return out
+
+
+def predict_ratings(trials: pd.DataFrame, frames: pd.DataFrame, predictor: RatingPredictor, rng) -> pd.DataFrame:
+    """``trials`` (every one rated) with its ratings drawn by ``predictor`` from what each trial showed."""
+    out = trials.copy()
+    for r, values in predictor.sample(ratings.trial_features(out, frames), rng).items():
+        out[r] = values
+    return out
+
+
+# -- calibration -------------------------------------------------------------------------------------------------
+
+@dataclass
+class Calibration:
+    """The ABC-SMC result: ``history`` (pyabc), the final population's particles and weights, and whether it
+    reached ``EPSILON_TARGET``."""
+
+    history: object
+    particles: pd.DataFrame
+    weights: np.ndarray
+    epsilon: float
+    target: float
+    generations: int
+    simulations: int
+
+    @property
+    def converged(self) -> bool:
+        return bool(self.epsilon <= self.target)
+
+    def line(self) -> str:
+        state = "converged" if self.converged else "NOT converged"
+        return (f"calibration {state}: ε = {self.epsilon:.3g} after {self.generations} generation(s), "
+                f"{self.simulations} simulated 2D cohorts (target ε ≤ {self.target:g})")
+
+    def posterior(self) -> pd.DataFrame:
+        """Posterior median and 90 % interval of each calibrated parameter (β back on its own scale)."""
+        rows = []
+        for name in CALIBRATED:
+            x = self.particles[name].to_numpy(float)
+            q = _weighted_quantiles(x, self.weights, (0.05, 0.5, 0.95))
+            if name.startswith("log2_"):
+                name, q = name.removeprefix("log2_"), 2.0 ** q
+            rows.append({"parameter": name, "median": q[1], "lo": q[0], "hi": q[2]})
+        return pd.DataFrame(rows)
+
+
+def _weighted_quantiles(x, w, qs) -> np.ndarray:
+    order = np.argsort(x)
+    cdf = np.cumsum(w[order]) / np.sum(w)
+    return np.array([x[order][min(np.searchsorted(cdf, q), len(x) - 1)] for q in qs])
+
+
+def calibration_numbers(trials: pd.DataFrame) -> dict:
+    """The calibration subset's numbers of a phase-1 2D cohort, in distance units (see ``EPSILON_TARGET``)."""
+    t = analysis.add_derived_measures(trials)
+    out = {}
+    understood = _wide(t, "understanding_rate")
+    for _, measure, lam in CALIBRATION_SUBSET:
+        if measure == "understanding_rate":
+            out[f"understanding_{lam}"] = float(understood[float(lam)].mean())
+    effort = _wide(t, "control_effort")
+    out["effort_change"] = float(effort[[c for c in effort if c > 0]].to_numpy().mean() / effort[0.0].mean() - 1)
+    return out
+
+
+def observed_calibration() -> dict:
+    """The paper's calibration subset in distance units."""
+    paper = reported.paper_numbers().set_index(["study", "measure", "lam"]).paper
+    out = {f"understanding_{lam}": float(paper[(s, m, lam)]) for s, m, lam in CALIBRATION_SUBSET
+           if m == "understanding_rate"}
+    out["effort_change"] = float(paper[("plane", "control_effort:change_pct", "0->5,10")]) / 100
+    return out
+
+
+def calibrate(model: ParticipantModel, budget: Budget, seed: int, db: Path, client=None,
+              target: float = EPSILON_TARGET) -> Calibration:
+    """ABC-SMC of ``CALIBRATED`` on ``CALIBRATION_SUBSET``: each particle is a whole phase-1 2D cohort of the
+    paper's size. ``client`` (a dask.distributed Client) spreads the cohorts over a cluster; without it they
+    run here, one after another (each on both cores), and the same seed gives the same posterior."""
+    import pyabc
+
+    n = COHORT_SIZES["plane"]
+
+    def simulate(theta):
+        s = int(np.random.randint(2**31 - 1))  # pyabc seeds the sampler's global state (np.random.seed below)
+        trials, _ = cohort("plane", overlay(model.cohort_params(n, s), theta), s, phases=(1,))
+        return calibration_numbers(trials)
+
+    prior = pyabc.Distribution(**{k: pyabc.RV("uniform", lo, hi - lo) for k, (lo, hi, _) in CALIBRATED.items()})
+    sampler = (pyabc.sampler.DaskDistributedSampler(dask_client=client) if client is not None
+               else pyabc.sampler.SingleCoreSampler())
+    np.random.seed(seed)
+    abc = pyabc.ABCSMC(simulate, prior, pyabc.PNormDistance(p=2), population_size=budget.population,
+                       sampler=sampler, eps=pyabc.QuantileEpsilon(alpha=0.5))
+    history = abc.new(f"sqlite:///{db}", observed_calibration())
+    abc.run(minimum_epsilon=target, max_nr_populations=budget.generations, min_acceptance_rate=MIN_ACCEPTANCE,
+            max_total_nr_simulations=budget.max_simulations)
+    particles, weights = history.get_distribution(m=0, t=history.max_t)
+    pops = history.get_all_populations()
+    last = pops[pops.t == history.max_t]
+    return Calibration(history, particles.reset_index(drop=True), np.asarray(weights, float),
+                       float(last.epsilon.iloc[0]), target, int(history.max_t + 1), int(history.total_nr_simulations))
+
+
+# -- posterior predictive ----------------------------------------------------------------------------------------
+
+def predictive(model: ParticipantModel, calibration: Calibration, predictor: RatingPredictor, budget: Budget, seed: int,
+               progress=None) -> pd.DataFrame:
+    """Every paper number of ``budget``'s cohorts: one row per cohort and number (study, measure, lam, value).
+
+    A 2D cohort draws its calibrated parameters from the posterior; the CR5 cohorts need none of them.
+    """
+    rng = np.random.default_rng([seed, 25])
+    p = calibration.weights / calibration.weights.sum()
+    draws = rng.choice(len(p), size=budget.plane_cohorts, p=p)
+    rows = []
+    for j, i in enumerate(draws):
+        s = seed * 10_000 + 5_000 + j
+        theta = calibration.particles.iloc[int(i)].to_dict()
+        people = overlay(model.cohort_params(COHORT_SIZES["plane"], s), theta)
+        t1, _ = cohort("plane", people, s, phases=(1,))
+        t2, f2 = cohort("plane", people, s, phases=(2,), frames=True)
+        t2 = predict_ratings(t2, f2, predictor, rng)
+        rows += [("plane", j, m, lam, v) for (m, lam), v in plane_numbers(pd.concat([t1, t2])).items()]
+        if progress is not None:
+            progress.update()
+    for j in range(budget.cr5_cohorts):
+        s = seed * 10_000 + 8_000 + j
+        t, f = cohort("cr5", model.cohort_params(COHORT_SIZES["cr5"], s), s, frames=True)
+        t = predict_ratings(t, f, predictor, rng)
+        rows += [("cr5", j, m, lam, v) for (m, lam), v in cr5_numbers(t).items()]
+        if progress is not None:
+            progress.update()
+    return pd.DataFrame(rows, columns=["study", "cohort", "measure", "lam", "value"])
+
+
+COLUMNS = ["study", "measure", "lam", "paper", "sim_median", "sim_lo", "sim_hi", "role", "inside", "calibration"]
+
+
+def table(draws: pd.DataFrame, calibration: Calibration) -> pd.DataFrame:
+    """One row per paper number: the 90 % posterior predictive interval over cohorts, its role, and whether the
+    paper's number is inside (never when the calibration did not converge; the ``calibration`` column says)."""
+    paper = reported.paper_numbers()
+    q = draws.groupby(["study", "measure", "lam"]).value.quantile([0.05, 0.5, 0.95]).unstack()
+    q.columns = ["sim_lo", "sim_median", "sim_hi"]
+    out = paper.join(q, on=["study", "measure", "lam"])
+    subset = set(CALIBRATION_SUBSET)
+    out["role"] = ["calibration" if (r.study, r.measure, r.lam) in subset else "held-out" for r in out.itertuples()]
+    out["inside"] = (calibration.converged & (out.sim_lo <= out.paper) & (out.paper <= out.sim_hi)).astype(bool)
+    out["calibration"] = "converged" if calibration.converged else f"not converged (ε = {calibration.epsilon:.3g})"
+    return out[COLUMNS]
+
+
+# -- held-out real CR5 participants ------------------------------------------------------------------------------
+
+TRIAL_COLUMNS = ["measure", "ks", "sim_median", "real_median"]
+
+
+def held_out_trials(model: ParticipantModel, trials: pd.DataFrame, frames: pd.DataFrame, budget: Budget, seed: int,
+                    folds: int = 5, progress=None) -> pd.DataFrame:
+    """Per-trial effort, duration, first release and idle share of the real CR5 participants held out of each
+    fold (folds by participant), against SYNTHETIC trials of their own protocol by the model fitted on the other
+    folds, on the robot they used (``AUTHORS_CR5``, the per-step kit). KS distance and both medians."""
+    people = sorted(trials.participant.unique())
+    fold_of = {p: i % folds for i, p in enumerate(people)}
+    real_t, real_f, sim_t, sim_f = [], [], [], []
+    for k in range(folds):
+        test = [p for p in people if fold_of[p] == k]
+        fold = model.fit(trials, frames, [p for p in people if fold_of[p] != k])
+        held = trials[trials.participant.isin(test)]
+        if budget.check_trials is not None:
+            held = held.groupby("participant").head(budget.check_trials)
+        for i, (_, spec) in enumerate(held.groupby("participant", sort=True)):
+            params = fold.cohort_params(1, seed * 100 + 10 * k + i)[0]
+            st, sf = fitted.simulate_trials(params, AUTHORS_CR5, spec[["participant", "trial", "lam", "true_goal"]],
+                                            seed * 100 + 10 * k + i)
+            sim_t.append(st)
+            sim_f.append(sf)
+        keys = pd.MultiIndex.from_frame(held[["participant", "trial"]])
+        real_t.append(held)
+        real_f.append(frames[pd.MultiIndex.from_frame(frames[["participant", "trial"]]).isin(keys)])
+        if progress is not None:
+            progress.update()
+    out = fitted.check(pd.concat(real_t), pd.concat(real_f), pd.concat(sim_t), pd.concat(sim_f))
+    return out.rename(columns={"synthetic_median": "sim_median"})[TRIAL_COLUMNS]
+
+
+# -- the whole validation ----------------------------------------------------------------------------------------
+
+@dataclass
+class Validation:
+    table: pd.DataFrame
+    trials: pd.DataFrame | None
+    calibration: Calibration
+    model: str
+
+    def summary(self) -> list[str]:
+        """A few lines: the calibration's state, the posterior, how many numbers lie inside their intervals."""
+        t = self.table
+        held = t[t.role == "held-out"]
+        lines = [f"SYNTHETIC cohorts of {self.model} against the paper's numbers", self.calibration.line()]
+        for r in self.calibration.posterior().itertuples():
+            lines.append(f"  {r.parameter}: {r.median:.3g} (90 % {r.lo:.3g} to {r.hi:.3g})")
+        if not self.calibration.converged:
+            lines.append("  no number is reported inside its interval: the calibration did not converge")
+        lines.append(f"held-out numbers inside their 90 % interval: {int(held.inside.sum())} of {len(held)}; "
+                     f"calibration numbers: {int(t[t.role == 'calibration'].inside.sum())} of "
+                     f"{int((t.role == 'calibration').sum())}")
+        miss = held[~held.inside]
+        if len(miss) and self.calibration.converged:
+            lines.append("outside: " + ", ".join(f"{r.study} {r.measure} λ={r.lam}" for r in miss.itertuples()))
+        if self.trials is not None:
+            lines.append("held-out CR5 participants, KS: " + ", ".join(
+                f"{r.measure.split(' (')[0]} {r.ks:.2f}" for r in self.trials.itertuples()))
+        return lines
+
+
+class _Generations(logging.Filter):
+    """Of pyabc's INFO lines keep one per generation (its ε) and why it stopped: the command's progress."""
+
+    def filter(self, record) -> bool:
+        text = record.getMessage()
+        return record.levelno > logging.INFO or text.startswith(("t: ", "Accepted", "Stop"))
+
+
+def quiet_pyabc() -> None:
+    """pyabc logs timings and set-up at INFO on its ``ABC`` logger; show only its generations."""
+    import pyabc  # noqa: F401  (its import installs the handler the filter goes on)
+
+    for handler in logging.getLogger("ABC").handlers:
+        if not any(isinstance(f, _Generations) for f in handler.filters):
+            handler.addFilter(_Generations())
+
+
+def validate(data, *, model: ParticipantModel | None = None, budget: Budget = FULL, seed: int = 2026,
+             client=None, trials_out: bool = True, db: Path | None = None, progress: bool = True,
+             target: float = EPSILON_TARGET) -> Validation:
+    """Calibrate, predict every paper number, and (``trials_out``) check held-out real CR5 participants.
+
+    ``data`` is the published CR5 logs' folder (``lsa.stats.paperdata``); ``db`` where pyabc keeps its History
+    (default: a temporary folder, removed afterwards).
+    """
+    from tqdm.auto import tqdm
+
+    from lsa.stats import paperdata
+
+    model = model or Single()
+    quiet_pyabc()
+    real_trials, real_frames = paperdata.read_cr5_study(data, length_unit=AUTHORS_CR5.length_unit)
+    predictor = RatingPredictor.fit(real_trials, real_frames)
+    with tempfile.TemporaryDirectory(prefix="lsa-abc-") as tmp:
+        path = Path(db) if db is not None else Path(tmp) / "abc.db"
+        if progress:
+            print(f"calibrating {', '.join(CALIBRATED)} by ABC-SMC (up to {budget.generations} generations of "
+                  f"{budget.population})", flush=True)
+        calibration = calibrate(model, budget, seed, path, client, target)
+        if progress:
+            print(calibration.line(), flush=True)
+        with tqdm(total=budget.plane_cohorts + budget.cr5_cohorts, desc="posterior predictive cohorts",
+                  disable=not progress) as bar:
+            draws = predictive(model, calibration, predictor, budget, seed, bar)
+    checked = None
+    if trials_out:
+        with tqdm(total=5, desc="held-out CR5 folds", disable=not progress) as bar:
+            checked = held_out_trials(model, real_trials, real_frames, budget, seed, progress=bar)
+    return Validation(table(draws, calibration), checked, calibration, model.name)
+
