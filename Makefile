@@ -5,6 +5,7 @@ SHELL := /bin/bash
 PYTHON_311 ?= $(shell command -v python3.11 || command -v python3)
 VENV := .venv
 PY := $(VENV)/bin/python
+LSA := $(VENV)/bin/lsa
 STAMP := $(VENV)/.installed
 NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 # The published CR5 logs: data/external/cr5-study if fetched, else ../shared when present (CI, tests).
@@ -17,15 +18,16 @@ help: ## list every target
 	@grep -E '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-18s %s\n", $$1, $$2}'
 
 # The engines compile once into the cache every kernel reads (lsa.sim.cache); quick when they are there.
+# environment.lock pins every extra too (the class server, Voilà, Dask), so setup installs them all.
 setup: $(STAMP) ## create .venv from environment.lock, install lsa editable, compile the engines
-	$(PY) -m lsa.precompile
+	$(LSA) precompile
 
 $(STAMP): environment.lock pyproject.toml
 	@$(PYTHON_311) -c 'import sys; sys.exit(0 if sys.version_info[:2] == (3, 11) else "lsa needs Python 3.11 (pybullet has no wheels for " + sys.version.split()[0] + "); install python3.11 or set PYTHON_311=/path/to/python3.11")'
 	$(PYTHON_311) -m venv --clear $(VENV)
 	$(PY) -m pip install --quiet --require-hashes --no-deps -r environment.lock
 	$(PY) -m pip install --quiet --no-deps --no-build-isolation -e .
-	$(PY) -m lsa.precompile
+	$(LSA) precompile
 	touch $@
 
 lock: ## regenerate environment.lock (hashed pins) from pyproject.toml
@@ -46,7 +48,7 @@ test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval (the
 	LSA_FAST=1 LSA_HEADLESS=1 LSA_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(XDIST) --nbval-lax --nbval-current-env notebooks
 
 notebooks: $(STAMP) ## re-execute notebooks (fast mode) and store the key-number outputs nbval checks
-	$(PY) -m lsa.notebooks refresh
+	$(LSA) notebooks refresh
 
 # Containers and class machines often run as root, which JupyterLab refuses without --allow-root.
 # lsa/lab_config holds the kit's JupyterLab defaults (no news pop-up, no update check).
@@ -61,19 +63,19 @@ LOG_ROOT ?= data/raw
 PROTOCOL ?= paper
 PORT ?= 8866
 study: $(STAMP) ## serve a study to participants (Voilà; STUDY=plane|cr5 LOG_ROOT=data/raw PROTOCOL=paper|short PORT=8866)
-	$(PY) -m lsa.serve --study $(STUDY) --root $(LOG_ROOT) --protocol $(PROTOCOL) --port $(PORT)
+	$(LSA) study --study $(STUDY) --root $(LOG_ROOT) --protocol $(PROTOCOL) --port $(PORT)
 
 data: $(STAMP) ## simulate the SYNTHETIC cohorts into data/raw/synthetic (skips what exists), check them against the engine
-	$(PY) -m lsa.cohorts all
+	$(LSA) data all
 
 reproduce: $(STAMP) ## rerun every notebook, write figures/ and tables, print where they are
-	LSA_HEADLESS=1 $(PY) -m lsa.reproduce
+	LSA_HEADLESS=1 $(LSA) reproduce
 
 book: $(STAMP) ## the notebooks reproduce executed (build/notebooks) as a static site: build/book/index.html
-	$(PY) -m lsa.book --notebooks build/notebooks --out build/book
+	$(LSA) book --notebooks build/notebooks --out build/book
 
 fetch-paper-data: $(STAMP) ## download the authors' CR5 logs (pinned commit, sha256-checked) into data/external/
-	$(PY) -m lsa.fetch --dest data/external/cr5-study
+	$(LSA) fetch --dest data/external/cr5-study
 
 bench: $(STAMP) ## speed benchmarks: the kit against plain references, same run
 	$(PY) benchmarks/bench_step.py
@@ -104,7 +106,8 @@ $(HUB_PROXY): deploy/package.json deploy/package-lock.json
 hub: $(STAMP) $(HUB_PROXY) ## run the class server: JupyterHub, one server and kernel per student (deploy/README.md)
 	@# the compiled engines once for the class, where every student's kernel reads them (lsa.sim.cache);
 	@# if the build fails each kernel compiles its own, so the hub starts anyway
-	-$(PY) -m lsa.precompile
+	@test -x $(VENV)/bin/jupyterhub || { echo "make hub: JupyterHub (the kit's hub extra) is not installed; make setup installs it"; exit 2; }
+	-$(LSA) precompile
 	$(VENV)/bin/jupyterhub -f deploy/jupyterhub_config.py
 
 test-hub: $(STAMP) $(HUB_PROXY) ## the class server's test: JupyterHub, two students in headless Chromium, both logs collected

@@ -5,7 +5,7 @@ space, with the kit's notebooks copied there the first time (their edits are nev
 overwritten). The study apps log to ``<their space>/lsa-logs/<study>/<ID>/``. The teacher
 collects every space at once:
 
-    python -m lsa.collect $LSA_CLASS_ROOT/home/*/lsa-logs --study plane --out class-data
+    lsa collect $LSA_CLASS_ROOT/home/*/lsa-logs --study plane --out class-data
 
 Settings are environment variables, each described in deploy/README.md: ``LSA_CLASS_ROOT``,
 ``LSA_HUB_AUTH`` (``pam`` or ``dummy``), ``LSA_HUB_USERS``, ``LSA_HUB_GROUP``,

@@ -1,4 +1,4 @@
-"""python -m lsa.analysis {plane,cr5} --data DIR --out FILE.csv: every reported test of a study.
+"""lsa analysis {plane,cr5} --data DIR --out FILE.csv: every reported test of a study.
 
 ``--paper FILE.csv`` also writes the results beside the paper's numbers, ``--figures DIR``
 the study's results figure. Tables and figures say what the data are: "synthetic" for

@@ -1,4 +1,4 @@
-"""python -m lsa.book [--notebooks DIR] [--out DIR]: the executed notebooks as a static site (`make book`).
+"""lsa book [--notebooks DIR] [--out DIR]: the executed notebooks as a static site (`make book`).
 
 Reads the notebooks ``make reproduce`` executed (``build/notebooks/``) and writes one HTML
 page per notebook, with its figures and tables embedded, and ``index.html`` listing them
@@ -154,7 +154,7 @@ def read_valid(path: Path):
         nb = cli.read_notebook(path)  # bounded JSON, a shape nbformat loads
         nbformat.validate(nb)
     except nbformat.ValidationError as err:
-        raise LogError(f"{path}: not a valid notebook ({err.message}); `python -m lsa.notebooks check` "
+        raise LogError(f"{path}: not a valid notebook ({err.message}); `lsa notebooks check` "
                        "lists what is wrong") from None
     except (json.JSONDecodeError, UnicodeDecodeError, nbformat.reader.NotJSONError) as err:
         raise LogError(f"{path}: not a notebook ({err})") from None

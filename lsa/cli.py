@@ -9,8 +9,6 @@ import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from lsa.data.logs import LogError, read_json
-
 BAD_INPUT = 2  # argparse's own status for a bad argument
 
 
@@ -21,8 +19,13 @@ class _OneLine(argparse.ArgumentParser):
         self.exit(BAD_INPUT, f"error: {' '.join(message.split())} (see {self.prog} --help)\n")
 
 
+# How the running command was called: `lsa data` when ``lsa`` dispatched it (lsa.__main__ sets it), else
+# the module's own `python -m lsa.cohorts`, so that usage lines and errors name what the user typed.
+invoked_as: str | None = None
+
+
 def parser(prog: str, description: str) -> argparse.ArgumentParser:
-    return _OneLine(prog=f"python -m {prog}", description=description)
+    return _OneLine(prog=invoked_as or f"python -m {prog}", description=description)
 
 
 def write_table(table, out) -> int:
@@ -38,6 +41,8 @@ def read_notebook(path):
     """A notebook file as nbformat 4 (not yet validated), or LogError naming it: its JSON
     bounded in size and depth as the kit's logs are, then a shape nbformat can load at all."""
     import nbformat
+
+    from lsa.data.logs import LogError, read_json
 
     value = read_json(path)
     try:
@@ -60,6 +65,6 @@ def run(main: Callable[[Sequence[str] | None], int], argv: Sequence[str] | None 
         warnings.showwarning = _one_line
         try:
             return main(argv)
-        except (LogError, ValueError, OSError) as exc:
+        except (ValueError, OSError) as exc:  # the logs' LogError is a ValueError
             print(f"error: {' '.join(str(exc).split())}", file=sys.stderr)
             return BAD_INPUT

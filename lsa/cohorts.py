@@ -1,4 +1,4 @@
-"""python -m lsa.cohorts {all,plane,cr5}: simulate the SYNTHETIC cohorts (`make data`).
+"""lsa data {all,plane,cr5}: simulate the SYNTHETIC cohorts (`make data`).
 
 Each cohort is logged from the study worlds (pymunk's PlaneWorld, pybullet's ArmWorld), then
 checked against the same cohort on the compiled engine (``lsa.sim.cohort.agreement``) on its

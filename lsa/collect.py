@@ -1,4 +1,4 @@
-"""python -m lsa.collect ZIP_OR_DIR... --study plane --out DIR: merge a class's sessions into one dataset.
+"""lsa collect ZIP_OR_DIR... --study plane --out DIR: merge a class's sessions into one dataset.
 
 Each source is a session exported as a zip ("Export my session") or a folder of logs
 (a student's ``data/raw``, or every student's space on the class server). Every
@@ -34,7 +34,7 @@ def main(argv=None) -> int:
           f"{result.name!r} in {result.out}: {result.participants} {result.study} participant(s), "
           f"{result.trials} trials, {kind}")
     # the results go beside the dataset: a file inside it is not part of the log layout
-    print(f"next: python -m lsa.analysis {result.study} --data {result.out} --out {result.out}-tests.csv")
+    print(f"next: lsa analysis {result.study} --data {result.out} --out {result.out}-tests.csv")
     return 0
 
 

@@ -1,4 +1,4 @@
-"""python -m lsa.fetch --dest DIR: the pinned, checksummed download of the authors' CR5 logs."""
+"""lsa fetch --dest DIR: the pinned, checksummed download of the authors' CR5 logs."""
 
 from __future__ import annotations
 

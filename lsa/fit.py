@@ -1,4 +1,4 @@
-"""python -m lsa.fit cr5 --data DIR --out FILE.csv: maximum-likelihood β_r of Eq. 4 per participant and pooled."""
+"""lsa fit cr5 --data DIR --out FILE.csv: maximum-likelihood β_r of Eq. 4 per participant and pooled."""
 
 from __future__ import annotations
 

@@ -4,7 +4,7 @@ notebooks' table display (``wrapped_table``).
 A committed notebook stores no outputs, execution counts or widget state,
 except the outputs of cells marked ``# NBVAL_CHECK_OUTPUT``: those are what
 nbval (``make test``, ``--nbval-lax``) compares a fresh run against, so they
-must be present. ``python -m lsa.notebooks refresh`` re-executes the notebooks
+must be present. ``lsa notebooks refresh`` re-executes the notebooks
 in fast mode (as ``make test`` does) and stores exactly those outputs.
 """
 

@@ -29,7 +29,10 @@ def build() -> float:
 
 
 def main(argv=None) -> int:
-    if argv := list(sys.argv[1:] if argv is None else argv):
+    if (argv := list(sys.argv[1:] if argv is None else argv)) in (["-h"], ["--help"]):
+        print(__doc__.strip().splitlines()[0].replace("``", ""))
+        return 0
+    if argv:
         print(f"python -m lsa.precompile takes no arguments, got {' '.join(argv)!r} "
               f"(name the folder with {cache.SETTING})", file=sys.stderr)
         return 2

@@ -1,4 +1,4 @@
-"""python -m lsa.replay cr5 --data DIR --preset NAME --out FILE.csv: logged frames through a preset."""
+"""lsa replay cr5 --data DIR --preset NAME --out FILE.csv: logged frames through a preset."""
 
 from __future__ import annotations
 

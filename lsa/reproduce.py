@@ -1,4 +1,4 @@
-"""``make reproduce``: rerun every notebook, regenerate figures and tables, say where they are.
+"""``lsa reproduce`` (``make reproduce``): rerun every notebook, regenerate figures and tables, say where they are.
 
 Each notebook in ``notebooks/`` is executed with nbconvert into
 ``build/notebooks/`` (the committed notebooks stay untouched). Figures land

@@ -1,4 +1,4 @@
-"""python -m lsa.serve: serve a study to participants as a Voilà app (`make study`).
+"""lsa study: serve a study to participants as a Voilà app (`make study`).
 
 Participants see the form, the view and the questions, nothing else: no code, no teaching
 overlay, no robot belief. The study (2D plane or CR5), the log root and the protocol are
@@ -47,6 +47,8 @@ def main(argv=None) -> int:
         raise ValueError(f"--root {root} is a file, not a folder")
     root.mkdir(parents=True, exist_ok=True)
     cmd, env = command(args.study, root, PROTOCOLS[args.protocol], args.port, args.ip)
+    if not Path(cmd[0]).is_file():
+        raise ValueError(f"{cmd[0]} not found: Voilà (the kit's serve extra) is not installed; `make setup` installs it")
     print(f"serving the {args.study} study ({args.protocol} protocol) at http://{args.ip}:{args.port}/ ; "
           f"logs in {root / args.study}; Ctrl-C stops", flush=True)
     # Voilà takes this process over, so a stop signal (Ctrl-C, or a terminate from a supervisor) reaches Voilà

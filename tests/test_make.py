@@ -26,3 +26,13 @@ def test_clean_keeps_logged_trials_and_removes_derived_tables(tmp_path):
         path.write_text("{}")
     subprocess.run(["make", "-s", "-C", str(tmp_path), "clean"], check=True, capture_output=True)
     assert trial.exists() and fetched.exists() and not derived.exists()
+
+
+def test_the_recipes_run_the_kit_through_the_lsa_command():
+    from lsa.__main__ import COMMANDS
+
+    text = (ROOT / "Makefile").read_text()
+    assert re.search(r"^LSA := \$\(VENV\)/bin/lsa$", text, flags=re.M)
+    assert not re.findall(r"-m lsa\.\w+", text), "a recipe calls python -m lsa.X: use $(LSA) X"
+    used = re.findall(r"\$\(LSA\) (\S+)", text)
+    assert used and set(used) <= set(COMMANDS)
