@@ -22,11 +22,8 @@ def main(argv=None) -> int:
     trials, frames = paperdata.read_cr5_study(args.data, length_unit=preset.length_unit,
                                               allow_modified=args.allow_modified)
     table = replay.replay(trials, frames, preset)
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    table.to_csv(args.out, index=False, float_format="%.6g")
     print(replay.summary(table, preset.name))
-    print(f"wrote {len(table)} rows to {args.out}")
-    return 0
+    return cli.write_table(table, args.out)
 
 
 if __name__ == "__main__":
