@@ -52,7 +52,11 @@ class World:
     @property
     def inside_goals(self) -> list[int]:
         """Indices of the goals whose region (``goal_radius``) holds the state."""
-        return np.flatnonzero(norm(self.goals - self.state) < self.preset.goal_radius).tolist()
+        key = self.state.tobytes()
+        if getattr(self, "_inside_of", None) != key:  # a trial asks several times per state
+            self._inside_of = key
+            self._inside = np.flatnonzero(norm(self.goals - self.state) < self.preset.goal_radius).tolist()
+        return list(self._inside)
 
     @property
     def timed_out(self) -> bool:
