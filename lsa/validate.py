@@ -34,7 +34,7 @@ def _client(address: str | None):
     try:
         from distributed import Client
     except ImportError:
-        raise ValueError("--address needs dask's distributed (pip install 'lsa[dask]')") from None
+        raise ValueError("--address needs Dask, the kit's `dask` extra: `make setup` installs it") from None
     try:
         return Client(address, timeout="10s")
     except Exception as exc:  # an address distributed cannot parse, or no scheduler answering there

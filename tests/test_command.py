@@ -114,3 +114,11 @@ def test_a_cluster_sweep_without_dask_names_make_setup(tmp_path, monkeypatch, ca
     assert cli.run(sweep.main, ["--grid", "lam=0", "--address", "tcp://127.0.0.1:1", "--out", str(tmp_path / "x")]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "make setup" in err and "dask" in err
+
+
+def test_a_sweep_on_a_cluster_from_python_without_dask_names_make_setup(monkeypatch):
+    from lsa.sim import sweep
+
+    monkeypatch.setitem(sys.modules, "distributed", None)
+    with pytest.raises(ImportError, match="make setup"):
+        sweep.run_tasks(print, [((1,), {})], address="tcp://127.0.0.1:1", progress=False)

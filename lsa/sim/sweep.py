@@ -155,7 +155,10 @@ def _check_names(grid: Mapping, preset: StudyPreset) -> None:
 
 def _executor(address: str | None, workers: int | None) -> cf.Executor:
     if address is not None:
-        from distributed import Client
+        try:
+            from distributed import Client
+        except ImportError:
+            raise ImportError("a sweep on a Dask cluster needs the kit's `dask` extra: `make setup` installs it") from None
 
         return _ClientExecutor(Client(address))
     n = workers or os.cpu_count() or 1
