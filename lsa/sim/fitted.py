@@ -20,6 +20,10 @@ Fitted on 10 participants, checked on the other 5 (``check``): KS distances of
 per-trial effort and duration and of the first-release time, and the share of idle
 frames, between the held-out participants' real trials and simulated trials of
 the same protocol against the robot they used (``AUTHORS_CR5``).
+
+Its successor for issue 25 is ``lsa.sim.behaviour`` (variants chosen by held-out likelihood of the frames) and
+``lsa.sim.population`` (one parameter set per simulated person); ``simulate_trials`` plays either, on the
+logs' clock when given one (``log_clock``). ``FITTED_CR5`` stays by name.
 """
 
 from __future__ import annotations
@@ -129,13 +133,21 @@ def fit_behaviour(beh: pd.DataFrame, preset: StudyPreset = AUTHORS_CR5, base: Pa
     return replace(base, **values), table
 
 
-def simulate_trials(params: ParticipantParams, preset: StudyPreset, protocol: pd.DataFrame, seed: int = 2026,
-                    progress=None) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """SYNTHETIC trials of ``protocol`` (rows: participant, trial, lam, true_goal) by fitted participants in
+def simulate_trials(params, preset: StudyPreset, protocol: pd.DataFrame, seed: int = 2026,
+                    progress=None, clock: tuple[float, float] | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """SYNTHETIC trials of ``protocol`` (rows: participant, trial, lam, true_goal) by simulated participants in
     ``preset``'s kinematic world; one participant per protocol participant, seeded from ``seed``.
+
+    ``params``: a ``ParticipantParams`` (today's participant), a ``BehaviourParams`` (``lsa.sim.behaviour``)
+    or a dict from protocol participant to either (a population's draws). ``clock`` = (period, offset): the
+    logs' clock (``log_clock``), so that frame times and durations are in the seconds the real logs count;
+    None keeps the simulation's own Δt per frame.
     Returns (trials with duration and control_effort, frames with participant, trial, t, speed ‖a_H‖, idle)."""
+    from lsa.sim.behaviour import make_participant
+
     rows, frames = [], []
-    people = {p: SimulatedParticipant(seed * 1000 + 500 + k, params)
+    chosen = params if isinstance(params, dict) else dict.fromkeys(pd.unique(protocol.participant), params)
+    people = {p: make_participant(seed * 1000 + 500 + k, chosen[p])
               for k, p in enumerate(pd.unique(protocol.participant))}
     for spec in protocol.itertuples():
         person = people[spec.participant]
@@ -147,14 +159,26 @@ def simulate_trials(params: ParticipantParams, preset: StudyPreset, protocol: pd
             trial.step(user_input(person.stick(trial), preset))
         f = trial.frames()
         a_h = f[[c for c in f.columns if c.startswith("a_h_")]].to_numpy()
+        t = f.t if clock is None else pd.Series(np.arange(len(f)) * clock[0])
+        duration = trial.time if clock is None else float(t.iloc[-1] + clock[1])
         rows.append({"participant": spec.participant, "trial": spec.trial, "lam": spec.lam,
-                     "true_goal": spec.true_goal, "duration": trial.time, "control_effort": control_effort(a_h),
+                     "true_goal": spec.true_goal, "duration": duration, "control_effort": control_effort(a_h),
                      "reached": trial.reached, "synthetic": True})
-        frames.append(pd.DataFrame({"participant": spec.participant, "trial": spec.trial, "t": f.t,
+        frames.append(pd.DataFrame({"participant": spec.participant, "trial": spec.trial, "t": t,
                                     "speed": norm(a_h), "idle": norm(a_h) < preset.eps}))
         if progress is not None:
             progress.update()
     return pd.DataFrame(rows), pd.concat(frames, ignore_index=True)
+
+
+def log_clock(trials: pd.DataFrame, frames: pd.DataFrame) -> tuple[float, float]:
+    """The real logs' clock: (median seconds between logged frames, median of a trial's duration minus its
+    last frame's time). The authors' loop steps the position 0.05 s per frame while frames come about every
+    55 ms (authors-code.md), so a simulated frame stands for ``period`` seconds of a real trial."""
+    period = float(frames.groupby(["participant", "trial"]).t.diff().median())
+    last = frames.groupby(["participant", "trial"]).t.max()
+    offset = float((trials.set_index(["participant", "trial"]).duration.loc[last.index] - last).median())
+    return period, offset
 
 
 def first_release(frames: pd.DataFrame) -> pd.Series:
