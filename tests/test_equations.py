@@ -91,3 +91,44 @@ def test_lsa_docs_rewrites_a_stale_table_and_check_says_so(tmp_path, capsys):
     assert docs.stale(readme.read_text()) == []
     said = capsys.readouterr().out
     assert "stale: " in said and "modules" in said.splitlines()[0]
+
+
+DOCS = ("README.md", "data/README.md", "deploy/README.md", "pyproject.toml")
+
+
+def _defined(module_path: Path) -> set[str]:
+    """The names a module's source defines or imports at its top level."""
+    names = set()
+    for node in __import__("ast").parse(module_path.read_text()).body:
+        names |= {getattr(node, "name", None)} | {t.id for t in getattr(node, "targets", []) if hasattr(t, "id")}
+        names |= {a.asname or a.name.split(".")[0] for a in getattr(node, "names", []) if hasattr(a, "name")}
+    return names
+
+
+def stale_pointers(text: str) -> list[str]:
+    """Every ``lsa.x.y`` name and ``lsa/x.py`` path in ``text`` that the package does not have."""
+    import re
+
+    sources = dict((module, path) for path, module in docs._sources())
+    bad = [p for p in re.findall(r"\b(lsa/[\w/]+\.py)\b", text) if not (README.parent / p).is_file()]
+    for dotted in re.findall(r"(?<![\w/.-])(lsa(?:\.[A-Za-z_]\w*)+)", text):
+        if dotted.endswith((".edu", ".org", ".com")):  # a host name in the deploy examples
+            continue
+        parts = dotted.split(".")
+        cut = max(i for i in range(1, len(parts) + 1) if ".".join(parts[:i]) in sources)
+        module, rest = ".".join(parts[:cut]), parts[cut:]
+        exported = docs._exported() if module == "lsa" else {}
+        if rest and rest[0] not in _defined(sources[module]) and rest[0] not in exported:
+            bad.append(dotted)
+    return bad
+
+
+@pytest.mark.parametrize("name", DOCS)
+def test_the_docs_name_only_modules_and_names_that_exist(name):
+    assert stale_pointers((README.parent / name).read_text()) == []
+
+
+def test_the_pointer_check_sees_the_old_stale_names():
+    """The check itself can fail: the names the README, pyproject and data/README carried before issue 23."""
+    old = "see `lsa/presets.py`; a sweep (`lsa.sweep`, `lsa.sweep.sweep`); the engine (lsa.batch); `lsa.sim.sweep.nope`"
+    assert stale_pointers(old) == ["lsa/presets.py", "lsa.sweep.sweep", "lsa.batch", "lsa.sim.sweep.nope"]
