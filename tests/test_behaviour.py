@@ -82,7 +82,9 @@ def _population():
     values = population._coordinates(behaviour.POOLED_CR5, names) + rng.normal(0, 0.3, (15, len(names)))
     cov = np.cov(values, rowvar=False)
     return population.Population("hazard-axis", names, values.mean(axis=0), cov, behaviour.POOLED_CR5,
-                                 pd.DataFrame(values, columns=names))
+                                 pd.DataFrame(values, columns=names,
+                                              index=pd.Index([f"S{k + 1:02d}" for k in range(15)],
+                                                             name="participant")))
 
 
 def test_population_draws_are_reproducible_by_seed_and_differ_between_people():
@@ -135,3 +137,30 @@ def test_the_pooled_fit_reproduces_the_stored_values():
     assert behaviour.to_vector(est, names) == pytest.approx(behaviour.to_vector(behaviour.POOLED_CR5, names),
                                                             rel=2e-3, abs=2e-3)
     assert est.axis_full == pytest.approx(behaviour.POOLED_CR5.axis_full, abs=1e-3)
+
+
+def test_a_population_round_trips_through_its_file(tmp_path):
+    pop = _population()
+    population.save(pop, tmp_path / "pop.json")
+    back = population.load(tmp_path / "pop.json")
+    assert back.base == pop.base and back.names == pop.names and back.variant == pop.variant
+    assert np.array_equal(back.mean, pop.mean) and np.array_equal(back.cov, pop.cov)
+    assert population.draw_participants(back, 4, 9) == population.draw_participants(pop, 4, 9)
+
+
+def test_the_stored_cr5_population_is_available_by_name():
+    pop = population.named("population")
+    assert pop.variant == "hazard-axis" and len(pop.people) == 15
+    assert np.allclose(pop.cov, pop.cov.T) and (np.linalg.eigvalsh(pop.cov) > -1e-12).all()
+    people = population.draw_participants(pop, 20, seed=1)
+    keep = np.array([p.axis_keep for p in people])
+    assert keep.std() > 0.01  # cohorts spread the way people do, not one person twenty times
+
+
+@needs_data
+def test_refitting_the_population_reproduces_the_stored_one():
+    trials, frames = paperdata.read_cr5_study(DATA, length_unit="mm")
+    pop = population.fit_population(behaviour.stick_table(frames, trials))
+    stored = population.load()
+    assert pop.mean == pytest.approx(stored.mean, abs=2e-3)
+    assert pop.cov == pytest.approx(stored.cov, abs=2e-3)

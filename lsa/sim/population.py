@@ -20,7 +20,9 @@ Every choice here is the kit's, stated with its reason; none comes from the pape
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+import json
+from dataclasses import asdict, dataclass, replace
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -35,6 +37,7 @@ PRIOR_SD = 1.0  # chosen: logit/log units; a person's coordinate may move e-fold
 FULL_PSEUDO_FRAMES = 20.0  # chosen: the pooled full-deflection share counts as 20 of a person's frames
 COV_SHRINK = 0.5  # chosen: weight of the diagonal in the population covariance (see the module doc)
 FULL_AXES = (0, 1)  # x and y: the axes people drive; z keeps the pooled share (1 % of frames)
+CR5_FILE = Path(__file__).with_name("cr5_population.json")  # fit_population of all 15 (``save``), by name
 
 
 @dataclass(frozen=True)
@@ -113,13 +116,33 @@ def draw_participants(population: Population, n: int, seed: int) -> list[Behavio
     return [population.params(v) for v in draws]
 
 
+def save(pop: Population, path=CR5_FILE) -> None:
+    """Write ``pop`` as JSON (the per-person table too), so cohorts can be drawn without the logs."""
+    data = {"variant": pop.variant, "names": list(pop.names), "mean": pop.mean.tolist(), "cov": pop.cov.tolist(),
+            "base": {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(pop.base).items()},
+            "people": pop.people.reset_index().to_dict(orient="list")}
+    Path(path).write_text(json.dumps(data, indent=1) + "\n")
+
+
+def load(path=CR5_FILE) -> Population:
+    """A population written by ``save``; by default ``CR5_FILE``, the 15 CR5 participants' population."""
+    data = json.loads(Path(path).read_text())
+    base = BehaviourParams(**{k: tuple(v) if isinstance(v, list) else v for k, v in data["base"].items()})
+    people = pd.DataFrame(data["people"]).set_index("participant")
+    return Population(data["variant"], tuple(data["names"]), np.asarray(data["mean"]), np.asarray(data["cov"]),
+                      base, people)
+
+
 def named(name: str):
-    """A named participant: ``hand-set``, ``fitted`` (today's structure) or ``pooled`` (``POOLED_CR5``)."""
+    """A named participant model: ``hand-set``, ``fitted`` (today's structure), ``pooled`` (``POOLED_CR5``),
+    or ``population`` (the 15 CR5 participants' ``Population``, ``load()``: draw from it)."""
+    if name == "population":
+        return load()
     from lsa.sim.fitted import FITTED_CR5
 
     models = {"hand-set": HAND_SET, "fitted": FITTED_CR5, "pooled": behaviour.POOLED_CR5}
     if name not in models:
-        raise ValueError(f"unknown participant model {name!r}: choose from {sorted(models)}")
+        raise ValueError(f"unknown participant model {name!r}: choose from {sorted(models) + ['population']}")
     return models[name]
 
 
