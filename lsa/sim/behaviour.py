@@ -31,6 +31,15 @@ in every variant, so that no frame has probability zero.
 
 ``compare_variants`` ranks the variants by held-out log-likelihood per frame, 5 folds by participant; ``fit``
 fits one variant; ``BehaviourParticipant`` simulates one (``make_participant`` picks the class for a params).
+
+A compiled twin of ``hazard-axis`` (for the batched engine) needs, per participant and trial: the state (the
+observer's belief and delay queue and the command meant, as today's participant; the current pattern, 0 = at
+rest; the three axis magnitudes; a first-frame flag), the draws (``behaviour_draws``: 5 uniforms per frame from
+the stream (seed, trial, ``BEHAVIOUR_STREAM``): rest, pattern, one magnitude per axis; ``aim`` keeps
+``stick_noise``) and the parameters (the 3 + 3 hazard coefficients, a_k, b_k, c_k per axis, κ, the three full
+shares; the preset's goal radius and dead zone). Per frame: ``rest_probability``, then
+``axis_pattern_probabilities`` with the lapse, a pattern by the inverse CDF of the pattern draw, magnitudes
+redrawn only when the pattern changes.
 """
 
 from __future__ import annotations
