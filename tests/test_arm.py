@@ -122,3 +122,29 @@ def test_keys_and_controller_move_the_tool_as_the_camera_shows_it(world):
             along = move @ np.array(screen, dtype=float)
             assert along > 2 * abs(move @ np.array(screen[::-1], dtype=float)) and along > 10, (key, stick, move)
         Pad.axes[axis].value = 0.0
+
+
+def _textbook_jacobian(q):
+    """The Jacobian as the equations read, link by link with ``mdh_transform`` and ``np.cross``: what the live
+    loop's faster ``cr5.jacobian`` must equal bit for bit, or the logged CR5 frames change."""
+    pose, frames = np.eye(4), []
+    for (alpha, a, d, offset), qi in zip(cr5.MDH, q, strict=True):
+        pose = pose @ cr5.mdh_transform(np.radians(alpha), a, d, qi + np.radians(offset))
+        frames.append(pose)
+    tip = frames[-1] @ np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, cr5.TOOL_OFFSET], [0, 0, 0, 1.0]])
+    jac = np.empty((6, 6))
+    for i, f in enumerate(frames):
+        jac[:3, i], jac[3:, i] = np.cross(f[:3, 2], tip[:3, 3] - f[:3, 3]), f[:3, 2]
+    error = 0.5 * sum(np.cross(tip[:3, k], cr5.TOOL_DOWN[:, k]) for k in range(3))
+    return frames, jac, tip, error
+
+
+def test_the_fast_kinematics_are_the_textbook_ones_bit_for_bit():
+    rng = np.random.default_rng(3)
+    for _ in range(300):
+        q = rng.uniform(-cr5.JOINT_LIMITS, cr5.JOINT_LIMITS)
+        frames, jac, tip, error = _textbook_jacobian(q)
+        fast_jac, fast_tip = cr5.jacobian(q)
+        assert fast_jac.tobytes() == jac.tobytes() and fast_tip.tobytes() == tip.tobytes()
+        assert all(a.tobytes() == b.tobytes() for a, b in zip(cr5.frames(q), frames, strict=True))
+        assert cr5.orientation_error(tip[:3, :3], cr5.TOOL_DOWN).tobytes() == error.tobytes()

@@ -28,6 +28,8 @@ TABLE_TOP = 0.325  # m, base frame; the goal boxes (5 cm cubes) stand on it
 BOX_SIZE = 0.05  # m
 PHYSICS_HZ = 240
 MAX_LEAD = 0.005  # m: the reference waits for a tool that cannot follow (no wind-up)
+# the motors' command, the same every control period
+_JOINTS, _FORCES, _GAINS = list(range(6)), cr5.JOINT_FORCE.tolist(), [0.3] * 6
 # The table (a box standing on the floor beside the arm); lsa.study.arm3d draws the same one in the browser
 TABLE_CENTRE = (0.70, 0.0, TABLE_TOP / 2)
 TABLE_HALF_EXTENTS = (0.25, 0.40, TABLE_TOP / 2)
@@ -88,6 +90,9 @@ class ArmWorld(World):
         self.client.setTimeStep(preset.dt / self.substeps)
         self.client.setGravity(0, 0, -9.81)
         self.goal_colours = tuple(goal_colours)
+        # pybullet's functions bound to this client once (BulletClient looks each one up again on every call)
+        self._set_motors, self._step_physics, self._link_state = (
+            getattr(self.client, name) for name in ("setJointMotorControlArray", "stepSimulation", "getLinkState"))
         self._build_scene()
         self.q_home = cr5.solve_ik(cr5.HOME_GUESS, preset.start_array(), cr5.TOOL_DOWN, iterations=30)
         self.lo = np.asarray(preset.workspace_lo, dtype=float)
@@ -128,23 +133,23 @@ class ArmWorld(World):
         return np.array([s[0] for s in self.client.getJointStates(self.robot, range(6))])
 
     def tool_point(self) -> np.ndarray:
-        state = self.client.getLinkState(self.robot, self.tool_link, computeForwardKinematics=True)
+        state = self._link_state(self.robot, self.tool_link, computeForwardKinematics=True)
         return np.array(state[4])
 
     def _advance(self, velocity):
         reference = np.clip(self.reference + self.preset.dt * velocity, self.lo, self.hi)
         lead = reference - self.state
-        if np.linalg.norm(lead) > MAX_LEAD:
-            reference = self.state + lead * (MAX_LEAD / np.linalg.norm(lead))
+        distance = np.linalg.norm(lead)
+        if distance > MAX_LEAD:
+            reference = self.state + lead * (MAX_LEAD / distance)
         self.reference = reference
         q_next = cr5.solve_ik(self.q_target, reference, cr5.TOOL_DOWN, iterations=1)
         q_rate = (q_next - self.q_target) / self.preset.dt
         self.q_target = q_next
-        self.client.setJointMotorControlArray(
-            self.robot, list(range(6)), pybullet.POSITION_CONTROL, targetPositions=list(q_next),
-            targetVelocities=list(q_rate), forces=list(cr5.JOINT_FORCE), positionGains=[0.3] * 6)
+        self._set_motors(self.robot, _JOINTS, pybullet.POSITION_CONTROL, targetPositions=q_next.tolist(),
+                         targetVelocities=q_rate.tolist(), forces=_FORCES, positionGains=_GAINS)
         for _ in range(self.substeps):
-            self.client.stepSimulation()
+            self._step_physics()
         tool = self.tool_point()
         self.tracking_error = float(np.linalg.norm(tool - reference))
         return tool

@@ -46,41 +46,84 @@ def mdh_transform(alpha, a, d, theta) -> np.ndarray:
                      [0.0, 0.0, 0.0, 1.0]])
 
 
+# The live loop solves the IK every control period, so the table's constant parts are worked out once here, each
+# by the very operation ``mdh_transform`` does on them: the link transforms come out the same bits.
+_ALPHA = [np.radians(alpha) for alpha in MDH[:, 0]]
+_OFFSET = [np.radians(offset) for offset in MDH[:, 3]]
+_CA = np.array([np.cos(alpha) for alpha in _ALPHA])
+_SA = np.array([np.sin(alpha) for alpha in _ALPHA])
+_LINKS = np.zeros((6, 4, 4))
+_LINKS[:, 0, 3] = MDH[:, 1]
+_LINKS[:, 1, 2] = -_SA
+_LINKS[:, 1, 3] = -_SA * MDH[:, 2]
+_LINKS[:, 2, 2] = _CA
+_LINKS[:, 2, 3] = _CA * MDH[:, 2]
+_LINKS[:, 3, 3] = 1.0
+
+
+def _tool(offset: float) -> np.ndarray:
+    return np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, offset], [0, 0, 0, 1.0]])
+
+
+_TOOL = _tool(TOOL_OFFSET)
+
+
+def _link_transforms(q) -> np.ndarray:
+    """The six ``mdh_transform`` matrices of the table at joint angles ``q``, (6, 4, 4)."""
+    theta = [qi + offset for qi, offset in zip(np.asarray(q, dtype=float), _OFFSET, strict=True)]
+    ct = np.array([np.cos(t) for t in theta])
+    st = np.array([np.sin(t) for t in theta])
+    links = _LINKS.copy()
+    links[:, 0, 0], links[:, 0, 1] = ct, -st
+    links[:, 1, 0], links[:, 1, 1] = st * _CA, ct * _CA
+    links[:, 2, 0], links[:, 2, 1] = st * _SA, ct * _SA
+    return links
+
+
 def forward_kinematics(q, tool: float = 0.0) -> np.ndarray:
     """4×4 pose of the flange (``tool`` = 0) or of a point ``tool`` m along its z axis."""
     q = np.asarray(q, dtype=float)
     if q.shape != (6,):
         raise ValueError(f"q must hold 6 joint angles, got shape {q.shape}")
-    pose = np.eye(4)
-    for (alpha, a, d, offset), qi in zip(MDH, q, strict=True):
-        pose = pose @ mdh_transform(np.radians(alpha), a, d, qi + np.radians(offset))
-    return pose @ np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, tool], [0, 0, 0, 1.0]])
+    return _frames(q)[-1] @ (_TOOL if tool == TOOL_OFFSET else _tool(tool))
+
+
+def _frames(q) -> np.ndarray:
+    """``frames`` as one (6, 4, 4) array."""
+    pose, out = np.eye(4), np.empty((6, 4, 4))
+    for i, link in enumerate(_link_transforms(q)):
+        pose = np.matmul(pose, link, out=out[i])
+    return out
 
 
 def frames(q) -> list[np.ndarray]:
     """World poses of the six joint frames (their z axes are the joint axes)."""
-    pose, out = np.eye(4), []
-    for (alpha, a, d, offset), qi in zip(MDH, np.asarray(q, dtype=float), strict=True):
-        pose = pose @ mdh_transform(np.radians(alpha), a, d, qi + np.radians(offset))
-        out.append(pose)
-    return out
+    return list(_frames(q))
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``np.cross`` of rows of 3-vectors, the same products and differences without its per-call overhead."""
+    a0, a1, a2 = a.T
+    b0, b1, b2 = b.T
+    out = np.empty((3, len(a)))
+    out[0], out[1], out[2] = a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
+    return out.T
 
 
 def jacobian(q, tool: float = TOOL_OFFSET) -> tuple[np.ndarray, np.ndarray]:
     """Geometric Jacobian (6×6: linear over angular) of the tool point, and its pose."""
-    fs = frames(q)
-    tip = fs[-1] @ np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, tool], [0, 0, 0, 1.0]])
-    p = tip[:3, 3]
+    fs = _frames(q)
+    tip = fs[-1] @ (_TOOL if tool == TOOL_OFFSET else _tool(tool))
+    z = fs[:, :3, 2]
     jac = np.empty((6, 6))
-    for i, f in enumerate(fs):
-        z, o = f[:3, 2], f[:3, 3]
-        jac[:3, i], jac[3:, i] = np.cross(z, p - o), z
+    jac[:3], jac[3:] = _cross(z, tip[:3, 3] - fs[:, :3, 3]).T, z.T
     return jac, tip
 
 
 def orientation_error(rotation: np.ndarray, target: np.ndarray) -> np.ndarray:
     """Small-angle rotation vector taking ``rotation`` to ``target`` (both 3×3)."""
-    return 0.5 * sum(np.cross(rotation[:, k], target[:, k]) for k in range(3))
+    c = _cross(rotation.T, target.T)  # row k: the cross product of the k-th columns
+    return 0.5 * (0 + c[0] + c[1] + c[2])
 
 
 def solve_ik(q, position, rotation, iterations: int = 3, damping: float = 1e-4) -> np.ndarray:
