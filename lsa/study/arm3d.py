@@ -2,8 +2,13 @@
 
 The kernel sends the URDF (primitive shapes, no meshes) and the scene (table, goal boxes with their
 labels and colours, the camera of ``lsa.sim.worlds.arm.CAMERA``) once; each frame after that carries
-only ``[frame number, six joint angles, tool point]``: about a hundred bytes of JSON, where the
-camera picture was tens of kB. pybullet stays the physics and still renders the paper's scene figure.
+only the frame number, the six joint angles and the tool point with their rates of change, as 76 bytes
+of float32 (``frame_message``), where the camera picture was tens of kB. The browser carries the pose on
+at those rates (for at most ``HORIZON``), so the kernel sends a frame only when that prediction strays
+from the arm (``TOLERANCE``), at most 10 times a second and at least twice; a trial that ends or
+pauses sends one frame at rest (``Arm3DView.hold``). Each message costs ~0.5 kB of Jupyter headers
+whatever it carries, so sending fewer is what keeps a student under 10 kB/s. pybullet stays the physics
+and still renders the paper's scene figure.
 
 The module is ``arm3d/arm3d.js``, built from ``arm3d/src`` by esbuild with three.js and urdf-loader
 pinned in ``arm3d/package-lock.json`` (``make arm-scene``), committed and shipped inside the package, so
@@ -34,6 +39,13 @@ BUNDLE = Path(__file__).with_name("arm3d") / "arm3d.js"
 # the 3D view waits this long into a live trial for the browser to say it draws, once a browser is known to show
 # the app (the key pad has reported), before it falls back to the picture
 READY_WITHIN = 3.0  # s of simulated time
+# The browser carries a frame's pose on at its rates for at most HORIZON s; the kernel sends the next frame once
+# the pose strays from that prediction by TOLERANCE (rad for the joints, m for the tool point; 1 mm is under a
+# pixel on the 640 px view), and at the latest KEEP control frames after the last.
+HORIZON = 0.6
+TOLERANCE = {"joints": 2e-3, "tool": 1e-3}
+KEEP = 15
+FRAME_FLOATS = 1 + 2 * (6 + 3)
 
 
 @cache
@@ -50,12 +62,13 @@ def _urdf() -> tuple[str, tuple[str, ...]]:
 
 
 class SceneWidget(anywidget.AnyWidget):
-    """The browser side: ``urdf`` and ``scene`` once, ``frame`` per picture; ``ready``/``error`` come back."""
+    """The browser side: ``urdf`` and ``scene`` once, ``frame`` (binary, ``frame_message``) when the arm strays
+    from where the last one said it would be; ``ready``/``error`` come back."""
 
     _esm = traitlets.Unicode().tag(sync=True)
     urdf = traitlets.Unicode().tag(sync=True)
     scene = traitlets.Dict().tag(sync=True)
-    frame = traitlets.List().tag(sync=True)
+    frame = traitlets.Bytes().tag(sync=True)  # sent as a binary buffer, not JSON
     banner = traitlets.Unicode("").tag(sync=True)
     ready = traitlets.Bool(False).tag(sync=True)
     error = traitlets.Unicode("").tag(sync=True)
@@ -70,6 +83,7 @@ def scene_description(goals, colours, size) -> dict:
     return {
         "size": list(size),
         "joints": list(_urdf()[1]),
+        "horizon": HORIZON,
         "camera": {k: (list(cam[k]) if isinstance(cam[k], tuple) else cam[k])
                    for k in ("eye", "target", "up", "fov", "near", "far")},
         "background": [1.0, 1.0, 1.0],  # TinyRenderer's
@@ -82,17 +96,26 @@ def scene_description(goals, colours, size) -> dict:
     }
 
 
-def frame_message(number: int, joints, tool) -> list[float]:
-    """One frame as sent: its number, the joint angles (rad) and the tool point (m), to 0.1 mrad / 0.1 mm."""
-    return [int(number), *(round(float(v), 4) for v in joints), *(round(float(v), 4) for v in tool)]
+def frame_message(number: int, joints, tool, joint_rates=None, tool_rates=None) -> bytes:
+    """One frame as sent: 19 little-endian float32, its number, the six joint angles (rad), the tool point (m),
+    then their rates (per s; zero, the default, for a pose at rest)."""
+    rates = np.zeros(9) if joint_rates is None else np.concatenate([joint_rates, tool_rates])
+    return np.concatenate([[number], joints, tool, rates]).astype("<f4").tobytes()
+
+
+def read_frame(message: bytes) -> dict:
+    """``frame_message`` read back (tests, the curious)."""
+    f = np.frombuffer(message, dtype="<f4").astype(float)
+    return {"number": int(f[0]), "joints": f[1:7], "tool": f[7:10], "joint_rates": f[10:16], "tool_rates": f[16:19]}
 
 
 class Arm3DView(ArmView):
     """The CR5 view for the apps: the browser draws the scene; ``ArmView``'s picture is the fallback.
 
-    Drawing the scene costs the kernel one small message, so it runs every ``every``-th control frame and
+    Drawing the scene costs the kernel one small message, sent no more often than every ``every``-th control
+    frame and only when the browser's prediction from the last one strays (see the module's docstring). It
     skips frames the clock reports as behind (``FrameClock.behind_now``): under load the view drops
-    pictures, never control periods. ``dropped`` counts the skipped pictures.
+    pictures, never control periods. ``dropped`` counts the skipped pictures, ``frames_drawn`` the frames sent.
     """
 
     def __init__(self, design, size=(480, 360), width_px: int = 640, mode: str | None = None):
@@ -100,6 +123,7 @@ class Arm3DView(ArmView):
         self.picture_every = ArmView.every
         self.text_every = 15  # the line under the 3D view: 2 times/s
         self.dropped = 0
+        self._last = self._sent = None  # (frame number, joints, tool point[, their rates]) of the last drawn/sent
         self.notice = w.HTML(layout={"width": f"{width_px}px"})
         self.notice.add_class("lsa-arm3d-notice")
         # room for the teaching overlay's two lines from the start, so turning it on never pushes the controls
@@ -123,9 +147,9 @@ class Arm3DView(ArmView):
                                  frame=start, layout={"width": f"{width_px}px", "height": f"{height_px}px"})
         self.scene.observe(lambda change: change["new"] and self.fall_back(f"{change['new'][:60]} in this browser"),
                            "error")
-        # 10 frames/s at 30 Hz control (the browser eases between them at its own repaint rate): each message
-        # costs ~0.6 kB of headers, and a student's budget is 10 kB/s
+        # at most 10 frames/s at 30 Hz control (the browser carries the pose on at its own repaint rate)
         self.mode, self.every = "3d", 3
+        self._banner_shown = True
         self.stage.children = (self.scene,)
 
     def fall_back(self, reason: str) -> None:
@@ -148,6 +172,11 @@ class Arm3DView(ArmView):
             super().placeholder()
         else:
             self.scene.banner = "The trial starts when you press Start trial."
+            self._banner_shown = True
+
+    def clear_trail(self):
+        super().clear_trail()
+        self._last = self._sent = None
 
     def draw(self, state, goals, overlay: dict | None = None, world=None) -> None:
         behind = FrameClock.behind_now() and world is not None
@@ -158,19 +187,54 @@ class Arm3DView(ArmView):
                 return
             return super().draw(state, goals, overlay, world=world)
         self.count += 1
-        self.scene.banner = ""
-        if not self.scene.ready and self.keys.sink.value and self.count * self.design.preset.dt > READY_WITHIN:
+        if self._banner_shown:
+            self.scene.banner, self._banner_shown = "", False
+        if not self.scene.ready and self.count * self.design.preset.dt > READY_WITHIN and self.keys.sink.value:
             self.fall_back("this browser did not draw the scene")
             return
-        if world is None or (self.count - 1) % self.every:
+        if world is None:
             return
+        if self.show_status and not behind and (self.count - 1) % self.text_every == 0:
+            self.overlay_text.value = f"<small>{status_line(state, overlay)}</small>"
+        joints, tool = world.joint_positions(), np.asarray(state, dtype=float)
+        last, self._last = self._last, (self.count, joints, tool)
+        if self._sent is not None:
+            since = self.count - self._sent[0]
+            if since < self.every or (since < KEEP and self._predicted(joints, tool)):
+                return
         if behind:
             self.dropped += 1
             return
-        self.scene.frame = frame_message(self.count, world.joint_positions(), state)
+        if last is not None and last[0] == self.count - 1:  # the rates over the frame just run
+            dt = self.design.preset.dt
+            rates = ((joints - last[1]) / dt, (tool - last[2]) / dt)
+        else:
+            rates = (np.zeros(6), np.zeros(3))
+        self._send(joints, tool, *rates)
+
+    def _predicted(self, joints, tool) -> bool:
+        """Whether the browser, carrying the last frame sent on at its rates, still shows the arm where it is."""
+        number, q, x, q_rate, x_rate = self._sent
+        ahead = min((self.count - number) * self.design.preset.dt, HORIZON)
+        return (np.abs(q + ahead * q_rate - joints).max() < TOLERANCE["joints"]
+                and np.abs(x + ahead * x_rate - tool).max() < TOLERANCE["tool"])
+
+    def _send(self, joints, tool, joint_rates, tool_rates) -> None:
+        message = frame_message(self.count, joints, tool, joint_rates, tool_rates)
+        self.scene.frame = message
+        f = read_frame(message)  # what the browser reads: predict from the float32 values, not the float64 ones
+        self._sent = (self.count, f["joints"], f["tool"], f["joint_rates"], f["tool_rates"])
         self.frames_drawn += 1
-        if (self.count - 1) % self.text_every == 0:
-            self.overlay_text.value = f"<small>{status_line(state, overlay)}</small>"
+
+    def hold(self) -> None:
+        """The trial ended or paused: send the pose at rest, so that the browser does not carry it on."""
+        if self.mode != "3d" or self._last is None:
+            return
+        sent = self._sent
+        if sent is not None and sent[0] == self._last[0] and not (sent[3].any() or sent[4].any()):
+            return  # that very pose went out at rest already
+        _, joints, tool = self._last
+        self._send(joints, tool, np.zeros(6), np.zeros(3))
 
 
 def status_line(state, overlay: dict | None) -> str:

@@ -148,6 +148,9 @@ class PlaneView:
     def clear_trail(self):
         self.trail = []
 
+    def hold(self) -> None:
+        """The trial ended or paused (the canvas shows its last frame as it is)."""
+
     def captions(self) -> list:
         """Lines under the view: none, the canvas labels its goals itself."""
         return []
@@ -233,9 +236,13 @@ class ArmView:
         self.legend = w.HTML(goal_legend(design.name, len(design.preset.goals)), layout={"width": f"{width_px}px"})
         self.legend.add_class("lsa-goal-legend")
         self.frames_drawn = 0
+        self.show_status = True  # the line under the view; an app that does not show ``overlay_text`` turns it off
 
     def clear_trail(self):
         self.count = 0
+
+    def hold(self) -> None:
+        """The trial ended or paused (the picture shows its last frame as it is)."""
 
     def captions(self) -> list:
         """Lines under the view: which box is which goal."""
@@ -272,6 +279,8 @@ class ArmView:
             return
         self._show(self._picture(world))
         self.frames_drawn += 1
+        if not self.show_status:
+            return
         s = np.asarray(state) * 1000
         text = f"tool point x {s[0]:.0f}, y {s[1]:.0f}, z {s[2]:.0f} mm"
         if overlay:
@@ -380,6 +389,7 @@ def input_joystick(dim: int, keys: js.KeyCapture):
 
 
 WIDE = {"description_width": "initial"}
+STATUS_EVERY = 6  # free play's status line at 5 times a second (at 30 Hz control), and at the trial's end
 
 
 def free_play_help(dim: int) -> str:
@@ -441,6 +451,7 @@ class PlayApp:
         self._new_trial()
 
     def _new_trial(self):
+        self._ticks = 0
         system = SharedAutonomy.from_preset(self.preset, lam=self.lam.value)
         self.trial = Trial(self.design.make_world(self.preset), system, true_goal=self.goal.value)
         self.view.clear_trail()
@@ -472,9 +483,12 @@ class PlayApp:
         return self.trial
 
     async def _run(self):
-        async for lateness in self.clock.frames():
-            if not self._tick(lateness):
-                break
+        try:
+            async for lateness in self.clock.frames():
+                if not self._tick(lateness):
+                    break
+        finally:
+            self.view.hold()
 
     def _tick(self, lateness: float, stick: js.Joystick | None = None) -> bool:
         trial = self.trial
@@ -485,6 +499,9 @@ class PlayApp:
             overlay = {"belief": rec.belief, "beta": rec.beta, "legibility": rec.legibility, "theta_star": rec.theta_star,
                        "lam": self.lam.value, "candidates": ev.candidates, "a_r": ev.action}
         self.view.draw(trial.state, trial.system.goals, overlay, world=trial.world)
+        self._ticks += 1
+        if not trial.done and self._ticks % STATUS_EVERY != 1:  # the text changes each frame: not sent each frame
+            return True
         rate = self.clock.measured_rate()
         if trial.done:
             who = "reached your goal" if trial.reached else "time is up"
@@ -583,6 +600,7 @@ class StudyApp:
         self.root = Path(root) if root is not None else log_root()
         self.stand_in, self.per_condition = stand_in, per_condition
         self.view = make_view(design)
+        self.view.show_status = False  # a participant sees no status line (nor is it sent)
         self.view.placeholder()
         self.joystick, input_widgets = input_joystick(self.preset.dim, self.view.keys)
         self.participant = w.Text(description="Participant ID", placeholder="e.g. P07 (no names)", style=WIDE)
@@ -816,11 +834,13 @@ class StudyApp:
             self.view.draw(trial.state, trial.system.goals, world=trial.world)
             if event == "pause":
                 self.frame_rates.append(self.clock.measured_rate())
+                self.view.hold()
                 await self._ask(session)
                 self.view.keys.take_focus()  # Continue had the focus; the keys go back to the view
                 self.clock.restart()
             elif event == "ended":
                 break
+        self.view.hold()
         self.frame_rates.append(self.clock.measured_rate())
 
     async def _ask(self, session: StudySession):

@@ -1,6 +1,6 @@
 // The CR5 scene drawn in the browser (lsa.study.arm3d): an anywidget module. The kernel sends the URDF,
-// the scene (table, goal boxes and their colours, camera) once, then per frame only `frame` =
-// [t, q1..q6, tool x, y, z]. Frames that arrive faster than the screen repaints are dropped: the latest wins.
+// the scene (table, goal boxes and their colours, camera) once, then now and then a binary `frame`:
+// [number, q1..q6, tool x, y, z, and their rates], which the browser carries on between frames.
 import {
   AmbientLight, BoxGeometry, Color, DirectionalLight, Mesh, MeshLambertMaterial, PerspectiveCamera,
   Scene, SphereGeometry, SRGBColorSpace, Vector3, WebGLRenderer,
@@ -120,18 +120,31 @@ function render({ model, el }) {
     const tool = new Mesh(new SphereGeometry(0.008, 16, 12), new MeshLambertMaterial({ color: srgb(0.82, 0.29, 0.36) }));
     world.add(tool);
 
-    // The kernel sends a frame every few control periods; the browser eases from what it shows to the newest
-    // frame over the time frames have been arriving apart, at its own repaint rate. Frames that arrive
-    // faster than it repaints are dropped: the newest wins.
+    // A frame (lsa.study.arm3d.frame_message) is 19 float32: its number, the six joint angles and the tool point,
+    // then their rates per second. The kernel sends one only when this carrying-on strays from the arm, so between
+    // frames the pose moves on at the last frame's rates, for at most scene.horizon s; a new frame is eased into over
+    // BLEND ms from what is on screen. Frames that arrive faster than the screen repaints are dropped: the newest wins.
     const n = joints.length + 3;
+    const horizon = 1000 * (scene.horizon ?? 0.6);
+    const BLEND = 100;
     let shown = null;  // the pose on screen: six joint angles, then the tool point
-    let from = null, to = null, t0 = 0, span = 100, lastArrival = 0;
+    let base = null, rate = null, offset = null, t0 = 0;
     let pending = false;
-    const pose = (now) => {
-      if (!to) return null;
-      const a = Math.min(1, (now - t0) / span);
-      return to.map((v, k) => from[k] + (v - from[k]) * a);
+    const decode = (value) => {
+      if (!value) return null;
+      // a binary trait arrives as a DataView (ipywidgets 8); copied out, as its offset need not be 4-aligned
+      const bytes = ArrayBuffer.isView(value) ? value.buffer.slice(value.byteOffset, value.byteOffset + value.byteLength)
+        : value instanceof ArrayBuffer ? value : null;
+      if (!bytes || bytes.byteLength !== 4 * (1 + 2 * n)) return null;
+      return new Float32Array(bytes);
     };
+    const pose = (now) => {
+      if (!base) return null;
+      const ahead = Math.min(Math.max(0, now - t0), horizon) / 1000;
+      const fade = Math.max(0, 1 - (now - t0) / BLEND);
+      return base.map((v, k) => v + rate[k] * ahead + offset[k] * fade);
+    };
+    const moving = (now) => base && (now - t0 < BLEND || (now - t0 < horizon && rate.some((v) => v !== 0)));
     const paint = (now) => {
       pending = false;
       shown = pose(now);
@@ -145,7 +158,7 @@ function render({ model, el }) {
         const v = p.clone().project(camera);
         placeLabel(labels[i], (v.x + 1) / 2 * width, (1 - v.y) / 2 * height);
       });
-      if (to && now - t0 < span) request();
+      if (moving(now)) request();
     };
     const request = () => {
       if (!pending) {
@@ -156,14 +169,15 @@ function render({ model, el }) {
       }
     };
     const arrived = () => {
-      const frame = model.get('frame');
-      if (!frame || frame.length !== n + 1) return;
+      const frame = decode(model.get('frame'));
+      if (!frame) return;
       const now = performance.now();
-      if (lastArrival) span = Math.min(250, Math.max(30, 0.7 * span + 0.3 * (now - lastArrival)));
-      const first = to === null || now - lastArrival > 1000;  // a new trial, or after a pause: no easing
-      lastArrival = now;
-      from = first ? frame.slice(1) : (pose(now) || frame.slice(1));
-      to = frame.slice(1);
+      const next = Array.from(frame.subarray(1, 1 + n));
+      // a new trial, or after a pause: no easing
+      const on = shown && base && now - t0 < horizon + 1000 ? pose(now) : next;
+      base = next;
+      rate = Array.from(frame.subarray(1 + n));
+      offset = on.map((v, k) => v - next[k]);
       t0 = now;
       root.dataset.frame = String(frame[0]);  // the newest frame number, for tests and the curious
       request();
