@@ -29,7 +29,6 @@ import pandas as pd
 import scipy.stats
 
 from lsa.core.presets import AUTHORS_CR5, PAPER_2D, PAPER_CR5
-from lsa.data.protocol import COHORT_SIZES
 from lsa.sim import fitted
 from lsa.sim.cohort import simulate_study
 from lsa.sim.participants import ParticipantParams
@@ -84,26 +83,61 @@ QUICK = Budget(population=6, generations=1, plane_cohorts=3, cr5_cohorts=2, chec
 
 
 class ParticipantModel(Protocol):
-    """Who the simulated participants are: each cohort draws one ``ParticipantParams`` per participant."""
+    """Who the simulated participants are, and how their cohorts run. Pluggable: ``Single`` today; a population
+    (each participant its own parameters, ``lsa.sim.population``) is another implementation."""
 
     name: str
 
-    def cohort_params(self, n: int, seed: int) -> list[ParticipantParams]:
-        """The parameters of a cohort's ``n`` participants (seeded)."""
+    def cohort(self, study: str, seed: int, theta: dict | None = None, phases=(1, 2),
+               frames: bool = False) -> tuple[pd.DataFrame, pd.DataFrame | None]:
+        """A SYNTHETIC cohort of ``study`` of the paper's size (trials, and frames if asked), with the 2D
+        study's calibrated parameters ``theta`` (``CALIBRATED``'s names) where given."""
 
     def fit(self, trials: pd.DataFrame, frames: pd.DataFrame, participants) -> ParticipantModel:
         """The same kind of model fitted on the real CR5 ``participants`` only (a fold)."""
 
+    def replay_protocol(self, protocol: pd.DataFrame, seed: int) -> tuple[pd.DataFrame, pd.DataFrame]:
+        """SYNTHETIC trials of a real CR5 ``protocol`` (participant, trial, lam, true_goal) against the robot the
+        participants used (``AUTHORS_CR5``), as ``lsa.sim.fitted.simulate_trials`` returns them."""
+
+
+def with_theta(params: ParticipantParams, theta: dict | None) -> ParticipantParams:
+    """``params`` with the 2D study's calibrated parameters ``theta`` (β snapped to ``BETA_GRID``)."""
+    if theta is None:
+        return params
+    beta = float(2.0 ** (np.round(BETA_GRID * float(theta["log2_observer_beta_r"])) / BETA_GRID))
+    return replace(params, observer_beta_r=beta, answer_confidence=float(theta["answer_confidence"]),
+                   direction_sd=float(theta["direction_sd"]))
+
+
+_EXACT_BETAS: set = set()  # β whose tabulated log Z misses the engine's tolerance: summed exactly instead
+
+
+def engine_cohort(study: str, params: ParticipantParams, seed: int, phases=(1, 2), frames: bool = False):
+    """A SYNTHETIC cohort of the paper's size on the engine (``simulate_study``), everyone with ``params``."""
+    kind = "exact" if (study, params.observer_beta_r) in _EXACT_BETAS else "auto"
+    try:
+        out = simulate_study(study, PAPER_2D if study == "plane" else PAPER_CR5, seed=seed, params=params,
+                             phases=phases, frames=frames, normaliser=kind)
+    except ValueError as err:
+        if kind == "exact" or "tabulated log Z" not in str(err):
+            raise
+        _EXACT_BETAS.add((study, params.observer_beta_r))
+        return engine_cohort(study, params, seed, phases, frames)
+    return out.trials, out.frames
+
 
 @dataclass(frozen=True)
 class Single:
-    """One ``ParticipantParams`` for every participant (the hand-set or the single fitted participant)."""
+    """One ``ParticipantParams`` for every participant (the hand-set or the single fitted participant), on the
+    engine: the CR5 cohorts run ``PAPER_CR5`` there (the engine does not run the authors' unnormalised
+    ``AUTHORS_CR5``); the held-out check runs ``AUTHORS_CR5`` on the per-step kit."""
 
     params: ParticipantParams = fitted.FITTED_CR5
     name: str = "fitted participant (lsa.sim.fitted.FITTED_CR5)"
 
-    def cohort_params(self, n: int, seed: int) -> list[ParticipantParams]:
-        return [self.params] * int(n)
+    def cohort(self, study, seed, theta=None, phases=(1, 2), frames=False):
+        return engine_cohort(study, with_theta(self.params, theta), seed, phases, frames)
 
     def fit(self, trials, frames, participants) -> Single:
         keep = set(participants)
@@ -112,47 +146,8 @@ class Single:
         params, _ = fitted.fit_behaviour(beh, AUTHORS_CR5, base=self.params)
         return replace(self, params=params, name=f"{self.name}, refitted on {len(keep)} participants")
 
-
-def overlay(people: list[ParticipantParams], theta: dict) -> list[ParticipantParams]:
-    """Each participant with the 2D study's calibrated parameters ``theta`` (``CALIBRATED``'s names)."""
-    beta = float(2.0 ** (np.round(BETA_GRID * float(theta["log2_observer_beta_r"])) / BETA_GRID))
-    return [replace(p, observer_beta_r=beta, answer_confidence=float(theta["answer_confidence"]),
-                    direction_sd=float(theta["direction_sd"])) for p in people]
-
-
-_EXACT_BETAS: set = set()  # β whose tabulated log Z misses the engine's tolerance: summed exactly instead
-
-
-def cohort(study: str, people: list[ParticipantParams], seed: int, phases=(1, 2), frames: bool = False):
-    """A SYNTHETIC cohort of ``study`` on the engine, participant k with ``people[k]``.
-
-    One engine call when everyone shares parameters; otherwise one per participant, each with its own seed,
-    relabelled S01, S02, ... (the engine runs one ``ParticipantParams`` per batch).
-    """
-    preset = PAPER_2D if study == "plane" else PAPER_CR5
-
-    def run(params, n, s):
-        kind = "exact" if (study, params.observer_beta_r) in _EXACT_BETAS else "auto"
-        try:
-            return simulate_study(study, preset, participants=n, seed=s, params=params, phases=phases,
-                                  frames=frames, normaliser=kind)
-        except ValueError as err:
-            if kind == "exact" or "tabulated log Z" not in str(err):
-                raise
-            _EXACT_BETAS.add((study, params.observer_beta_r))
-            return run(params, n, s)
-
-    if all(p == people[0] for p in people):
-        out = run(people[0], len(people), seed)
-        return out.trials, out.frames
-    parts_t, parts_f = [], []
-    for k, params in enumerate(people):
-        out = run(params, 1, seed * 1000 + k)
-        pid = f"S{k + 1:02d}"
-        parts_t.append(out.trials.assign(participant=pid))
-        if frames:
-            parts_f.append(out.frames.assign(participant=pid))
-    return pd.concat(parts_t, ignore_index=True), (pd.concat(parts_f, ignore_index=True) if frames else None)
+    def replay_protocol(self, protocol, seed):
+        return fitted.simulate_trials(self.params, AUTHORS_CR5, protocol, seed)
 
 
 # -- the paper's statistics of one cohort ------------------------------------------------------------------------
@@ -185,6 +180,8 @@ def plane_numbers(trials: pd.DataFrame) -> dict:
     for phase, measures in ((1, ("understanding_rate", "prediction_accuracy", "control_effort")),
                             (2, ("intuitiveness", "collaboration"))):
         part = t[t.phase == phase]
+        if part.empty:  # a calibration cohort runs phase 1 only
+            continue
         for m in measures:
             wide = _wide(part, m)
             if m != "control_effort":
@@ -193,7 +190,7 @@ def plane_numbers(trials: pd.DataFrame) -> dict:
             if m == "control_effort":
                 legible = wide[[c for c in wide if c > 0]].to_numpy().mean()
                 out[("control_effort:change_pct", "0->5,10")] = 100 * (legible / wide[wide.columns[0]].mean() - 1)
-    return out | _correlations(t[t.phase == 2])
+    return out | (_correlations(t[t.phase == 2]) if (t.phase == 2).any() else {})
 
 
 def cr5_numbers(trials: pd.DataFrame) -> dict:
@@ -294,26 +291,16 @@ def _weighted_quantiles(x, w, qs) -> np.ndarray:
     return np.array([x[order][min(np.searchsorted(cdf, q), len(x) - 1)] for q in qs])
 
 
-def calibration_numbers(trials: pd.DataFrame) -> dict:
-    """The calibration subset's numbers of a phase-1 2D cohort, in distance units (see ``EPSILON_TARGET``)."""
-    t = analysis.add_derived_measures(trials)
-    out = {}
-    understood = _wide(t, "understanding_rate")
-    for _, measure, lam in CALIBRATION_SUBSET:
-        if measure == "understanding_rate":
-            out[f"understanding_{lam}"] = float(understood[float(lam)].mean())
-    effort = _wide(t, "control_effort")
-    out["effort_change"] = float(effort[[c for c in effort if c > 0]].to_numpy().mean() / effort[0.0].mean() - 1)
-    return out
+def _distance_units(numbers: dict) -> dict:
+    """The calibration subset of ``numbers`` ({(measure, lam): value}) in distance units (``EPSILON_TARGET``)."""
+    return {f"{m}:{lam}": numbers[(m, lam)] / (100 if m.endswith(":change_pct") else 1)
+            for _, m, lam in CALIBRATION_SUBSET}
 
 
 def observed_calibration() -> dict:
     """The paper's calibration subset in distance units."""
-    paper = reported.paper_numbers().set_index(["study", "measure", "lam"]).paper
-    out = {f"understanding_{lam}": float(paper[(s, m, lam)]) for s, m, lam in CALIBRATION_SUBSET
-           if m == "understanding_rate"}
-    out["effort_change"] = float(paper[("plane", "control_effort:change_pct", "0->5,10")]) / 100
-    return out
+    paper = reported.paper_numbers()
+    return _distance_units(paper[paper.study == "plane"].set_index(["measure", "lam"]).paper.to_dict())
 
 
 def calibrate(model: ParticipantModel, budget: Budget, seed: int, db: Path, client=None,
@@ -323,12 +310,10 @@ def calibrate(model: ParticipantModel, budget: Budget, seed: int, db: Path, clie
     run here, one after another (each on both cores), and the same seed gives the same posterior."""
     import pyabc
 
-    n = COHORT_SIZES["plane"]
-
     def simulate(theta):
-        s = int(np.random.randint(2**31 - 1))  # pyabc seeds the sampler's global state (np.random.seed below)
-        trials, _ = cohort("plane", overlay(model.cohort_params(n, s), theta), s, phases=(1,))
-        return calibration_numbers(trials)
+        s = int(np.random.randint(2**31 - 1))  # the sampler's draws come from numpy's global state, seeded below
+        trials, _ = model.cohort("plane", s, theta, phases=(1,))
+        return _distance_units(plane_numbers(trials))
 
     prior = pyabc.Distribution(**{k: pyabc.RV("uniform", lo, hi - lo) for k, (lo, hi, _) in CALIBRATED.items()})
     sampler = (pyabc.sampler.DaskDistributedSampler(dask_client=client) if client is not None
@@ -361,16 +346,15 @@ def predictive(model: ParticipantModel, calibration: Calibration, predictor: Rat
     for j, i in enumerate(draws):
         s = seed * 10_000 + 5_000 + j
         theta = calibration.particles.iloc[int(i)].to_dict()
-        people = overlay(model.cohort_params(COHORT_SIZES["plane"], s), theta)
-        t1, _ = cohort("plane", people, s, phases=(1,))
-        t2, f2 = cohort("plane", people, s, phases=(2,), frames=True)
+        t1, _ = model.cohort("plane", s, theta, phases=(1,))
+        t2, f2 = model.cohort("plane", s, theta, phases=(2,), frames=True)  # the same people: seeds per trial
         t2 = predict_ratings(t2, f2, predictor, rng)
         rows += [("plane", j, m, lam, v) for (m, lam), v in plane_numbers(pd.concat([t1, t2])).items()]
         if progress is not None:
             progress.update()
     for j in range(budget.cr5_cohorts):
         s = seed * 10_000 + 8_000 + j
-        t, f = cohort("cr5", model.cohort_params(COHORT_SIZES["cr5"], s), s, frames=True)
+        t, f = model.cohort("cr5", s, frames=True)
         t = predict_ratings(t, f, predictor, rng)
         rows += [("cr5", j, m, lam, v) for (m, lam), v in cr5_numbers(t).items()]
         if progress is not None:
@@ -414,12 +398,9 @@ def held_out_trials(model: ParticipantModel, trials: pd.DataFrame, frames: pd.Da
         held = trials[trials.participant.isin(test)]
         if budget.check_trials is not None:
             held = held.groupby("participant").head(budget.check_trials)
-        for i, (_, spec) in enumerate(held.groupby("participant", sort=True)):
-            params = fold.cohort_params(1, seed * 100 + 10 * k + i)[0]
-            st, sf = fitted.simulate_trials(params, AUTHORS_CR5, spec[["participant", "trial", "lam", "true_goal"]],
-                                            seed * 100 + 10 * k + i)
-            sim_t.append(st)
-            sim_f.append(sf)
+        st, sf = fold.replay_protocol(held[["participant", "trial", "lam", "true_goal"]], seed * 100 + k)
+        sim_t.append(st)
+        sim_f.append(sf)
         keys = pd.MultiIndex.from_frame(held[["participant", "trial"]])
         real_t.append(held)
         real_f.append(frames[pd.MultiIndex.from_frame(frames[["participant", "trial"]]).isin(keys)])
@@ -453,6 +434,8 @@ class Validation:
         miss = held[~held.inside]
         if len(miss) and self.calibration.converged:
             lines.append("outside: " + ", ".join(f"{r.study} {r.measure} λ={r.lam}" for r in miss.itertuples()))
+        lines.append("note: the CR5 rating rows are held out of the calibration, not of the ratings model, which "
+                     "was fitted on those 150 real rated trials (from what each trial showed, never its λ)")
         if self.trials is not None:
             lines.append("held-out CR5 participants, KS: " + ", ".join(
                 f"{r.measure.split(' (')[0]} {r.ks:.2f}" for r in self.trials.itertuples()))
