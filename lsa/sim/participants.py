@@ -46,7 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lsa.core.legibility import cone_frame
-from lsa.core.model import UserModel, action_grid, norm, update_belief_kernel
+from lsa.core.model import ModelStack, UserModel, action_grid, norm, update_belief_kernel
 from lsa.core.presets import documented, parameter_table
 from lsa.data.protocol import Participant
 from lsa.sim.stick import user_input
@@ -127,6 +127,7 @@ class SimulatedParticipant(Participant):
     def begin(self, session, trial: Trial) -> None:
         preset = session.design.preset
         self.observer = self.observer_model(preset)
+        self._observer_pass = ModelStack([self.observer])  # Eq. 4 unchecked, in the step's one pass
         n = len(trial.system.goals)
         self.o = np.full(n, 1.0 / n)
         self.delay = deque(maxlen=self.delay_frames(preset))
@@ -146,7 +147,9 @@ class SimulatedParticipant(Participant):
         if len(self.delay) == self.delay.maxlen:
             seen, where = self.delay.popleft()
             if norm(seen) > 1e-9:
-                log_lik = self.observer.log_prob(seen, where, trial.system.goals)
+                rel = trial.system.goals - where
+                moves = seen[None]
+                log_lik = self._observer_pass.log_likelihoods_kernel(moves, norm(moves), rel, norm(rel))[0][0, :, 0]
                 self.o = update_belief_kernel(self.o, log_lik, OBSERVER_FLOOR)
 
     def decide(self, own: int) -> str:
