@@ -78,7 +78,9 @@ class Budget:
     max_simulations: int
 
 
-FULL = Budget(population=48, generations=5, plane_cohorts=60, cr5_cohorts=40, check_trials=None, max_simulations=900)
+# FULL within 10 minutes on 2 idle cores: about 700 phase-1 2D cohorts of the calibration at ~0.35 s, 50 + 30
+# predictive cohorts (a CR5 cohort with its frames takes ~2.5 s) and the held-out check's 150 per-step trials.
+FULL = Budget(population=40, generations=5, plane_cohorts=50, cr5_cohorts=30, check_trials=None, max_simulations=700)
 QUICK = Budget(population=6, generations=1, plane_cohorts=3, cr5_cohorts=2, check_trials=1, max_simulations=30)
 
 
