@@ -10,8 +10,11 @@ logs) are skipped and listed at the end with the command that fetches them.
 
 from __future__ import annotations
 
+import argparse
+import os
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 
 import nbformat
@@ -25,9 +28,13 @@ from lsa.stats import analysis, paperdata, reported
 from lsa.study import cohorts
 
 BUILD = paths.ROOT / "build" / "notebooks"
+# Notebook run times, longest first (make reproduce on 2 cores; see benchmarks/README.md): the order they start in
+LONGEST_FIRST = ("11-open-questions.ipynb", "08-simulated-participants.ipynb", "09-paper-and-code.ipynb",
+                 "07-what-if.ipynb", "10-learning-from-logs.ipynb")
 # What each notebook reads that may be absent, and how to get it.
 NEEDS = {name: ("the authors' published CR5 logs", paperdata.default_data_dir, "make fetch-paper-data")
-         for name in ("06-cr5-analysis.ipynb", "09-paper-and-code.ipynb", "10-learning-from-logs.ipynb")}
+         for name in ("06-cr5-analysis.ipynb", "08-simulated-participants.ipynb", "09-paper-and-code.ipynb",
+                      "10-learning-from-logs.ipynb")}
 
 
 def run_notebook(path: Path) -> float:
@@ -118,23 +125,63 @@ def fitted_summary() -> list[str]:
     return lines + ["", "Why they differ: notebook 08, section \"A participant fitted to the real CR5 participants\".", ""]
 
 
+def validation_summary() -> list[str]:
+    """Every paper number against the validated population's 90 % interval (``lsa validate``'s table; notebook 08)."""
+    from lsa.study import validation
+
+    if not validation.table_path().exists():
+        return []
+    t = pd.read_csv(validation.table_path(), dtype={"lam": str})
+    held = t[t.role == "held-out"]
+    lines = ["## Simulated participants validated: SYNTHETIC 90 % intervals against the paper (`lsa validate`, "
+             "notebook 08)", "", f"Calibration: {t.calibration.iloc[0]}. Held-out numbers inside their interval: "
+             f"{int(held.inside.sum())} of {len(held)}.", "",
+             "| study | measure | λ | paper | synthetic median | 90 % interval | role | inside |",
+             "|---|---|---|---|---|---|---|---|"]
+    lines += [f"| {r.study} | {r.measure} | {r.lam} | {r.paper:.3g} | {r.sim_median:.3g} | {r.sim_lo:.3g} to "
+              f"{r.sim_hi:.3g} | {r.role} | {'yes' if r.inside else 'no'} |" for r in t.itertuples()]
+    return lines + [""]
+
+
+def _jobs(text: str) -> int:
+    if not text.isdigit() or int(text) < 1:
+        raise argparse.ArgumentTypeError(f"--jobs must be a whole number of at least 1, got {text!r}")
+    return int(text)
+
+
 def main(argv=None) -> int:
-    cli.parser("lsa.reproduce", "rerun every notebook, write figures and tables (`make reproduce`)").parse_args(argv)
+    parser = cli.parser("lsa.reproduce", "rerun every notebook, write figures and tables (`make reproduce`)")
+    parser.add_argument("--jobs", type=_jobs, default=min(2, os.cpu_count() or 1),
+                        help="notebooks run at once (default 2, or 1 on one core)")
+    args = parser.parse_args(argv)
     notebooks = sorted((paths.ROOT / "notebooks").glob("*.ipynb"))
-    missing, timings = [], []
+    missing = []
     for name in cohorts.designs():  # the synthetic cohorts, simulated only if missing
         done = cohorts.generate(name)
         print(f"synthetic {name} cohort: {'simulated ' + str(len(done)) if done else 'already there'}", flush=True)
+    if paperdata.default_data_dir() is not None:  # notebook 08 reads the full validation's tables: made first
+        from lsa import validate
+        from lsa.study import validation
+
+        validate.main(validation.command_args())
+    runnable = []
     for nb in notebooks:
         need = NEEDS.get(nb.name)
         if need and need[1]() is None:
             missing.append(f"{nb.name}: needs {need[0]}; run `{need[2]}`")
             print(f"skip {nb.name} (needs {need[0]})", flush=True)
-            continue
-        print(f"run  {nb.name} ...", end=" ", flush=True)
-        seconds = run_notebook(nb)
-        timings.append((nb.name, seconds))
-        print(f"{seconds:.1f} s", flush=True)
+        else:
+            runnable.append(nb)
+    # Each notebook runs in its own kernel and writes only its own figures and tables, so they may run side by
+    # side; the longest start first, so that the cores finish together.
+    runnable.sort(key=lambda nb: LONGEST_FIRST.index(nb.name) if nb.name in LONGEST_FIRST else len(LONGEST_FIRST))
+    start = time.perf_counter()
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        running = {pool.submit(run_notebook, nb): nb for nb in runnable}
+        print(f"run  {len(runnable)} notebooks, {args.jobs} at a time ...", flush=True)
+        for done in as_completed(running):
+            print(f"     {running[done].name}: {done.result():.1f} s", flush=True)
+    print(f"notebooks: {time.perf_counter() - start:.0f} s", flush=True)
     summary = ["# Reproduced results", "",
                "Regenerated by `make reproduce`; every number comes from logged trials through `lsa.stats.analysis`.", ""]
     cr5 = paths.tables_dir() / "cr5_tests.csv"
@@ -145,6 +192,7 @@ def main(argv=None) -> int:
     summary += synthetic_summary("plane", "2D study (§IV-B)")
     summary += synthetic_summary("cr5", "CR5 study (§V-B)")
     summary += fitted_summary()
+    summary += validation_summary()
     if missing:
         summary += ["## Not reproduced", ""] + [f"- {m}" for m in missing] + [""]
     out = paths.tables_dir() / "summary.md"
