@@ -7,10 +7,15 @@ part of the lesson:
 
 * CPU: the kernel's CPU time over the part's wall time, as a share of one core;
 * memory: the kernel's resident set at the end of the lesson (MB);
-* to the browser: bytes of widget (comm) messages on the kernel's iopub channel per second, JSON as sent
-  (header, parent header, metadata, content, buffers), and for the CR5 trial the 3D scene's own share;
+* to the browser: bytes of widget (comm) messages on the kernel's iopub channel per second of the trial, JSON as
+  sent (header, parent header, metadata, content, buffers), counted by the messages' own time stamps from the
+  trial's start to its end, and for the CR5 trials the 3D scene's own share; what the cell sent before (building
+  the app: its widgets' states and first updates) is reported once, in kB. The previous accounting (every message
+  of the cell over the trial's wall time) is printed beside it, as "cell";
 * frame lateness: median and 95th percentile over the trial's frames (s), pictures the view dropped, and
-  wall time the clock gave up (a stall of more than 2 s; it should stay 0).
+  wall time the clock gave up (a stall of more than 2 s; it should stay 0);
+* the what-if slider (notebook 07): the first draw, then the kernel's time for each of five releases (median,
+  worst), aim 1 s with one CPU-bound process beside it.
 
 ``--hogs K`` starts K CPU-bound processes (``python -c 'while True: pass'``) beside the class for the time it
 plays: the measurement of "live play keeps time under load".
@@ -22,6 +27,7 @@ plays: the measurement of "live play keeps time under load".
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import statistics
@@ -35,6 +41,7 @@ from machine import describe
 # Aims (issue 26): per live CR5 student at most 5 % of a core and 10 kB/s; CR5 lateness at most 40 ms at the
 # 95th percentile with one CPU-bound process beside it on 2 cores.
 CR5_CPU_AIM, CR5_BYTES_AIM, CR5_P95_AIM = 0.05, 10_000, 0.040
+RELEASE_AIM = 1.0  # s: notebook 07's slider release, with one CPU-bound process beside it
 
 SETUP = """
 import asyncio, json, time
@@ -51,16 +58,16 @@ _me = psutil.Process()
 PLAY = """
 app = live.PlayApp(study.{design}, lam=study.{design}.preset.lambdas[-1], goal=1)
 app.joystick = js.toward_goal()
-_c0, _t0 = time.process_time(), time.perf_counter()
+_c0, _t0, _e0 = time.process_time(), time.perf_counter(), time.time()
 app.start()
 try:
     await asyncio.wait_for(asyncio.shield(app.task), {limit})
 except asyncio.TimeoutError:
     app.stop()
-_wall, _cpu = time.perf_counter() - _t0, time.process_time() - _c0
+_wall, _cpu, _e1 = time.perf_counter() - _t0, time.process_time() - _c0, time.time()
 _late = app.trial.frames()["lateness"].to_numpy()
 _scene = getattr(app.view, "scene", None)
-print("RESULT", json.dumps({{"wall": _wall, "cpu": _cpu, "frames": len(_late), "sim_time": app.trial.time,
+print("RESULT", json.dumps({{"wall": _wall, "cpu": _cpu, "span": [_e0, _e1], "frames": len(_late), "sim_time": app.trial.time,
     "late_median": float(np.median(_late)), "late_p95": float(np.percentile(_late, 95)),
     "late_max": float(_late.max()), "dropped": getattr(app.view, "dropped", 0), "lost": app.clock.lost,
     "scene_comm": _scene.model_id if _scene is not None else None}}))
@@ -74,15 +81,15 @@ app = live.StudyApp(study.CR5, root=tempfile.mkdtemp(prefix="bench-class-"), per
 app.joystick = js.toward_goal()
 app.start("S{index:02d}")
 await asyncio.sleep(0.2)
-_c0, _t0 = time.process_time(), time.perf_counter()
+_c0, _t0, _e0 = time.process_time(), time.perf_counter(), time.time()
 app.go.click()
 _n = 0
 while app.ratings.layout.display == "none" and time.perf_counter() - _t0 < {limit}:
     await asyncio.sleep(0.1)
-_wall, _cpu = time.perf_counter() - _t0, time.process_time() - _c0
+_wall, _cpu, _e1 = time.perf_counter() - _t0, time.process_time() - _c0, time.time()
 _late = app.session.trial.frames()["lateness"].to_numpy()
 app.task.cancel()
-print("RESULT", json.dumps({{"wall": _wall, "cpu": _cpu, "frames": len(_late), "sim_time": app.session.trial.time,
+print("RESULT", json.dumps({{"wall": _wall, "cpu": _cpu, "span": [_e0, _e1], "frames": len(_late), "sim_time": app.session.trial.time,
     "late_median": float(np.median(_late)), "late_p95": float(np.percentile(_late, 95)),
     "late_max": float(_late.max()), "dropped": app.view.dropped, "lost": app.clock.lost,
     "scene_comm": getattr(app.view.scene, "model_id", None)}}))
@@ -93,10 +100,16 @@ _c0, _t0 = time.process_time(), time.perf_counter()
 whatif = WhatIfApp("plane")
 _first = time.perf_counter() - _t0
 _knob = whatif.sliders["beta_min"]
-_knob.value = round(_knob.value + _knob.step, 6)
+_releases, _release_cpu = [], []
+for _i in range(5):  # up a step and back, as a student tries a value
+    _r0 = time.process_time()
+    _knob.value = round(_knob.value + (_knob.step if _i % 2 == 0 else -_knob.step), 6)
+    _releases.append(whatif.timing["total"])
+    _release_cpu.append(time.process_time() - _r0)
 _wall, _cpu = time.perf_counter() - _t0, time.process_time() - _c0
-print("RESULT", json.dumps({{"wall": _wall, "cpu": _cpu, "first_draw": _first, "release": whatif.timing["total"],
-    "rss_mb": _me.memory_info().rss / 1e6}}))
+print("RESULT", json.dumps({{"wall": _wall, "cpu": _cpu, "first_draw": _first, "releases": _releases,
+    "release_cpu": float(np.median(_release_cpu)),
+    "release": float(np.median(_releases)), "rss_mb": _me.memory_info().rss / 1e6}}))
 """
 
 
@@ -106,20 +119,18 @@ def message_bytes(msg: dict) -> int:
     return sum(len(json.dumps(p, default=str)) for p in parts) + sum(len(b) for b in msg.get("buffers") or [])
 
 
-def run_cell(kc, code: str, timeout: float) -> tuple[dict | None, dict[str, int]]:
-    """Execute ``code``; return the dict it printed after RESULT and the comm bytes seen per comm id meanwhile."""
+def run_cell(kc, code: str, timeout: float) -> tuple[dict | None, list[tuple[float, str, int]]]:
+    """Execute ``code``; return the dict it printed after RESULT and the widget messages seen meanwhile, each as
+    (its time stamp, its comm id, or "open" for a widget's state sent once, bytes)."""
     msg_id = kc.execute(code)
-    result, out, comm = None, [], {}
+    result, out, comm = None, [], []
     deadline = time.monotonic() + timeout
     while True:
         msg = kc.get_iopub_msg(timeout=max(1.0, deadline - time.monotonic()))
         kind, content = msg["msg_type"], msg["content"]
-        if kind == "comm_open":  # a widget's state, once: the 3D scene's carries its module and the URDF
-            comm["open"] = comm.get("open", 0) + message_bytes(msg)
-        elif kind == "comm_msg":
-            key = content.get("comm_id", "")
-            comm[key] = comm.get(key, 0) + message_bytes(msg)
-            comm["messages"] = comm.get("messages", 0) + 1
+        if kind in ("comm_open", "comm_msg"):  # a comm_open is a widget's state: the 3D scene's carries its module
+            stamp = msg["header"]["date"].timestamp()
+            comm.append((stamp, "open" if kind == "comm_open" else content.get("comm_id", ""), message_bytes(msg)))
         if msg["parent_header"].get("msg_id") != msg_id:
             continue
         if kind == "stream":
@@ -132,6 +143,20 @@ def run_cell(kc, code: str, timeout: float) -> tuple[dict | None, dict[str, int]
         if line.startswith("RESULT "):
             result = json.loads(line[7:])
     return result, comm
+
+
+def traffic(comm: list, span: list[float], scene: str | None, wall: float) -> dict:
+    """Bytes per second of the trial (messages stamped within ``span``, the kernel's clock) and of its 3D scene,
+    what the cell sent once besides (kB), the trial's message count, and the previous accounting ("cell": every
+    update of the cell over the trial's wall time)."""
+    start, end = span
+    trial = [(key, size) for stamp, key, size in comm if key != "open" and start <= stamp <= end + 0.05]
+    seconds = max(end - start, 1e-9)
+    return {"bytes_per_s": sum(size for _, size in trial) / seconds,
+            "scene_bytes_per_s": sum(size for key, size in trial if key == scene) / seconds,
+            "messages": len(trial), "scene_messages": sum(key == scene for key, _ in trial),
+            "opened_bytes": sum(size for _, _, size in comm) - sum(size for _, size in trial),
+            "cell_bytes_per_s": sum(size for _, key, size in comm if key != "open") / wall}
 
 
 def student(index: int, barrier: threading.Barrier, results: list, limit: float) -> None:
@@ -148,14 +173,11 @@ def student(index: int, barrier: threading.Barrier, results: list, limit: float)
                            ("cr5", PLAY.format(design="CR5", limit=limit / 4)),
                            ("cr5-study", STUDY.format(index=index, limit=limit / 4))):
             res, comm = run_cell(kc, code, limit)
-            once, messages = comm.pop("open", 0), comm.pop("messages", 0)
-            res.update(opened_bytes=once, messages=messages, bytes_per_s=sum(comm.values()) / res["wall"],
-                       scene_bytes_per_s=comm.get(res.pop("scene_comm") or "", 0) / res["wall"])
+            res.update(traffic(comm, res.pop("span"), res.pop("scene_comm"), res["wall"]))
             row[part] = res
         res, comm = run_cell(kc, WHATIF.format(), limit)
-        res["opened_bytes"] = comm.pop("open", 0)
-        comm.pop("messages", 0)
-        res["bytes_per_s"] = sum(comm.values()) / res["wall"]
+        res["opened_bytes"] = sum(size for _, key, size in comm if key == "open")
+        res["bytes_per_s"] = sum(size for _, key, size in comm if key != "open") / res["wall"]
         row["whatif"] = res
     except Exception as err:  # noqa: BLE001 - one student's failure is reported, the others still count
         row["error"] = f"{type(err).__name__}: {str(err)[-300:]}"
@@ -168,9 +190,20 @@ def student(index: int, barrier: threading.Barrier, results: list, limit: float)
         results.append(row)
 
 
-def class_of(n: int, hogs: int, limit: float) -> list[dict]:
-    hog_procs = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(hogs)]
+@contextlib.contextmanager
+def hogs(n: int):
+    """``n`` CPU-bound processes for the time of the block (bench_ui.py uses them too)."""
+    procs = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(n)]
     try:
+        yield
+    finally:
+        for p in procs:
+            p.kill()
+            p.wait()
+
+
+def class_of(n: int, hog_count: int, limit: float) -> list[dict]:
+    with hogs(hog_count):
         barrier, results = threading.Barrier(n), []
         threads = [threading.Thread(target=student, args=(i, barrier, results, limit), daemon=True) for i in range(n)]
         for t in threads:
@@ -178,14 +211,10 @@ def class_of(n: int, hogs: int, limit: float) -> list[dict]:
         for t in threads:
             t.join(timeout=limit * 3)
         return sorted(results, key=lambda r: r["student"])
-    finally:
-        for p in hog_procs:
-            p.kill()
-            p.wait()
 
 
-def report(n: int, hogs: int, rows: list[dict]) -> None:
-    print(f"\n{n} student(s), {hogs} CPU-bound process(es) beside them:")
+def report(n: int, hog_count: int, rows: list[dict]) -> None:
+    print(f"\n{n} student(s), {hog_count} CPU-bound process(es) beside them:")
     good = [r for r in rows if "error" not in r]
     for r in rows:
         if "error" in r:
@@ -195,26 +224,33 @@ def report(n: int, hogs: int, rows: list[dict]) -> None:
         for part in ("2d", "cr5", "cr5-study"):
             p = r[part]
             line.append(f"{part} CPU {p['cpu'] / p['wall']:5.1%} of a core, {p['bytes_per_s'] / 1000:5.1f} kB/s"
-                        + (f" (scene {p['scene_bytes_per_s'] / 1000:.1f})" if part != "2d" else "")
-                        + f" + {p['opened_bytes'] / 1000:.0f} kB once"
+                        + (f" (scene {p['scene_bytes_per_s'] / 1000:.1f}, {p['scene_messages']} frames)"
+                           if part != "2d" else "")
+                        + f" + {p['opened_bytes'] / 1000:.0f} kB once (cell {p['cell_bytes_per_s'] / 1000:.1f} kB/s)"
                         + f", lateness median {p['late_median'] * 1000:.1f} ms p95 {p['late_p95'] * 1000:.1f} ms,"
                         f" {p['frames']} frames, dropped {p['dropped']}, lost {p['lost']:.2f} s;")
         wi = r["whatif"]
-        line.append(f"what-if first draw {wi['first_draw']:.1f} s, release {wi['release']:.2f} s,"
-                    f" CPU {wi['cpu'] / wi['wall']:.0%}; kernel RSS {wi['rss_mb']:.0f} MB")
+        line.append(f"what-if first draw {wi['first_draw']:.1f} s, release median {wi['release']:.2f} s worst "
+                    f"{max(wi['releases']):.2f} s over {len(wi['releases'])} (each {wi['release_cpu']:.2f} s of CPU),"
+                    f" CPU {wi['cpu'] / wi['wall']:.0%};"
+                    f" kernel RSS {wi['rss_mb']:.0f} MB")
         print("\n    ".join(line))
     if good:
         cr5 = [r["cr5-study"] for r in good]
         cpu = statistics.median(p["cpu"] / p["wall"] for p in cr5)
         rate = statistics.median(p["bytes_per_s"] for p in cr5)
         scene = statistics.median(p["scene_bytes_per_s"] for p in cr5)
+        cell = statistics.median(p["cell_bytes_per_s"] for p in cr5)
         p95 = max(p["late_p95"] for p in cr5)
         rss = max(r["whatif"]["rss_mb"] for r in good)
+        release = statistics.median(r["whatif"]["release"] for r in good)
         print(f"  CR5 study trial per student (median): CPU {cpu:.1%} of a core (aim {CR5_CPU_AIM:.0%}), "
               f"{rate / 1000:.1f} kB/s to the browser, of which the 3D scene {scene / 1000:.1f} kB/s "
-              f"(aim {CR5_BYTES_AIM / 1000:.0f} kB/s); worst CR5 lateness p95 {p95 * 1000:.1f} ms"
-              + (f" (aim {CR5_P95_AIM * 1000:.0f} ms with one CPU-bound process)" if hogs == 1 else "")
-              + f"; largest kernel {rss:.0f} MB resident")
+              f"(aim {CR5_BYTES_AIM / 1000:.0f} kB/s; the whole cell over the trial's time {cell / 1000:.1f} kB/s, as "
+              f"counted before); worst CR5 lateness p95 {p95 * 1000:.1f} ms"
+              + (f" (aim {CR5_P95_AIM * 1000:.0f} ms with one CPU-bound process)" if hog_count == 1 else "")
+              + f"; largest kernel {rss:.0f} MB resident; what-if release median {release:.2f} s"
+              + (f" (aim {RELEASE_AIM:g} s with one CPU-bound process)" if hog_count == 1 else ""))
 
 
 def main(argv=None) -> int:
@@ -232,11 +268,11 @@ def main(argv=None) -> int:
     print(describe())
     print("(timings on a loaded machine vary; compare students and settings within one run)")
     everything = []
-    for hogs in args.hogs:
+    for hog_count in args.hogs:
         for n in args.students:
-            rows = class_of(n, hogs, args.limit)
-            report(n, hogs, rows)
-            everything.append({"students": n, "hogs": hogs, "rows": rows})
+            rows = class_of(n, hog_count, args.limit)
+            report(n, hog_count, rows)
+            everything.append({"students": n, "hogs": hog_count, "rows": rows})
     if args.json:
         with open(args.json, "w") as out:
             json.dump(everything, out, indent=1)

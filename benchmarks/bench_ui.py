@@ -5,16 +5,20 @@ machine, so the aims live here, each printed beside the time measured and the ma
 a plain reference measured in the same run).
 
 * what-if redraw (notebook 07): the kernel's time from a slider's new value to the new figure (simulate the
-  whole synthetic study, test, draw). The browser adds one round trip on top. Aims: 1 s (plane), 3 s (CR5).
+  whole synthetic study, test, draw). The browser adds one round trip on top. Aims: 1 s (plane), 3 s (CR5), on
+  a machine with one CPU-bound process beside the kernel (``--hogs 1`` starts one: the issue's "under load").
 * live 2D loop (notebook 03): frames per second the asyncio loop keeps while nothing else runs in the kernel.
   Aim: at least 25 of the study's 30 frames/s.
 
-    .venv/bin/python benchmarks/bench_ui.py
+    .venv/bin/python benchmarks/bench_ui.py [--hogs 1]
 """
 
+import argparse
 import asyncio
 import statistics
+import sys
 
+from bench_class import hogs
 from machine import describe
 
 from lsa import study
@@ -54,12 +58,21 @@ def live_rate(seconds: float = 3.0) -> str:
             f"({'met' if rate >= LIVE_RATE_AIM else 'not met'})")
 
 
-def main():
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--hogs", type=int, default=0, help="CPU-bound processes beside the measurement")
+    args = parser.parse_args(argv)
+    if args.hogs < 0:
+        print(f"bench_ui: --hogs must be >= 0, got {args.hogs}", file=sys.stderr)
+        return 2
     print(describe())
-    for name in REDRAW_AIMS:
-        print(redraw(name))
-    print(live_rate())
+    with hogs(args.hogs):
+        print(f"{args.hogs} CPU-bound process(es) beside the kernel")
+        for name in REDRAW_AIMS:
+            print(redraw(name))
+        print(live_rate())
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
