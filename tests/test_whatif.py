@@ -84,3 +84,30 @@ def test_the_cr5_app_re_simulates_the_cr5_study_with_its_two_conditions():
     assert app.study.labels()["control_effort"] == "control effort (mm/s, Eq. 14)"
     with pytest.raises(ValueError, match="study must be one of"):
         WhatIfApp("mars")
+
+
+def test_the_validated_populations_band_is_drawn_beside_the_results_it_covers(tmp_path, monkeypatch):
+    from lsa.study import validation
+
+    monkeypatch.setenv("LSA_OUT", str(tmp_path))
+    bare = WhatIfApp("cr5", participants=2)  # no table yet: no band, and the status says why
+    assert bare.bands is None and "no validation band" in bare.status.value
+    rows = [("cr5", "control_effort", "0", 40.0, 30.0, 20.0, 45.0, "held-out", True, "converged"),
+            ("cr5", "control_effort", "1", 30.0, 20.0, 12.0, 28.0, "held-out", False, "converged"),
+            ("cr5", "control_effort:change_pct", "0->1", -27.0, -40.0, -60.0, -20.0, "held-out", True, "converged"),
+            ("cr5", "duration", "1", 9.0, 8.0, 6.5, 9.5, "held-out", True, "converged")]
+    validation.table_path().parent.mkdir(parents=True)
+    pd.DataFrame(rows, columns=["study", "measure", "lam", "paper", "sim_median", "sim_lo", "sim_hi", "role",
+                                "inside", "calibration"]).to_csv(validation.table_path(), index=False)
+    app = WhatIfApp("cr5", participants=2)
+    def drawn(app):
+        return {ax.get_ylabel(): [(seg[0][0], seg[0][1], seg[1][1]) for c in ax.collections
+                                  if c.get_gid() == "validation-band" for seg in c.get_segments()]
+                for ax in app.fig.axes}
+
+    bands = drawn(app)
+    assert bands["control effort (mm/s, Eq. 14)"] == [(0.38, 20.0, 45.0), (1.38, 12.0, 28.0)]  # a contrast: no band
+    assert bands["task duration (s)"] == [(1.38, 6.5, 9.5)] and bands["intuitiveness (1-10)"] == []
+    assert "validated population" in app.fig.texts[-1].get_text()
+    app.sliders["lam_1"].value = 2.5  # the table has no interval at λ = 2.5: that condition loses its band
+    assert drawn(app)["task duration (s)"] == [] and drawn(app)["control effort (mm/s, Eq. 14)"] == [(0.38, 20.0, 45.0)]

@@ -27,6 +27,7 @@ from lsa.sim.cohort import simulate_study
 from lsa.sim.participants import ParticipantParams
 from lsa.sim.sweep import configure
 from lsa.stats import analysis, figures
+from lsa.study import validation
 
 FONT = 12  # pt at the figure's 96 dpi: 16 px, legible on a laptop and from the back of a room
 
@@ -99,9 +100,12 @@ def study_results(trials: pd.DataFrame, study: Study = STUDIES["plane"]) -> tupl
     return analysis.per_participant(phase1, names), test(phase1, names)
 
 
-def draw_results(fig: Figure, long: pd.DataFrame, tests: pd.DataFrame, study: Study = STUDIES["plane"]) -> None:
+def draw_results(fig: Figure, long: pd.DataFrame, tests: pd.DataFrame, study: Study = STUDIES["plane"],
+                 bands: tuple[dict, str] | None = None) -> None:
     """The four results panels, redrawn into ``fig``: each participant's condition means
-    (dots, joined per participant), the cohort mean (bar) and the test's p-value.
+    (dots, joined per participant), the cohort mean (bar) and the test's p-value. ``bands``
+    (``lsa.study.validation.bands``): the validated population's 90 % interval of a measure at a
+    λ, drawn as a band beside that condition's dots, and its label.
     Lighter than ``lsa.stats.figures``' panels (one scatter per panel, no layout engine), to
     redraw well within a second."""
     fig.clear()
@@ -124,6 +128,11 @@ def draw_results(fig: Figure, long: pd.DataFrame, tests: pd.DataFrame, study: St
                    linewidth=0.3, zorder=2)
         means = np.nanmean(wide, axis=0)
         ax.hlines(means, np.arange(len(conds)) - 0.3, np.arange(len(conds)) + 0.3, colors="k", lw=2, zorder=3)
+        shown = [(i, *bands[0][(measure, float(c))]) for i, c in enumerate(conds)
+                 if bands is not None and (measure, float(c)) in bands[0]]
+        if shown:
+            i, lo, hi = np.array(shown).T
+            ax.vlines(i + 0.38, lo, hi, colors="#6a4c93", lw=7, alpha=0.45, zorder=1, gid="validation-band")
         ax.set_xticks(range(len(conds)), [f"λ = {c:g}" for c in conds])
         ax.set_xlim(-0.5, len(conds) - 0.5)
         ax.set_ylabel(label, fontsize=FONT)
@@ -132,6 +141,8 @@ def draw_results(fig: Figure, long: pd.DataFrame, tests: pd.DataFrame, study: St
         ax.set_title(f"({'abcd'[k]}) {test}", loc="left", fontsize=FONT, y=1.01)  # fixed y: no title layout pass
     n = len(people)
     fig.suptitle(figures.title(f"What if? {study.title}, {n} participants", synthetic=True), fontsize=FONT + 3)
+    if bands is not None:
+        fig.text(0.99, 0.005, f"purple {bands[1]}", ha="right", va="bottom", fontsize=FONT - 3, color="#6a4c93")
     fig.subplots_adjust(left=0.08, right=0.99, bottom=0.07, top=0.86, wspace=0.25, hspace=0.45)
 
 
@@ -169,6 +180,7 @@ class WhatIfApp:
         self.fig = Figure(figsize=(10, 6.25), dpi=96)  # 960 × 600 px, shown at that size
         self.timing: dict[str, float] = {}
         self.results: tuple[pd.DataFrame, pd.DataFrame] | None = None
+        self.bands = validation.bands(study)  # None until `lsa validate` has written its table
         self._hold = False
         for slider in self.sliders.values():
             slider.observe(self._changed, "value")
@@ -213,7 +225,7 @@ class WhatIfApp:
         simulated = time.perf_counter()
         self.results = study_results(trials, self.study)
         tested = time.perf_counter()
-        draw_results(self.fig, *self.results, self.study)
+        draw_results(self.fig, *self.results, self.study, self.bands)
         buffer = io.BytesIO()
         self.fig.savefig(buffer, format="png")
         self.image.value = buffer.getvalue()
@@ -222,7 +234,9 @@ class WhatIfApp:
                        "total": done - start}
         self.status.value = (f"{len(trials)} synthetic trials re-simulated in {self.timing['simulate']:.2f} s, "
                              f"tested in {self.timing['test']:.2f} s, drawn in {self.timing['draw']:.2f} s "
-                             f"(total {self.timing['total']:.2f} s)")
+                             f"(total {self.timing['total']:.2f} s)"
+                             + ("" if self.bands is not None else "; no validation band: `lsa validate` has not "
+                                "written data/processed/" + validation.TABLE))
 
     def widget(self) -> widgets.Widget:
         controls = widgets.GridBox([*self.sliders.values(), self.reset_button],

@@ -1,0 +1,204 @@
+"""Notebook 08's validation: the table ``lsa validate`` writes, every held-out number against its 90 % interval,
+and experiments that test why a number misses. Everything simulated here is SYNTHETIC.
+
+``lsa validate --out data/processed/validation_synthetic.csv --trials-out data/processed/
+validation_trials_synthetic.csv`` writes the tables (``make reproduce`` runs it before the notebooks); the notebook
+reads them, or in fast mode runs the ``--quick`` budget itself (a smoke test whose calibration does not converge).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from lsa.data import paths
+from lsa.stats import figures
+
+TABLE = "validation_synthetic.csv"
+TRIALS = "validation_trials_synthetic.csv"
+ROLE_COLOURS = {"calibration": "0.55", "held-out": "#00798c"}
+
+
+def table_path() -> Path:
+    return paths.tables_dir() / TABLE
+
+
+def trials_path() -> Path:
+    return paths.tables_dir() / TRIALS
+
+
+def command_args() -> list[str]:
+    """``lsa validate``'s arguments that write the tables this module reads."""
+    return ["--out", str(table_path()), "--trials-out", str(trials_path())]
+
+
+@dataclass
+class Result:
+    """The validation table, the held-out CR5 participants' KS table, and where they came from."""
+
+    table: pd.DataFrame
+    trials: pd.DataFrame | None
+    source: str
+    summary: list[str] = field(default_factory=list)
+
+    @property
+    def converged(self) -> bool:
+        return bool((self.table.calibration == "converged").all())
+
+
+def load(fast: bool, data=None, seed: int = 2026) -> Result:
+    """Fast: the ``--quick`` budget run here (nothing written). Otherwise the tables ``lsa validate`` wrote into
+    ``paths.tables_dir()``; FileNotFoundError names the command when they are missing."""
+    if fast:
+        from lsa.sim import calibrate
+
+        v = calibrate.validate(data, budget=calibrate.QUICK, seed=seed, progress=False)
+        return Result(v.table, v.trials, "the --quick budget, run here (fast mode: a smoke test, not a validation)",
+                      v.summary())
+    if not table_path().exists():
+        raise FileNotFoundError(f"{table_path()}: missing; run `lsa validate {' '.join(command_args())}`")
+    trials = pd.read_csv(trials_path()) if trials_path().exists() else None
+    table = pd.read_csv(table_path(), dtype={"lam": str})
+    return Result(table, trials, f"{table_path().name}, written by `lsa validate` (the full budget)")
+
+
+def counts(table: pd.DataFrame) -> dict:
+    """How many numbers of each role lie inside their 90 % interval."""
+    return {role: (int(g.inside.sum()), len(g)) for role, g in table.groupby("role")}
+
+
+def misses(table: pd.DataFrame) -> pd.DataFrame:
+    """The held-out numbers outside their interval (every one when the calibration did not converge)."""
+    return table[(table.role == "held-out") & ~table.inside.astype(bool)]
+
+
+def _label(r) -> str:
+    return f"{r.study} {r.measure} λ={r.lam}"
+
+
+def interval_figure(table: pd.DataFrame, title: str):
+    """Every paper number against its 90 % posterior predictive interval, one row each. Each row is scaled so
+    that its interval spans 0 to 1 (units differ row to row; the numbers are printed at the right): the bar is
+    the interval, the dot the paper's number (filled inside, open outside), coloured by role."""
+    import matplotlib.pyplot as plt
+
+    rows = table.reset_index(drop=True)
+    fig, ax = plt.subplots(figsize=(10, 0.26 * len(rows) + 1.4), constrained_layout=True)
+    for i, r in rows.iterrows():
+        colour = ROLE_COLOURS[r.role]
+        width = r.sim_hi - r.sim_lo
+        ax.plot([0, 1], [i, i], color=colour, lw=5, alpha=0.45, solid_capstyle="butt")
+        x = 0.5 if not np.isfinite(width) else (r.paper - r.sim_lo) / width if width > 0 else (
+            0.5 if r.paper == r.sim_lo else np.sign(r.paper - r.sim_lo) * 9)
+        shown = float(np.clip(x, -1.5, 2.5))
+        ax.plot(shown, i, "o" if shown == x else ">" if x > 0 else "<", ms=6, color=colour,
+                mfc=colour if r.inside else "white", mew=1.5)
+        ax.text(2.65, i, f"paper {r.paper:.3g}; 90 % {r.sim_lo:.3g} to {r.sim_hi:.3g}", va="center", fontsize=7)
+    ax.set_yticks(range(len(rows)), [_label(r) for r in rows.itertuples()], fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xlim(-1.6, 4.2)
+    ax.set_xticks([-1, 0, 0.5, 1, 2], ["", "interval's\nlow end", "", "interval's\nhigh end", ""], fontsize=7)
+    ax.axvspan(-1.6, 0, color="0.95", zorder=0)
+    ax.axvspan(1, 2.55, color="0.95", zorder=0)
+    handles = [plt.Line2D([], [], color=c, lw=5, alpha=0.45, label=f"{role}: 90 % interval")
+               for role, c in ROLE_COLOURS.items()]
+    handles += [plt.Line2D([], [], ls="", marker="o", color="k", label="paper, inside"),
+                plt.Line2D([], [], ls="", marker="o", color="k", mfc="white", label="paper, not inside (outside, or not converged; arrow: far out)")]
+    ax.legend(handles=handles, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.04), ncol=4, frameon=False)
+    ax.set_title(figures.title(title, synthetic=True), fontsize=10)
+    return fig
+
+
+# -- why a number misses: remove the suspected cause, measure again ------------------------------------------------
+
+@dataclass(frozen=True)
+class Experiment:
+    """A suspected cause of a miss, removed by ``change`` (``ParticipantParams`` fields) on the validation's own
+    participant model; the number is measured again on whole cohorts of the paper's size."""
+
+    cause: str
+    removed_by: str
+    study: str
+    measure: str
+    lam: str
+    change: dict
+
+
+EXPERIMENTS = (
+    Experiment("the simulated participant lets go once its observer is sure of its goal, and legibility makes it "
+               "sure early, so at λ = 1 the stick rests for good", "letting go only at 0.99 certainty, the same for "
+               "everyone (release_confidence 0.99, threshold_spread 0)", "cr5", "control_effort:change_pct", "0->1",
+               {"release_confidence": 0.99, "threshold_spread": 0.0}),
+)
+
+
+def _numbers(study: str, params, cohorts: int, seed: int) -> pd.DataFrame:
+    from lsa.sim import calibrate
+
+    rows = []
+    for j in range(cohorts):
+        trials, _ = calibrate.engine_cohort(study, params, seed * 10_000 + 9_000 + j)
+        numbers = calibrate.cr5_numbers(trials) if study == "cr5" else calibrate.plane_numbers(trials)
+        rows += [{"cohort": j, "measure": m, "lam": lam, "value": v} for (m, lam), v in numbers.items()]
+    return pd.DataFrame(rows)
+
+
+def _interval(values) -> tuple[float, float, float]:
+    lo, mid, hi = np.quantile(np.asarray(values, float), [0.05, 0.5, 0.95])
+    return float(mid), float(lo), float(hi)
+
+
+def verdict(paper: float, before: tuple, after: tuple) -> str:
+    """What removing the cause showed (``before``, ``after``: median, 5 % and 95 % quantiles): ``explains`` (the
+    paper's number inside the interval afterwards, not before); ``explains part`` (the intervals apart and the
+    median nearer the paper: how much of the way it moved); else ``refuted`` (the cause is not why)."""
+    inside = lambda q: q[1] <= paper <= q[2]  # noqa: E731
+    if inside(after) and not inside(before):
+        return "explains"
+    apart = after[1] > before[2] or after[2] < before[1]
+    share = 1 - abs(after[0] - paper) / abs(before[0] - paper) if before[0] != paper else 0.0
+    if apart and share > 0:
+        return f"explains part ({100 * share:.0f} % of the way to the paper's number)"
+    return "refuted"
+
+
+def run_experiments(table: pd.DataFrame, params=None, cohorts: int = 20, seed: int = 2026,
+                    experiments=EXPERIMENTS) -> pd.DataFrame:
+    """Each experiment: the number's median and 90 % interval over ``cohorts`` SYNTHETIC cohorts with the
+    validation's participant (``params``: default ``calibrate.Single``'s) and with the cause removed, and the
+    verdict. Experiments on numbers the table does not hold are skipped."""
+    from lsa.sim import calibrate
+
+    params = params or calibrate.Single().params
+    paper = table.set_index(["study", "measure", "lam"]).paper
+    rows = []
+    for e in experiments:
+        if (e.study, e.measure, e.lam) not in paper.index:
+            continue
+        p = float(paper[(e.study, e.measure, e.lam)])
+        got = []
+        for ps in (params, replace(params, **e.change)):
+            d = _numbers(e.study, ps, cohorts, seed)
+            got.append(_interval(d[(d.measure == e.measure) & (d.lam == e.lam)].value))
+        rows.append({"number": f"{e.study} {e.measure} λ={e.lam}", "paper": p, "cause": e.cause,
+                     "removed by": e.removed_by, "before": "{:.3g} ({:.3g} to {:.3g})".format(*got[0]),
+                     "after": "{:.3g} ({:.3g} to {:.3g})".format(*got[1]), "verdict": verdict(p, *got)})
+    return pd.DataFrame(rows)
+
+
+# -- the what-if app's band --------------------------------------------------------------------------------------
+
+def bands(study: str) -> tuple[dict, str] | None:
+    """{(measure, λ): (lo, hi)} of ``study``'s per-λ numbers in the table ``lsa validate`` wrote, and a label;
+    None when no table is there."""
+    if not table_path().exists():
+        return None
+    t = pd.read_csv(table_path(), dtype={"lam": str})
+    t = t[(t.study == study) & ~t.measure.str.contains(":")]
+    state = "" if (t.calibration == "converged").all() else ", calibration NOT converged"
+    out = {(r.measure, float(r.lam)): (float(r.sim_lo), float(r.sim_hi)) for r in t.itertuples()
+           if np.isfinite(r.sim_lo) and np.isfinite(r.sim_hi)}
+    return out, f"band: validated population's 90 % interval at the paper's settings (lsa validate{state})"

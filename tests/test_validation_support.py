@@ -1,0 +1,54 @@
+"""Notebook 08's validation support (lsa.study.validation): what a removed cause showed, the misses, the figure."""
+
+import pandas as pd
+import pytest
+
+from lsa.study import validation
+
+ROWS = [("cr5", "control_effort", "0", 19.96, 30.0, 28.0, 32.0, "held-out", False, "converged"),
+        ("cr5", "duration:change_pct", "0->1", 12.0, 12.8, 11.5, 13.2, "held-out", True, "converged"),
+        ("plane", "understanding_rate", "5", 0.96, 0.9, 0.85, 0.97, "calibration", True, "converged")]
+
+
+def table():
+    return pd.DataFrame(ROWS, columns=["study", "measure", "lam", "paper", "sim_median", "sim_lo", "sim_hi", "role",
+                                       "inside", "calibration"])
+
+
+@pytest.mark.parametrize(("after", "expected"), [
+    ((-30.0, -33.0, -25.0), "explains"),                   # the paper's -27 inside once the cause is gone
+    ((-44.5, -47.1, -42.0), "explains part (38 % of the way to the paper's number)"),
+    ((-54.0, -57.0, -51.0), "refuted"),                     # overlaps the interval before: no shift shown
+    ((-70.0, -73.0, -67.0), "refuted"),                     # moved away from the paper
+])
+def test_a_verdict_is_what_the_measurement_shows(after, expected):
+    assert validation.verdict(-27.0, (-55.3, -58.5, -52.2), after) == expected
+
+
+def test_misses_are_the_held_out_numbers_outside_and_counts_per_role():
+    t = table()
+    assert list(validation.misses(t).measure) == ["control_effort"]
+    assert validation.counts(t) == {"calibration": (1, 1), "held-out": (1, 2)}
+
+
+def test_bands_come_from_the_command_s_table_and_skip_contrasts(tmp_path, monkeypatch):
+    monkeypatch.setenv("LSA_OUT", str(tmp_path))
+    assert validation.bands("cr5") is None
+    validation.table_path().parent.mkdir(parents=True)
+    table().to_csv(validation.table_path(), index=False)
+    got, label = validation.bands("cr5")
+    assert got == {("control_effort", 0.0): (28.0, 32.0)} and "NOT converged" not in label
+    assert validation.load(fast=False).table.lam.tolist() == ["0", "0->1", "5"]  # λ kept as text ("0->1")
+
+
+def test_load_names_the_command_when_the_table_is_missing(tmp_path, monkeypatch):
+    monkeypatch.setenv("LSA_OUT", str(tmp_path))
+    with pytest.raises(FileNotFoundError, match="lsa validate --out"):
+        validation.load(fast=False)
+
+
+def test_the_figure_has_one_row_per_number():
+    fig = validation.interval_figure(table(), "t")
+    assert [t.get_text() for t in fig.axes[0].get_yticklabels()] == [
+        "cr5 control_effort λ=0", "cr5 duration:change_pct λ=0->1", "plane understanding_rate λ=5"]
+    assert "SYNTHETIC" in fig.axes[0].get_title()
