@@ -25,6 +25,12 @@ def test_the_readme_tables_are_generated_from_the_code(name):
     assert match.group(2) == docs.BLOCKS[name](), f"README.md's {name} table is stale: run `lsa docs`"
 
 
+def test_every_compiled_function_names_what_it_mirrors():
+    """A stage names its core function and equation; a helper its numpy or Python twin (``Mirrors numpy.argmax``)."""
+    _, bare = docs.scan()
+    assert bare == [], "compiled functions without a `Mirrors lsa.core.<module>.<function> (Eq. N).` line"
+
+
 def _resolve(dotted: str):
     module, _, rest = dotted.removeprefix("lsa.core.").partition(".")
     obj = importlib.import_module(f"lsa.core.{module}")
@@ -41,9 +47,8 @@ def test_every_twin_mirrors_a_real_core_function_under_its_equation_and_is_in_th
     assert any(t.kind == "exercise" for t in twins) and any(t.kind == "compiled" for t in twins)
     for twin in twins:
         _resolve(twin.target)  # a renamed core function leaves its twins pointing at nothing
-        defined = docs.defined_by(twin.target, defines)
+        defined = docs.defined_by(twin.target, defines)  # () for a helper such as lsa.core.model.norm
         eqs = twin.eqs or defined
-        assert eqs, f"{twin.where} mirrors {twin.target}, which defines no equation: name it (Eq. N)"
         assert set(defined) <= set(eqs), f"{twin.where}: {twin.target} is Eq. {defined[0]}, not {eqs}"
         for eq in eqs:
             assert f"`{twin.where.removeprefix('lsa.')}`" in rows[str(eq)], f"{twin.where} is not in Eq. {eq}'s row"
