@@ -3,13 +3,18 @@ measured in the same run: one evaluation of the core's ``UserModel.log_normalise
 non-idle frame, the sum every likelihood evaluation of the paper's form needs.
 
 1. β_r of the authors' form (no Z) and of the paper's form (Z over 585 actions), pooled, with intervals.
-   Aim: under 5 s on 2 cores.
-2. The fitted participant end to end (replay, fit on 10, simulate and check the other 5, fitted and
+2. The whole command, ``python -m lsa.fit cr5`` (both forms, every participant and pooled, intervals and
+   held-out likelihoods; a fresh process, so imports and reading the logs count). Aim: at most 5 s on 2 cores.
+3. The fitted participant end to end (replay, fit on 10, simulate and check the other 5, fitted and
    hand-set). Aim: under 2 minutes.
 
     LSA_CR5_DATA=../shared/paper-data/cr5-study .venv/bin/python benchmarks/bench_fit.py
 """
 
+import os
+import subprocess
+import sys
+import tempfile
 import time
 from functools import partial
 
@@ -24,6 +29,20 @@ def timed(fn):
     start = time.perf_counter()
     out = fn()
     return out, time.perf_counter() - start
+
+
+def whole_command() -> str:
+    """``python -m lsa.fit cr5`` in a fresh process, wall time and its CPU time (its compiled code cached)."""
+    folder = str(paperdata.default_data_dir())
+    with tempfile.TemporaryDirectory() as tmp:
+        command = [sys.executable, "-m", "lsa.fit", "cr5", "--data", folder, "--out", f"{tmp}/fit.csv"]
+        subprocess.run(command, check=True, capture_output=True)  # compile / load the kernels once
+        before = os.times()
+        _, seconds = timed(lambda: subprocess.run(command, check=True, capture_output=True))
+        after = os.times()
+    cpu = (after.children_user - before.children_user) + (after.children_system - before.children_system)
+    return (f"python -m lsa.fit cr5 (both forms, 15 participants and pooled): {seconds:.1f} s wall, {cpu:.1f} s CPU; "
+            f"aim 5 s ({'met' if seconds <= 5 else 'not met'} in this run)")
 
 
 def main():
@@ -41,6 +60,7 @@ def main():
         est, seconds = timed(partial(fit.fit, form, data, goals))
         print(f"{preset.name}: β_r = {est.beta_r:.4g} [{est.beta_r_lo:.4g}, {est.beta_r_hi:.4g}] on {len(data)} frames "
               f"in {seconds:.2f} s = {seconds / reference:.2f} × one core log Z pass ({reference:.2f} s); aim < 5 s")
+    print(whole_command())
     trials, frames = paperdata.read_cr5_study(length_unit="mm")
     _, seconds = timed(lambda: fitted.fit_and_check(trials, frames, progress=False))
     print(f"fitted participant end to end: {seconds:.1f} s; aim < 120 s")

@@ -1,7 +1,7 @@
 """Time one shared-autonomy step, the kit's two ways, against a plain numpy reference.
 
 The kit's paths: ``SharedAutonomy.step`` (the per-equation numpy specification) and
-``BatchSharedAutonomy.step`` with one trial (the compiled engine, tabulated log Z; 2D only).
+``BatchSharedAutonomy.step`` with one trial (a thin wrapper of the compiled ``Engine.step``, tabulated log Z).
 The reference is the obvious vectorised transcription of Eqs. 2-13 that
 recomputes everything on every call (np.linalg.norm, scipy's logsumexp, the
 cone rebuilt each step). All of them must agree before anything is timed.

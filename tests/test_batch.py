@@ -1,17 +1,20 @@
-"""The batched 2D step and the normalisers (2D and 3D tables) against the specification."""
+"""BatchSharedAutonomy (SharedAutonomy over N trials, on Engine.step) and the normalisers (2D and 3D tables)
+against the specification."""
 
 import numpy as np
 import pytest
 
 import lsa
-from lsa.sim.batch import (
+from lsa.sim.batch import BatchSharedAutonomy
+from lsa.stats.logz import (
     TABLE_TOLERANCE,
     TABLE_TOLERANCE_3D,
-    BatchSharedAutonomy,
     LogZTable,
     LogZTable3D,
+    action_axes,
+    log_z_kernel,
+    log_z_work,
 )
-from lsa.sim.kernels import action_axes, log_z_kernel, log_z_work
 
 P = lsa.PAPER_2D
 
@@ -76,8 +79,8 @@ def test_a_table_that_misses_its_bound_is_refused_and_short_distances_are_not_se
 
 
 def test_bad_inputs_are_named():
-    with pytest.raises(ValueError, match="2D"):
-        BatchSharedAutonomy(lsa.PAPER_CR5, [0.0])
+    with pytest.raises(ValueError, match="does not follow normaliser='none'"):
+        BatchSharedAutonomy(lsa.AUTHORS_2D, [0.0])
     with pytest.raises(ValueError, match="lams must be >= 0"):
         BatchSharedAutonomy(P, [1.0, -2.0])
     batch = BatchSharedAutonomy(P, [0.0, 5.0])
@@ -87,22 +90,20 @@ def test_bad_inputs_are_named():
         BatchSharedAutonomy(P, [0.0], normaliser="fast")
 
 
-def test_compiled_kernels_name_the_specification_they_mirror():
-    import importlib
-    import re
-
-    from lsa.sim import batch, kernels
-
-    for kernel in (kernels.progress_kernel, kernels.reward_kernel, kernels.log_z_kernel, kernels.posterior_kernel,
-                   kernels.decide_kernel, batch._step):
-        name = re.search(r"Mirrors ``([\w.]+)``", kernel.__doc__).group(1)
-        module, _, attr = name.rpartition(".")
-        try:
-            target = importlib.import_module(module)
-        except ModuleNotFoundError:  # a method: module.Class.method
-            module, _, cls = module.rpartition(".")
-            target = getattr(importlib.import_module(module), cls)
-        assert callable(getattr(target, attr)), name
+def test_a_3d_batch_steps_as_the_specification_does():
+    """One engine for both: the wrapper runs the CR5 preset through the same Engine.step."""
+    cr5 = lsa.PAPER_CR5
+    rng = np.random.default_rng(3)
+    states = rng.uniform(cr5.workspace_lo, cr5.workspace_hi, (40, 3))
+    a_h = rng.uniform(-cr5.vmax, cr5.vmax, (40, 3))
+    lams = rng.choice([0.0, 1.0], 40)
+    batch = BatchSharedAutonomy(cr5, lams, normaliser="exact")
+    out = batch.step(states, a_h)
+    for i in range(len(lams)):
+        ref = lsa.SharedAutonomy.from_preset(cr5, lam=lams[i])
+        rec = ref.step(states[i], a_h[i])
+        np.testing.assert_allclose(out.action[i], rec.action, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(batch.belief[i], ref.belief, rtol=0, atol=1e-12)
 
 
 @pytest.mark.parametrize("option, value", [("normaliser", "none"), ("update_order", "update-then-act"),

@@ -1,6 +1,6 @@
 """numba's cache folder for the compiled engines (lsa.sim.cache, python -m lsa.precompile).
 
-Each subprocess compiles one small kernel (log_z_work), never the engines. Running as root,
+Each subprocess compiles one small kernel (argmax_kernel), never the engines. Running as root,
 a chmod does not stop writes, so "read-only" is also made so in the subprocess by refusing
 writes to that folder in lsa.sim.cache's own test of a folder.
 """
@@ -19,10 +19,10 @@ from lsa.sim import cache
 KERNEL = """
 import numpy as np
 import lsa.sim.kernels as k
-k.log_z_work(np.zeros((2, 3)))
+k.argmax_kernel(np.zeros(3))
 from lsa.sim import cache
 print(cache.folders()[0])
-print(sum(k.log_z_work.stats.cache_hits.values()))
+print(sum(k.argmax_kernel.stats.cache_hits.values()))
 """
 
 
@@ -48,7 +48,7 @@ def test_a_missing_shared_cache_compiles_privately_with_one_line(tmp_path):
     folder, hits, err = _run(tmp_path, missing)
     assert len(err) == 1 and "is missing" in err[0] and str(missing) in err[0], err
     assert folder.is_relative_to(tmp_path / "xdg") and hits == 0
-    assert any(folder.rglob("*log_z_work*.nbi"))  # compiled and kept for this user's next kernel
+    assert any(folder.rglob("*argmax_kernel*.nbi"))  # compiled and kept for this user's next kernel
     assert not missing.exists()  # a student never creates the class's folder
 
 
@@ -62,7 +62,7 @@ def test_a_read_only_empty_shared_cache_compiles_privately_with_one_line(tmp_pat
         shared.chmod(0o755)
     assert len(err) == 1 and "read-only" in err[0] and str(shared) in err[0], err
     assert folder.is_relative_to(tmp_path / "xdg") and hits == 0
-    assert any(folder.rglob("*log_z_work*.nbi"))
+    assert any(folder.rglob("*argmax_kernel*.nbi"))
     assert _files(shared) == []
 
 
@@ -75,7 +75,7 @@ def test_a_built_read_only_shared_cache_is_read_not_compiled(tmp_path):
     folder, hits, err = _run(tmp_path, shared, refuse=shared)  # a student, who cannot write it
     assert err == [] and hits == 1, err  # loaded from the shared files: no line, no compile
     assert folder.is_relative_to(tmp_path / "xdg") and folder.name == built.name
-    index = next(folder.rglob("*log_z_work*.nbi"))
+    index = next(folder.rglob("*argmax_kernel*.nbi"))
     assert index.is_symlink() and index.resolve().is_relative_to(shared)
 
 
@@ -86,13 +86,20 @@ def test_the_folder_name_follows_the_compiled_sources(tmp_path, monkeypatch):
     shutil.copytree(cache.SIM, sim, ignore=shutil.ignore_patterns("__pycache__", "worlds"))
     monkeypatch.setattr(cache, "SIM", sim)
     names = {p.name for p in cache.compiled_sources()}
-    assert {"kernels.py", "engine.py", "batch.py", "participants.py"} <= names and "cohort.py" not in names
+    assert {"kernels.py", "engine.py", "participants.py"} <= names and not {"cohort.py", "batch.py"} & names
     keys = [cache.key()]
     for edited in ("cohort.py", "cache.py", "kernels.py", "participants.py"):
         with open(sim / edited, "a") as f:
             f.write("\n# edited\n")
         keys.append(cache.key())
     assert keys[0] == keys[1] == keys[2] != keys[3] != keys[4]
+
+
+def test_the_folder_name_follows_eq_4s_normaliser_in_the_stats_layer():
+    """The engine calls lsa.stats.logz's compiled log Z (the fit reads it too): an edit there is an edit to the
+    engine, so the key hashes it."""
+    assert cache.SIM.parent / "stats" / "logz.py" in cache.compiled_sources()
+    assert cache.SIM.parent / "stats" / "fit.py" not in cache.compiled_sources()  # compiled, but the engine never calls it
 
 
 def test_under_ci_the_caches_stay_in_the_project(monkeypatch):

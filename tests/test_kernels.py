@@ -1,11 +1,21 @@
-"""The compiled helpers every engine shares (lsa.sim.kernels) against numpy and the per-equation kit."""
+"""The engine's compiled stages (lsa.sim.kernels, lsa.sim.engine) and Eq. 4's normaliser (lsa.stats.logz) against
+numpy and the per-equation kit, and the twin each stage names."""
+
+import re
 
 import numpy as np
 import pytest
 
 import lsa
-from lsa.sim.batch import exact_normaliser
-from lsa.sim.kernels import EXP_FLOOR, action_axes, exp_kernel, log_z_kernel, log_z_work
+from lsa.stats.logz import (
+    EXP_FLOOR,
+    action_axes,
+    exact_normaliser,
+    exp_kernel,
+    log_z_kernel,
+    log_z_moments,
+    log_z_work,
+)
 
 
 def test_the_vectorised_exponential_is_within_a_rounding_of_numpys():
@@ -71,3 +81,75 @@ def test_the_serial_and_parallel_twins_stay_apart_in_the_cache(tmp_path):
                              env=env)
         assert out.stdout.split() == ["True", str(threads), "False", "1"], (run, out.stdout, out.stderr)
     assert len(list((tmp_path / "numba").rglob("loop._ids*.nbi"))) == 2
+
+
+def test_the_fits_log_z_and_its_derivatives_match_the_specification():
+    model = lsa.SharedAutonomy.from_preset(lsa.PAPER_CR5, lam=0.0).model
+    rng = np.random.default_rng(4)
+    goals = lsa.PAPER_CR5.goals_array()
+    states = rng.uniform(lsa.PAPER_CR5.workspace_lo, lsa.PAPER_CR5.workspace_hi, (50, 3))
+    unit = lsa.UserModel(1.0, 0.0, model.dt, model.actions)  # λ_e = 0: the progress alone
+    progress = np.ascontiguousarray(np.moveaxis(unit.reward_kernel(
+        model.actions, states[:, None, :], goals, model.action_speeds), 1, 2))
+    out = log_z_moments(progress, model.action_speeds, model.beta_r, model.lambda_e)
+    np.testing.assert_allclose(out[0], model.log_normaliser_kernel(states, goals), rtol=1e-13, atol=1e-12)
+    step = 1e-4 * model.beta_r  # E[r] is d log Z / d β_r and Var[r] its derivative: central differences
+    up, down = (log_z_moments(progress, model.action_speeds, model.beta_r + h, model.lambda_e) for h in (step, -step))
+    np.testing.assert_allclose((up[0] - down[0]) / (2 * step), out[1], rtol=1e-6, atol=1e-9 * np.abs(out[1]).max())
+    np.testing.assert_allclose((up[1] - down[1]) / (2 * step), out[2], rtol=1e-4, atol=1e-9 * np.abs(out[2]).max())
+
+
+# Stages that mirror no one function: small vector helpers.
+HELPERS = {"length_kernel", "distance_kernel", "unit_kernel", "argmax_kernel", "offsets_kernel", "step_scratch",
+           "log_z_work", "exp_kernel", "catmull_rom_kernel", "direction_kernel"}
+MIRRORS = re.compile(r"^Mirrors ([\w.]+?)(?: \(Eq\. (\d+)\))?\.$")
+
+
+def _stages():
+    from numba.core.registry import CPUDispatcher
+
+    from lsa.sim import engine, kernels
+    from lsa.stats import logz
+
+    for module in (kernels, engine, logz):
+        for name, obj in vars(module).items():
+            if isinstance(obj, CPUDispatcher) and obj.py_func.__module__ == module.__name__ and not name.startswith("_"):
+                yield name, obj.py_func
+
+
+def test_every_compiled_stage_names_its_twin_and_equation_on_one_line():
+    """The pattern the equation map is generated from: ``Mirrors lsa.core.<module>.<function> (Eq. N).``"""
+    import importlib
+
+    from lsa.core.equations import equation_table
+
+    where = {f"lsa.core.{w}": eq for eq, _, w in equation_table()}
+    named = 0
+    for name, func in _stages():
+        lines = [m for line in (func.__doc__ or "").splitlines() if (m := MIRRORS.match(line.strip()))]
+        if name in HELPERS:
+            continue
+        assert len(lines) == 1, f"{name}: no single 'Mirrors <twin> (Eq. N).' line"
+        twin, eq = lines[0].group(1), lines[0].group(2)
+        parts = twin.split(".")
+        for cut in range(len(parts) - 1, 0, -1):  # the longest importable module, then attributes
+            try:
+                target = importlib.import_module(".".join(parts[:cut]))
+                break
+            except ModuleNotFoundError:
+                continue
+        for attr in parts[cut:]:
+            target = getattr(target, attr)
+        assert callable(target), twin
+        if twin in where:
+            assert eq is not None and int(eq) == where[twin], f"{name}: {twin} is Eq. {where[twin]}, not {eq}"
+        named += 1
+    assert named >= 30
+
+
+def test_the_twin_check_sees_a_stage_without_its_line():
+    """The check itself can fail: a docstring that names no twin, or a wrong equation, is not matched."""
+    assert MIRRORS.match("Mirrors lsa.core.model.UserModel.reward (Eq. 5).").groups() == (
+        "lsa.core.model.UserModel.reward", "5")
+    assert MIRRORS.match("Mirrors ``lsa.core.model.UserModel.reward``") is None
+    assert MIRRORS.match("Mirrors lsa.sim.stick.user_input.").groups() == ("lsa.sim.stick.user_input", None)

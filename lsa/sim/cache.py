@@ -6,9 +6,9 @@ Importing this module (``import lsa`` does, first) calls ``configure()``, which 
 - ``$LSA_NUMBA_CACHE`` if set (a hub-wide folder), else ``<sys.prefix>/var/cache/lsa-numba`` (the
   kit's ``.venv``); under ``CI=true``, a default outside the project becomes ``<project>/build/lsa-numba``.
 - inside it, ``engines-<key>``: the key hashes numba's and Python's versions and the compiled sources
-  (the ``lsa.sim`` modules that import numba and the ``lsa.sim`` modules they import). numba checks
-  only the calling function's own file, so an engine compiled against an older ``kernels.py`` would
-  otherwise be loaded after ``kernels.py`` changed.
+  (the ``lsa.sim`` modules that import numba, the ``lsa.sim`` modules they import, and ``lsa.stats.logz``).
+  numba checks only the calling function's own file, so an engine compiled against an older ``kernels.py``
+  would otherwise be loaded after ``kernels.py`` changed.
 
 ``python -m lsa.precompile`` (``make setup``, and the class server when it starts) compiles the
 engines a synthetic cohort and the what-if apps run, then marks the folder complete. A student's
@@ -37,13 +37,23 @@ PROJECT = SIM.parents[1] if (SIM.parents[1] / "pyproject.toml").is_file() else N
 _state = {"dir": None, "shared": None, "note": None, "announced": False}
 
 
+def _compiled(path: Path) -> bool:
+    return bool(re.search(r"^import numba", path.read_text(), re.M))
+
+
 def compiled_sources() -> list[Path]:
-    """The ``lsa.sim`` modules that import numba, and the ``lsa.sim`` modules they import (whose
-    constants numba freezes into the compiled code)."""
+    """The ``lsa.sim`` modules that import numba, the ``lsa.sim`` modules they import (whose constants
+    numba freezes into the compiled code), and the compiled modules of other layers they call
+    (``lsa.stats.logz``, Eq. 4's normaliser)."""
     files = sorted(SIM.glob("*.py"))
-    compiled = {p for p in files if re.search(r"^import numba", p.read_text(), re.M)}
-    used = {SIM / f"{name}.py" for p in compiled for name in re.findall(r"^from lsa\.sim\.(\w+) import", p.read_text(), re.M)}
-    return sorted(p for p in compiled | used if p.is_file())
+    compiled = {p for p in files if _compiled(p)}
+    used = set()
+    for p in compiled:
+        for package, name in re.findall(r"^from lsa\.(\w+)\.(\w+) import", p.read_text(), re.M):
+            path = SIM.parent / package / f"{name}.py"
+            if path.is_file() and (package == SIM.name or _compiled(path)):
+                used.add(path)
+    return sorted(compiled | used)
 
 
 def key() -> str:

@@ -1,34 +1,37 @@
-"""The compiled engine of the open-questions suite: 2D and 3D, any number of goals, every method.
+"""The compiled engine: one step of shared autonomy, and whole trials, for N trials at once, 2D or 3D.
 
-``lsa.sim.batch`` compiles the paper's 2D study. This module compiles what the suite
-(``lsa.sim.suite``) runs per step: a state of D = 2 or 3 coordinates, G >= 2 goals,
-the assistance methods of ``lsa.sim.baselines`` (method codes below), the simulated
-participant of ``lsa.sim.participants`` in ``KinematicWorld``, the confident-wrong
-switch and the display of a scenario, and the suite's measures. Each compiled function
-names the numpy kernel it mirrors; ``tests/test_engine.py`` holds each step to the
-specification to 1e-12 and each trial, frame by frame, to ``lsa.sim.suite.run_trial``.
+What it runs: a state of D = 2 or 3 coordinates, G >= 2 goals, the paper's method and the other assistance
+methods of ``lsa.sim.baselines`` (method codes below), the simulated participant of ``lsa.sim.participants``
+in ``KinematicWorld``, the confident-wrong switch and the display of a scenario, and the suite's measures.
+Whole studies (``lsa.sim.cohort``), the open-questions suite (``lsa.sim.suite``) and the sweeps run here;
+``lsa.sim.batch.BatchSharedAutonomy`` is ``SharedAutonomy``'s interface over ``Engine.step``.
 
-The normaliser. 2D: ``lsa.sim.batch.LogZTable`` (log Z over distance, error measured
-and bounded at 1e-9 nats when built) or the exact sum. 3D: the exact sum by default, or
-``lsa.sim.batch.LogZTable3D``. The Fibonacci action grid has no continuous rotation
-symmetry, so log Z depends on the direction to the goal as well as the distance: at the
-CR5 preset it varies by 5e-3 to 1e-2 nats over directions (``anisotropy``). A table over
-distance and direction at 1e-9 nats would take gigabytes; the 3D table holds 1e-6 nats in
-5 MB (measured when built), so it is an option (``normaliser="table"``), not the default:
-the default keeps a 3D cohort equal to the per-step kit's frame by frame.
+It is built from the stages of ``lsa.sim.kernels``, each named after the function it mirrors:
+``step_kernel`` is ``SharedAutonomy.step`` (Eq. 1) made of Eq. 4's normaliser (``lsa.stats.logz``), Eq. 8's
+choice (``act_kernel``: the cone, Eq. 7 and Eq. 9 per candidate), Eqs. 11-13, the method's fusion (Eq. 10 or
+a baseline's) and Eq. 2; ``trial_kernel`` is ``lsa.sim.suite.run_trial`` made of the participant's perceive,
+decide and stick (aim), the stick's dead zone, the world's step and the measures. ``tests/test_engine.py``
+holds each step to the specification to 1e-12 and each trial, frame by frame, to ``run_trial``.
 
-Serial for small N: below ``PARALLEL_FROM`` trials a batch runs on one thread (a
-thread pool costs more than it gives at a handful of trials), and sweep workers
-always run one thread each.
+The normaliser. 2D: ``lsa.stats.logz.LogZTable`` (log Z over distance, error measured and bounded at 1e-9
+nats when built) or the exact sum. 3D: the exact sum by default, or ``lsa.stats.logz.LogZTable3D``. The
+Fibonacci action grid has no continuous rotation symmetry, so log Z depends on the direction to the goal as
+well as the distance: at the CR5 preset it varies by 5e-3 to 1e-2 nats over directions (``anisotropy``). A
+table over distance and direction at 1e-9 nats would take gigabytes; the 3D table holds 1e-6 nats in 5 MB
+(measured when built), so it is an option (``normaliser="table"``), not the default: the default keeps a 3D
+cohort equal to the per-step kit's frame by frame.
 
-Horizons, as ``SharedAutonomy.from_preset`` builds them: Eq. 5's Δt in the belief is
-``h_reward``, Eq. 7 judges a candidate with the judge model (Δt ``h_legibility``, β_r scaled by
-h_reward / h_legibility, ``UserModel.scaled``, with its own normaliser) and Eq. 9 looks ahead
-``h_q``; the world, the participant and the suite's outside observer step at the control period.
+Serial for small N: below ``PARALLEL_FROM`` trials a batch runs on one thread (a thread pool costs more
+than it gives at a handful of trials), and sweep workers always run one thread each. The steps of a batch
+go out in ``CHUNKS`` fixed runs, each with its scratch made once: the results never depend on the threads.
 
-Preset options: the engine follows the horizons above and what ``lsa.sim.batch`` follows
-(``FOLLOWS``); any other value is refused with the option's name (``check_preset``), never
-silently run as something else.
+Horizons, as ``SharedAutonomy.from_preset`` builds them: Eq. 5's Δt in the belief is ``h_reward``, Eq. 7
+judges a candidate with the judge model (Δt ``h_legibility``, β_r scaled by h_reward / h_legibility,
+``UserModel.scaled``, with its own normaliser) and Eq. 9 looks ahead ``h_q``; the world, the participant and
+the suite's outside observer step at the control period.
+
+Preset options: the engine follows the horizons above and the options in ``FOLLOWS``; any other value is
+refused with the option's name (``check_preset``), never silently run as something else.
 """
 
 from __future__ import annotations
@@ -43,31 +46,53 @@ from lsa.core.assist import SharedAutonomy
 from lsa.core.model import UserModel, action_grid
 from lsa.core.presets import StudyPreset
 from lsa.sim.baselines import Hindsight
-from lsa.sim.batch import FOLLOWS, make_normaliser, system_scalars
 from lsa.sim.kernels import (
     CORRECT,
     RELEASE,
-    action_axes,
+    act_kernel,
+    answer_kernel,
     argmax_kernel,
-    log_z_work,
+    beta_kernel,
+    blend_kernel,
+    cone_frame_kernel,
+    confidence_modulation_kernel,
+    decide_kernel,
+    display_kernel,
+    distance_kernel,
+    distance_modulation_kernel,
+    fixed_share_kernel,
+    hindsight_kernel,
+    legibility_kernel,
+    length_kernel,
+    linear_share_kernel,
+    log_prob_kernel,
+    offsets_kernel,
+    perceive_kernel,
     posterior_kernel,
     serial_and_parallel,
+    share_blend_kernel,
+    stick_kernel,
+    switch_kernel,
+    theta_seen_kernel,
+    touches_wall_kernel,
+    user_input_kernel,
+    world_step_kernel,
 )
-from lsa.sim.kernels import decide_kernel as _decide
-from lsa.sim.kernels import log_z_kernel as _log_z
-from lsa.sim.kernels import progress_kernel as _progress
-from lsa.sim.kernels import reward_kernel as _reward
-from lsa.sim.kernels import rival_kernel as _rival
 from lsa.sim.participants import OBSERVER_FLOOR, SimulatedParticipant, stick_noise
+from lsa.stats.logz import action_axes, log_z_kernel, log_z_work, make_normaliser
 
 PAPER, BLEND_FIXED, BLEND_LINEAR, HINDSIGHT = range(4)
 METHOD_CODES = {"paper": PAPER, "blend-fixed": BLEND_FIXED, "blend-linear": BLEND_LINEAR, "hindsight": HINDSIGHT,
                 "display": PAPER}
-PARALLEL_FROM = 64
+PARALLEL_FROM = 64  # trials; a parallel launch costs more than it saves below this (measured: benchmarks/)
 CHUNKS = 64  # a batch's steps in this many runs (a fixed count: results never depend on the threads)
+# What the engine follows of a preset's options; any other value is refused by name.
+FOLLOWS = {"normaliser": ("actions",), "update_order": ("act-then-update",), "candidates": ("cone",),
+           "floor_kind": ("mix",), "stick_mapping": ("radial",), "wait_for_input": (False,)}
 
-# System scalars (Eqs. 2, 4, 5, 8, 10-13, the world), one tuple for the kernels: dt is the control period,
-# h_reward Eq. 5's Δt in the belief, h_judge and beta_judge Eq. 7's, h_q Eq. 9's look-ahead (lsa.sim.batch.System).
+# The system's scalars (Eqs. 2, 4, 5, 8, 10-13, the world) and the suite's two measure thresholds, one tuple
+# for the kernels: dt is the control period, h_reward Eq. 5's Δt in the belief, h_judge and beta_judge Eq. 7's,
+# h_q Eq. 9's look-ahead.
 Params = namedtuple("Params", "beta_r lambda_e dt q_unit beta_base beta_min b_thresh d_min d_max eps floor vmax "
                               "goal_radius timeout observer_sure max_changes h_reward h_judge beta_judge h_q")
 # Participant scalars (lsa.sim.participants.SimulatedParticipant).
@@ -86,22 +111,22 @@ PROTOCOL = ("robot_goal_at_pause", "understood", "inferred_goal", "frames_sure",
 
 def check_preset(preset: StudyPreset) -> None:
     """Refuse, by name, a preset option the engine does not follow: it follows the horizons of
-    Eqs. 5, 7 and 9 and what ``lsa.sim.batch`` follows (``FOLLOWS``)."""
+    Eqs. 5, 7 and 9 and the options in ``FOLLOWS``."""
     if preset.dim not in (2, 3):
         raise ValueError(f"the engine runs 2D and 3D states, {preset.name!r} is {preset.dim}-D")
     for option, followed in FOLLOWS.items():
         if getattr(preset, option) not in followed:
             raise ValueError(f"the engine does not follow {option}={getattr(preset, option)!r} of {preset.name!r} "
-                             f"(it follows {followed}); use lsa.sim.suite.run_trial (the per-step kit)")
+                             f"(it follows {followed}); use the per-step SharedAutonomy or lsa.sim.suite.run_trial")
 
 
-def params(preset: StudyPreset, observer_sure: float, max_changes: int) -> Params:
+def params(preset: StudyPreset, observer_sure: float = 0.8, max_changes: int = 3) -> Params:
     """The preset's scalars and the suite's two measure thresholds (``lsa.sim.suite``)."""
-    sys_ = system_scalars(preset)
+    beta_judge = preset.beta_r * preset.h_reward / preset.h_legibility  # as UserModel.scaled
     return Params(preset.beta_r, preset.lambda_e, preset.dt, preset.q_unit, preset.beta_base, preset.beta_min,
                   preset.b_thresh, preset.d_min, preset.d_max, preset.eps, preset.belief_floor, preset.vmax,
-                  preset.goal_radius, preset.timeout, observer_sure, max_changes, sys_.h_reward, sys_.h_judge,
-                  sys_.beta_judge, sys_.h_q)
+                  preset.goal_radius, preset.timeout, observer_sure, max_changes, preset.h_reward,
+                  preset.h_legibility, beta_judge, preset.h_q)
 
 
 def ideal_observer(preset: StudyPreset) -> UserModel:
@@ -124,7 +149,7 @@ def anisotropy(model, distances, n_directions: int = 2000, seed: int = 0) -> np.
     return np.array(out)
 
 
-# -- compiled kernels -------------------------------------------------------------------------
+# -- the step ----------------------------------------------------------------------------------
 
 # What one trial's step (step_kernel) writes besides its outputs, made once per trial or chunk of steps
 # (step_scratch): allocating in every step costs more than the step's arithmetic and stalls the threads.
@@ -133,165 +158,68 @@ Scratch = namedtuple("Scratch", "log_z judge_log_z before work u frame log_prob 
 
 @nb.njit(cache=True)
 def step_scratch(n_goals, dim, axes):
+    """The buffers ``step_kernel`` writes into. Mirrors numpy.empty."""
     return Scratch(np.empty(n_goals), np.empty(n_goals), np.empty(n_goals), log_z_work(axes), np.empty(dim),
                    np.empty((dim, dim)), np.empty(n_goals), np.empty(dim), np.empty(dim), np.empty((dim, n_goals)))
 
 
-@nb.njit(cache=True)
-def _dist(x, y):
-    acc = 0.0
-    for d in range(x.shape[0]):
-        acc += (x[d] - y[d]) ** 2
-    return math.sqrt(acc)
-
-
-@nb.njit(cache=True)
-def _length(x):
-    acc = 0.0
-    for d in range(x.shape[0]):
-        acc += x[d] * x[d]
-    return math.sqrt(acc)
-
-
-@nb.njit(cache=True)
-def _frame(u, out):
-    """``cone_frame(u)``: rows u and an orthonormal completion (2D: the left normal)."""
-    dim = u.shape[0]
-    for d in range(dim):
-        out[0, d] = u[d]
-    if dim == 2:
-        out[1, 0], out[1, 1] = -u[1], u[0]
-        return
-    k = 0  # np.argmin(|u|): the first smallest
-    for d in range(1, 3):
-        if abs(u[d]) < abs(u[k]):
-            k = d
-    h0, h1, h2 = 1.0 if k == 0 else 0.0, 1.0 if k == 1 else 0.0, 1.0 if k == 2 else 0.0  # the unit vector e_k
-    x, y, z = u[1] * h2 - u[2] * h1, u[2] * h0 - u[0] * h2, u[0] * h1 - u[1] * h0  # u × e_k
-    r = math.sqrt(x ** 2 + y ** 2 + z ** 2)
-    out[1, 0], out[1, 1], out[1, 2] = x / r, y / r, z / r
-    e1 = out[1]
-    out[2, 0] = u[1] * e1[2] - u[2] * e1[1]
-    out[2, 1] = u[2] * e1[0] - u[0] * e1[2]
-    out[2, 2] = u[0] * e1[1] - u[1] * e1[0]
-
-
-@nb.njit(cache=True)
-def _log_probs(a, speed, s, goals, before, log_z, beta_r, dt, lambda_e, out):
-    """log π_H(a | s, θ) over goals, as ``UserModel.log_prob_kernel``."""
+@nb.njit(cache=True, inline="always")
+def log_normalisers_kernel(s, goals, axes, speeds, norm_, judge_norm, p, scratch):
+    """Mirrors lsa.core.model.UserModel.log_normaliser (Eq. 4).
+    ‖θ − s‖ and log Z(s, θ) per goal into the ``scratch``: the belief's model (Δt h_reward) and, when its
+    horizon differs, Eq. 7's judge (h_judge); returns the judge's (the belief's when they coincide)."""
+    judged = p.h_judge != p.h_reward  # SharedAutonomy.from_preset: the judge is the belief's model otherwise
+    before, log_z, judge_log_z, work = scratch.before, scratch.log_z, scratch.judge_log_z, scratch.work
     for g in range(goals.shape[0]):
-        out[g] = beta_r * _reward(a, speed, s, goals[g], before[g], dt, lambda_e) - log_z[g]
-
-
-@nb.njit(cache=True)
-def _legibility(log_prob, target):
-    """Eq. 7 as ``legibility_kernel``."""
-    rival = -math.inf
-    for g in range(log_prob.shape[0]):
-        if g != target:
-            rival = max(rival, log_prob[g])
-    return log_prob[target] - rival
+        before[g] = distance_kernel(goals[g], s)
+        log_z[g] = log_z_kernel(s, goals[g], before[g], axes, speeds, norm_, p.h_reward, p.lambda_e, work)
+        if judged:
+            judge_log_z[g] = log_z_kernel(s, goals[g], before[g], axes, speeds, judge_norm, p.h_judge, p.lambda_e,
+                                          work)
+    return judge_log_z if judged else log_z
 
 
 @nb.njit(cache=True)
 def step_kernel(method, s, a_h, b, lam, goals, p, norm_, judge_norm, local, axes, speeds, hop, out_a, out_a_r,
                 scratch):
-    """One step of an ``lsa.sim.baselines`` method for one trial: ``SharedAutonomy.step``
-    (Eqs. 2, 4, 5, 7-13; ``LegiblePolicy.evaluate_kernel``, ``Authority.beta_kernel``,
-    ``Authority.blend_kernel``, ``update_belief_kernel``) with the method's ``fuse``.
-    ``norm_`` is the belief's normaliser (Δt h_reward), ``judge_norm`` that of Eq. 7's judge (h_judge).
-    Updates b in place, fills the ``scratch``'s ``log_z`` (Eq. 4 at s, the belief's model), ``judge_log_z`` (the
-    judge's, when its horizon differs) and ``before`` (‖θ − s‖) per goal; returns θ*, β, L(a_R), d, updated."""
+    """Mirrors lsa.core.assist.SharedAutonomy.step (Eq. 1).
+    One step of an ``lsa.sim.baselines`` method for one trial, in the paper's order: act on b^t (Eqs. 4, 7-9,
+    11-13), fuse (Eq. 10, or the method's ``fuse``), then update b to b^{t+1} in place (Eq. 2). ``norm_`` is
+    the belief's normaliser (Δt h_reward), ``judge_norm`` that of Eq. 7's judge (h_judge). Fills the
+    ``scratch``'s ``log_z``, ``before`` (‖θ − s‖) and ``rel`` (θ − s) per goal; returns θ*, β, L(a_R), d,
+    updated."""
     n_goals, dim = goals.shape
-    log_z, judge_log_z, before, work = scratch.log_z, scratch.judge_log_z, scratch.before, scratch.work
-    judged = p.h_judge != p.h_reward  # SharedAutonomy.from_preset: the judge is the belief's model otherwise
-    for g in range(n_goals):
-        before[g] = _dist(goals[g], s)
-        log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, norm_, p.h_reward, p.lambda_e, work)
-        if judged:
-            judge_log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, judge_norm, p.h_judge, p.lambda_e,
-                                    work)
-    jlz = judge_log_z if judged else log_z
+    before, log_z, log_prob, rel = scratch.before, scratch.log_z, scratch.log_prob, scratch.rel
+    judge_log_z = log_normalisers_kernel(s, goals, axes, speeds, norm_, judge_norm, p, scratch)
+    offsets_kernel(goals, s, rel)
     target = argmax_kernel(b)
     goal = goals[target]
     dist = before[target]
-    u, frame, log_prob, c, after, rel = scratch.u, scratch.frame, scratch.log_prob, scratch.c, scratch.after, scratch.rel
+    u = scratch.u
     for d in range(dim):
         u[d] = (goal[d] - s[d]) / dist if dist > 0 else (1.0 if d == 0 else 0.0)
-    _frame(u, frame)
-    for g in range(n_goals):  # θ − s per goal, as _reward forms it, one row per axis
-        for d in range(dim):
-            rel[d, g] = goals[g, d] - s[d]
-    best_score, best_leg = -math.inf, 0.0
-    for k in range(local.shape[0]):  # Eq. 8 over the cone (LegiblePolicy.evaluate_kernel)
-        for d in range(dim):
-            acc = 0.0
-            for e in range(dim):
-                acc += local[k, e] * frame[e, d]
-            c[d] = acc
-        speed = _length(c)
-        # Eq. 7 (legibility_kernel) over the judge's log π_H: the goals in one pass the compiler vectorises
-        # (most of a step with many goals), then the target's against its best rival
-        cx, cy, cz, rx, ry, rz = c[0], c[1], c[dim - 1], rel[0], rel[1], rel[dim - 1]
-        for g in range(n_goals):
-            dot = cx * rx[g] + cy * ry[g]  # the sum _reward forms, unrolled
-            if dim == 3:
-                dot += cz * rz[g]
-            log_prob[g] = p.beta_judge * _progress(dot, speed, before[g], p.h_judge, p.lambda_e) - jlz[g]
-        rival = -math.inf
-        for g in range(n_goals):
-            if g != target and log_prob[g] > rival:
-                rival = log_prob[g]
-        leg = log_prob[target] - rival
-        for d in range(dim):
-            after[d] = s[d] + p.h_q * c[d]
-        score = lam * leg + -_dist(goal, after) / p.q_unit  # Eq. 9 in Eq. 8
-        if score > best_score:
-            best_score, best_leg = score, leg
-            for d in range(dim):
-                out_a_r[d] = c[d]
-    alpha = min(max((b[target] - p.b_thresh) / (1.0 - p.b_thresh), 0.0), 1.0)  # Eq. 12
-    gamma = min(max((p.d_max - dist) / (p.d_max - p.d_min), 0.0), 1.0)  # Eq. 13
-    beta = p.beta_base - alpha * gamma * (p.beta_base - p.beta_min)  # Eq. 11
-    updated = _length(a_h) >= p.eps
-    if method == PAPER:  # Eq. 10
-        for d in range(dim):
-            out_a[d] = beta * a_h[d] + (1.0 - beta) * out_a_r[d] if updated else out_a_r[d]
-    elif method == BLEND_FIXED or method == BLEND_LINEAR:  # BlendFixed / BlendLinear.fuse
-        if method == BLEND_FIXED:
-            share = 1.0 - p.beta_base
-        else:
-            conf = (b[target] - 1.0 / n_goals) / (1.0 - 1.0 / n_goals)
-            share = (1.0 - p.beta_min) * min(max(conf, 0.0), 1.0)
-        for d in range(dim):
-            out_a[d] = share * out_a_r[d] + (1.0 - share) * a_h[d]
+    cone_frame_kernel(u, scratch.frame)
+    best_leg = act_kernel(local, scratch.frame, s, goal, target, rel, before, judge_log_z, lam, p, log_prob, out_a_r)
+    alpha = confidence_modulation_kernel(b[target], p.b_thresh)
+    gamma = distance_modulation_kernel(dist, p.d_min, p.d_max)
+    beta = beta_kernel(alpha, gamma, p.beta_base, p.beta_min)
+    updated = length_kernel(a_h) >= p.eps
+    if method == PAPER:
+        blend_kernel(a_h, out_a_r, beta, updated, out_a)
+    elif method == BLEND_FIXED or method == BLEND_LINEAR:
+        share = fixed_share_kernel(p.beta_base) if method == BLEND_FIXED else linear_share_kernel(
+            b[target], n_goals, p.beta_min)
+        share_blend_kernel(a_h, out_a_r, share, out_a)
         beta = 1.0 - share
-    else:  # Hindsight.fuse: argmin over hop of Σ_θ b(θ) ‖θ − s − Δt clip(a_H + a_R)‖
-        best_cost, best = math.inf, 0
-        for k in range(hop.shape[0]):
-            for d in range(dim):
-                c[d] = a_h[d] + hop[k, d]
-            speed = _length(c)
-            scale = p.vmax / speed if speed > p.vmax else 1.0
-            for d in range(dim):
-                after[d] = s[d] + p.dt * (c[d] * scale)
-            cost = 0.0
-            for g in range(n_goals):
-                cost += _dist(goals[g], after) * b[g]
-            if cost < best_cost:
-                best_cost, best = cost, k
-        for d in range(dim):
-            out_a_r[d] = hop[best, d]
-            c[d] = a_h[d] + hop[best, d]
-        speed = _length(c)
-        scale = p.vmax / speed if speed > p.vmax else 1.0
-        for d in range(dim):
-            out_a[d] = c[d] * scale
+    else:
+        hindsight_kernel(a_h, s, b, goals, hop, p.vmax, p.dt, scratch.c, scratch.after, out_a_r, out_a)
         # Hindsight.fuse scores its a_R with the belief's model (Assistance.model), not the judge
-        _log_probs(out_a_r, _length(out_a_r), s, goals, before, log_z, p.beta_r, p.h_reward, p.lambda_e, log_prob)
-        best_leg, beta = _legibility(log_prob, target), math.nan
+        log_prob_kernel(out_a_r[0], out_a_r[1], out_a_r[dim - 1], length_kernel(out_a_r), rel[0], rel[1],
+                        rel[dim - 1], dim == 3, before, log_z, p.beta_r, p.h_reward, p.lambda_e, log_prob)
+        best_leg, beta = legibility_kernel(log_prob, target), math.nan
     if updated:  # Eq. 2 after acting
-        _log_probs(a_h, _length(a_h), s, goals, before, log_z, p.beta_r, p.h_reward, p.lambda_e, log_prob)
+        log_prob_kernel(a_h[0], a_h[1], a_h[dim - 1], length_kernel(a_h), rel[0], rel[1], rel[dim - 1], dim == 3,
+                        before, log_z, p.beta_r, p.h_reward, p.lambda_e, log_prob)
         posterior_kernel(b, log_prob, p.floor)
     return target, beta, best_leg, dist, updated
 
@@ -311,47 +239,43 @@ def _step_all(methods, states, a_h, beliefs, lams, goals, p, norm_, judge_norm, 
 _STEPS = serial_and_parallel(_step_all)
 
 
-@nb.njit(cache=True)
-def _unit(v, out):
-    r = max(_length(v), 1e-12)
-    for d in range(v.shape[0]):
-        out[d] = v[d] / r
+# -- the trial ---------------------------------------------------------------------------------
+
+# The participant's scratch (stick_kernel, perceive_kernel), made once per trial.
+TrialScratch = namedtuple("TrialScratch", "to_own to_wrong v frame obs_before obs_log_z obs_rel log_lik work")
 
 
-@nb.njit(cache=True)
-def _user_input(stick, dead_zone, vmax, out):
-    """``lsa.sim.stick.user_input`` with the radial dead zone: a_H for a stick deflection, into ``out``."""
-    deflection = _length(stick)
-    if deflection <= dead_zone:
-        for d in range(stick.shape[0]):
-            out[d] = 0.0
-        return
-    gain = min(1.0, (deflection - dead_zone) / (1.0 - dead_zone))
-    for d in range(stick.shape[0]):
-        out[d] = vmax * (stick[d] / deflection * gain)
-
-
-@nb.njit(cache=True)
-def _theta_seen(theta, prev_theta, own, time, since_switch, right_since, at_streak, changes):
-    """θ* at ``time``: when it became right for good (NaN while wrong), the stick travel since the
-    switch at that moment, and the count of θ* changes."""
-    if theta != own:
-        right_since = math.nan
-    elif math.isnan(right_since):
-        right_since, at_streak = time, since_switch
-    return right_since, at_streak, changes + (prev_theta >= 0 and theta != prev_theta)
+@nb.njit(cache=True, inline="always")
+def observer_kernel(w, a, speed, s, goals, scratch, ideal_norm, axes, speeds, p, ideal_log_z, log_lik):
+    """Mirrors lsa.sim.suite.observer_time.
+    The outside ideal observer's Eq. 2 update of ``w`` on the fused motion ``a`` (the robot's Eq. 4 at the
+    control period), reading the step's ‖θ − s‖, θ − s and, when Eq. 5's horizon is the control period, its
+    log Z from ``scratch``."""
+    dt = p.dt
+    if p.h_reward == dt:
+        ideal_log_z[:] = scratch.log_z
+    else:
+        for g in range(goals.shape[0]):
+            ideal_log_z[g] = log_z_kernel(s, goals[g], scratch.before[g], axes, speeds, ideal_norm, dt, p.lambda_e,
+                                          scratch.work)
+    rel, dim = scratch.rel, a.shape[0]
+    log_prob_kernel(a[0], a[1], a[dim - 1], speed, rel[0], rel[1], rel[dim - 1], dim == 3, scratch.before,
+                    ideal_log_z, p.beta_r, dt, p.lambda_e, log_lik)
+    posterior_kernel(w, log_lik, p.floor)
 
 
 @nb.njit(cache=True)
 def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, release_conf, correct_conf, noise,
                  start, goals, lo, hi, p, norm_, judge_norm, ideal_norm, obs_norm, obs_beta_r, local, axes, speeds,
                  hop, person, frames, summary):
-    """One trial of ``lsa.sim.suite.run_trial``, or of a study protocol as ``run_session`` steps it:
-    ``SimulatedParticipant`` (perceive, decide, stick, ``_aim``, ``answer``), the switch and display of the
-    scenario, ``lsa.sim.stick.user_input`` (radial), ``step_kernel``, ``KinematicWorld``; measures as
-    ``trial_measures`` / ``observer_time`` / ``override_measures``, then ``PROTOCOL`` (the midpoint question
-    when ``pause``). ``ideal_norm``: the outside observer's normaliser (``ideal_observer``, at the control period).
-    A frame row is ``frame_columns`` then ``sim_mode`` and the participant's belief o (``SimulatedParticipant.log``)."""
+    """Mirrors lsa.sim.suite.run_trial.
+    One trial, or one of a study protocol as ``run_session`` steps it: each frame the scenario's switch
+    (``switch_kernel``) and display (``display_kernel``) or the participant's ``perceive_kernel``, its
+    ``decide_kernel`` and ``stick_kernel``, the dead zone (``user_input_kernel``), ``step_kernel``, the
+    measures and ``KinematicWorld``'s step (``world_step_kernel``); then the measures as ``trial_measures`` /
+    ``observer_time`` / ``override_measures``, and ``PROTOCOL`` (the midpoint question when ``pause``).
+    ``ideal_norm``: the outside observer's normaliser (``ideal_observer``, at the control period). A frame row is
+    ``frame_columns`` then ``sim_mode`` and the participant's belief o (``SimulatedParticipant.log``)."""
     n_goals, dim = goals.shape
     dt = p.dt
     s = start.copy()
@@ -364,26 +288,22 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
     shown = np.zeros((lag, n_goals))
     a_h, a, a_r = np.zeros(dim), np.zeros(dim), np.zeros(dim)
     meant = np.zeros(dim)  # the command the participant meant (SimulatedParticipant.meant)
-    to_own, to_wrong, v, stick = np.empty(dim), np.empty(dim), np.empty(dim), np.empty(dim)
-    frame_r = np.empty((dim, dim))
+    stick, v = np.empty(dim), np.empty(dim)
     aim_err = np.zeros(dim - 1)
     log_lik = np.empty(n_goals)
     scratch = step_scratch(n_goals, dim, axes)
-    log_z, before, work = scratch.log_z, scratch.before, scratch.work
+    ws = TrialScratch(np.empty(dim), np.empty(dim), np.empty(dim), np.empty((dim, dim)), np.empty(n_goals),
+                      np.empty(n_goals), np.empty((dim, n_goals)), log_lik, scratch.work)
     ideal_log_z = np.empty(n_goals)
-    obs_before = np.empty(n_goals)
-    obs_log_z = np.empty(n_goals)
     aim = own if decoy < 0 else decoy
-    aim_d0 = _dist(goals[aim], s)
-    own_d0 = _dist(goals[own], s)
+    aim_d0 = distance_kernel(goals[aim], s)
+    own_d0 = distance_kernel(goals[own], s)
     switch_frame, confident = -1, False
     time, effort, path = 0.0, 0.0, 0.0
     t_obs, right_since = math.nan, math.nan
     since_switch, at_streak = 0.0, 0.0  # stick travel since the switch, and when the last right streak began
     changes, prev_theta = 0, -1
-    hit = False
-    for d in range(dim):
-        hit = hit or s[d] <= lo[d] + 1e-9 or s[d] >= hi[d] - 1e-9
+    hit = touches_wall_kernel(s, lo, hi)
     decoy_entered = False
     pushes, t = 0, 0
     record = frames.shape[0] > 0
@@ -392,75 +312,22 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
     asked = False
     sure, correcting, pushing = 0, 0, 0
     while True:
-        # Trial.done
-        if _dist(goals[own], s) < p.goal_radius or time >= p.timeout - 1e-9:
+        if distance_kernel(goals[own], s) < p.goal_radius or time >= p.timeout - 1e-9:  # Trial.done
             break
-        # the confident-wrong switch (run_trial)
         if aim != own:
-            d_aim = _dist(goals[aim], s)
-            confident = 1.0 - d_aim / aim_d0 >= moment and b[aim] >= confidence
-            if confident or d_aim < p.goal_radius:
-                aim, switch_frame = own, t
-        if display:  # the robot's belief, reaction_delay late, replaces o
-            k = t % lag
-            for g in range(n_goals):
-                shown[k, g] = b[g]
-            if t >= lag - 1:
-                k = (t - lag + 1) % lag
-                for g in range(n_goals):
-                    o[g] = shown[k, g]
-        else:  # SimulatedParticipant._perceive
-            if t >= 1:
-                k = (t - 1) % lag
-                for d in range(dim):
-                    seen[k, d] = a[d] - meant[d]  # c = a − m
-                    where[k, d] = s[d] - dt * a[d]
-            if t >= lag:
-                k = (t - lag) % lag
-                if _length(seen[k]) > 1e-9:
-                    for g in range(n_goals):
-                        obs_before[g] = _dist(goals[g], where[k])
-                        obs_log_z[g] = _log_z(where[k], goals[g], obs_before[g], axes, speeds, obs_norm, dt,
-                                              p.lambda_e, work)
-                    _log_probs(seen[k], _length(seen[k]), where[k], goals, obs_before, obs_log_z, obs_beta_r, dt,
-                               p.lambda_e, log_lik)
-                    posterior_kernel(o, log_lik, person.observer_floor)
-        # SimulatedParticipant._decide, toward aim
-        mode = _decide(o, aim, release_conf, correct_conf)
-        for d in range(dim):
-            stick[d] = 0.0
-            meant[d] = 0.0
-        if mode != RELEASE:
-            for d in range(dim):
-                v[d] = goals[aim, d] - s[d]
-            _unit(v, to_own)
-            if mode == CORRECT:
-                wrong = _rival(o, aim)
-                for d in range(dim):
-                    v[d] = goals[wrong, d] - s[d]
-                _unit(v, to_wrong)
-                for d in range(dim):
-                    v[d] = to_own[d] + (to_own[d] - to_wrong[d])
-                _unit(v, stick)
-                _user_input(stick, person.dead_zone, p.vmax, meant)  # a full push
-            else:  # SimulatedParticipant._aim: OU drift of the D − 1 perpendicular angles
-                for d in range(dim):
-                    v[d] = person.magnitude * to_own[d]
-                _user_input(v, person.dead_zone, p.vmax, meant)
-                _frame(to_own, frame_r)
-                for j in range(dim - 1):
-                    aim_err[j] = person.keep * aim_err[j] + person.shock_gain * (person.direction_sd * noise[pushes, j])
-                for d in range(dim):
-                    acc = 0.0
-                    for j in range(dim - 1):
-                        acc += math.tan(aim_err[j]) * frame_r[j + 1, d]
-                    v[d] = to_own[d] + acc
-                _unit(v, stick)
-                magnitude = min(max(person.magnitude + person.magnitude_sd * noise[pushes, dim - 1], 0.0), 1.0)
-                for d in range(dim):
-                    stick[d] = magnitude * stick[d]
-                pushes += 1
-        _user_input(stick, person.dead_zone, p.vmax, a_h)  # lsa.sim.stick.user_input, radial
+            aim, switched, confident = switch_kernel(s, goals, aim, own, aim_d0, moment, confidence, b,
+                                                     p.goal_radius)
+            if switched:
+                switch_frame = t
+        if display:
+            display_kernel(t, lag, b, shown, o)
+        else:
+            perceive_kernel(t, lag, a, meant, s, dt, seen, where, o, goals, axes, speeds, obs_norm, obs_beta_r,
+                            p.lambda_e, person.observer_floor, ws)
+        mode = decide_kernel(o, aim, release_conf, correct_conf)
+        pushes += stick_kernel(mode, s, goals, aim, o, noise[min(pushes, noise.shape[0] - 1)], person, p.vmax,
+                               aim_err, ws, stick, meant)
+        user_input_kernel(stick, person.dead_zone, p.vmax, a_h)
         if record:
             row = frames[t]
             row[0], row[1] = time, 0.0
@@ -480,51 +347,40 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
                 row[2 + 2 * dim + d], row[2 + 3 * dim + d] = a_r[d], a[d]
             row[2 + 4 * dim + n_goals], row[3 + 4 * dim + n_goals], row[4 + 4 * dim + n_goals] = target, beta, leg
         # measures that read this frame
-        right_since, at_streak, changes = _theta_seen(target, prev_theta, own, time, since_switch, right_since,
-                                                      at_streak, changes)
+        right_since, at_streak, changes = theta_seen_kernel(target, prev_theta, own, time, since_switch,
+                                                            right_since, at_streak, changes)
         prev_theta = target
-        if switch_frame >= 0 and _dist(goals[decoy], s) < p.goal_radius and _dist(goals[own], s) >= p.goal_radius:
+        if switch_frame >= 0 and distance_kernel(goals[decoy], s) < p.goal_radius and \
+                distance_kernel(goals[own], s) >= p.goal_radius:
             decoy_entered = True
-        speed = _length(a)
-        if speed > 1e-9 and math.isnan(t_obs):  # observer_time: the robot's Eq. 4, at dt, on the fused motion
-            if p.h_reward == dt:
-                ideal_log_z[:] = log_z
-            else:
-                for g in range(n_goals):
-                    ideal_log_z[g] = _log_z(s, goals[g], before[g], axes, speeds, ideal_norm, dt, p.lambda_e, work)
-            _log_probs(a, speed, s, goals, before, ideal_log_z, p.beta_r, dt, p.lambda_e, log_lik)
-            posterior_kernel(w, log_lik, p.floor)
+        speed = length_kernel(a)
+        if speed > 1e-9 and math.isnan(t_obs):
+            observer_kernel(w, a, speed, s, goals, scratch, ideal_norm, axes, speeds, p, ideal_log_z, log_lik)
             if w[own] >= p.observer_sure:
                 t_obs = (t + 1) * dt
-        effort += _length(a_h)
+        effort += length_kernel(a_h)
         if switch_frame >= 0:
-            since_switch += _length(a_h)
-        # KinematicWorld.step
-        scale = p.vmax / speed if speed > p.vmax else 1.0
-        for d in range(dim):
-            x = s[d] + dt * (a[d] * scale)
-            v[d] = min(max(x, lo[d]), hi[d])
-        path += _dist(v, s)
-        for d in range(dim):
-            s[d] = v[d]
-            hit = hit or s[d] <= lo[d] + 1e-9 or s[d] >= hi[d] - 1e-9
+            since_switch += length_kernel(a_h)
+        moved, touched = world_step_kernel(s, a, dt, p.vmax, lo, hi, v)
+        path += moved
+        hit = hit or touched
         time += dt
         t += 1
-        if pause and not asked and 1.0 - _dist(goals[own], s) / own_d0 >= 0.5:  # StudySession's midpoint pause
+        if pause and not asked and 1.0 - distance_kernel(goals[own], s) / own_d0 >= 0.5:  # StudySession's pause
             asked = True
-            answer = argmax_kernel(o)  # SimulatedParticipant.answer
+            understood, answer = answer_kernel(o, own, person.answer_confidence)
             summary[len(SUMMARY)] = argmax_kernel(b)
-            summary[len(SUMMARY) + 1] = answer == own and o[answer] >= person.answer_confidence
+            summary[len(SUMMARY) + 1] = understood
             summary[len(SUMMARY) + 2] = answer
-    right_since, at_streak, changes = _theta_seen(argmax_kernel(b), prev_theta, own, time, since_switch, right_since,
-                                                  at_streak, changes)
+    right_since, at_streak, changes = theta_seen_kernel(argmax_kernel(b), prev_theta, own, time, since_switch,
+                                                        right_since, at_streak, changes)
     summary[0] = t
     summary[1] = right_since
     summary[2] = t_obs
     summary[3] = effort / t
     summary[4] = time
     summary[5] = path
-    summary[6] = _dist(goals[own], s) < p.goal_radius
+    summary[6] = distance_kernel(goals[own], s) < p.goal_radius
     summary[7] = changes > p.max_changes
     summary[8] = hit
     summary[9] = switch_frame

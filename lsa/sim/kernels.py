@@ -1,8 +1,17 @@
-"""Compiled helpers shared by the batched engines (``lsa.sim.batch``, ``lsa.sim.engine``).
+"""The compiled stages the engine (``lsa.sim.engine``) is built from, each named after the function it mirrors.
 
-numba's on-disk cache does not notice an edit here in the engines that call these helpers; the
-cache folder's name hashes this module with the engines (``lsa.sim.cache``), so an edit here
-starts a new, empty folder.
+A stage does one function's arithmetic on one trial, unchecked and allocation-free (the caller's scratch):
+the core's equations (``lsa.core``), the methods of ``lsa.sim.baselines``, the simulated participant
+(``lsa.sim.participants``), the stick, the kinematic world and the suite's measures. Its docstring's first
+line says ``Mirrors <the Python twin>``, with the equation when there is one; ``tests/test_kernels.py``
+checks that every twin named exists. Eq. 4's normaliser is ``lsa.stats.logz`` (the fit reads it too).
+The stages are inlined where they are called (``inline="always"``), so the step compiles as one function
+and runs as fast as the written-out steps it replaced (measured, benchmarks/README.md); results are the
+same bits as before.
+
+numba's on-disk cache does not notice an edit here in the engine that calls these stages; the cache
+folder's name hashes this module with the engine (``lsa.sim.cache``), so an edit here starts a new,
+empty folder.
 """
 
 from __future__ import annotations
@@ -15,17 +24,12 @@ import numpy as np
 
 from lsa.sim import cache
 from lsa.sim.participants import MODES
+from lsa.stats.logz import log_z_kernel
 
 cache.announce()  # the one line saying the engines compile here, when the shared cache cannot serve them
 
 TINY = float(np.finfo(float).tiny)
 PUSH, RELEASE, CORRECT = (MODES.index(m) for m in ("push", "release", "correct"))
-
-
-@nb.njit(cache=True)
-def log_z_work(axes):
-    """Scratch for ``log_z_kernel`` over the action set ``axes``."""
-    return np.empty((3, axes.shape[1]))
 
 
 def serial_and_parallel(loop):
@@ -41,149 +45,82 @@ def serial_and_parallel(loop):
     return {True: nb.njit(cache=True, parallel=True)(loop), False: nb.njit(cache=True)(serial)}
 
 
-def action_axes(actions: np.ndarray) -> np.ndarray:
-    """An action set (n, D) as ``log_z_kernel`` reads it: one contiguous row per axis, (D, n)."""
-    return np.ascontiguousarray(np.asarray(actions, dtype=float).T)
+# -- vectors ------------------------------------------------------------------------------------
+
+@nb.njit(cache=True, inline="always")
+def length_kernel(x):
+    """‖x‖ of one vector. Mirrors lsa.core.model.norm."""
+    acc = 0.0
+    for d in range(x.shape[0]):
+        acc += x[d] * x[d]
+    return math.sqrt(acc)
 
 
-@nb.njit(cache=True)
-def catmull_rom_kernel(table, x):
-    """Catmull-Rom through table[i-1..i+2] at fractional index x (``LogZTable``'s interpolation)."""
-    i = min(max(int(x), 1), table.shape[0] - 3)
-    return _catmull_rom(table[i - 1], table[i], table[i + 1], table[i + 2], x - i)
+@nb.njit(cache=True, inline="always")
+def distance_kernel(x, y):
+    """‖x − y‖. Mirrors numpy.linalg.norm (of x − y)."""
+    acc = 0.0
+    for d in range(x.shape[0]):
+        acc += (x[d] - y[d]) ** 2
+    return math.sqrt(acc)
 
 
-@nb.njit(cache=True)
-def _catmull_rom(p0, p1, p2, p3, t):
-    return p1 + 0.5 * t * (p2 - p0 + t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)))
+@nb.njit(cache=True, inline="always")
+def unit_kernel(v, out):
+    """v / ‖v‖ into ``out``. Mirrors lsa.sim.participants.unit (at least 1e-12 below)."""
+    r = max(length_kernel(v), 1e-12)
+    for d in range(v.shape[0]):
+        out[d] = v[d] / r
 
 
-@nb.njit(cache=True)
-def _direction_slice(plane, j, k, ty, tz):
-    """Catmull-Rom over the polar angle of Catmull-Rom over the azimuth, in one w-slice."""
-    rows = plane[j - 1], plane[j], plane[j + 1], plane[j + 2]
-    return _catmull_rom(_catmull_rom(rows[0][k - 1], rows[0][k], rows[0][k + 1], rows[0][k + 2], tz),
-                        _catmull_rom(rows[1][k - 1], rows[1][k], rows[1][k + 1], rows[1][k + 2], tz),
-                        _catmull_rom(rows[2][k - 1], rows[2][k], rows[2][k + 1], rows[2][k + 2], tz),
-                        _catmull_rom(rows[3][k - 1], rows[3][k], rows[3][k + 1], rows[3][k + 2], tz), ty)
+@nb.njit(cache=True, inline="always")
+def argmax_kernel(x):
+    """Mirrors numpy.argmax: the first largest."""
+    best = 0
+    for i in range(1, x.shape[0]):
+        if x[i] > x[best]:
+            best = i
+    return best
 
 
-@nb.njit(cache=True)
-def direction_kernel(directions, a_step, angle_step, w, ux, uy, uz):
-    """Tricubic Catmull-Rom in ``LogZTable3D``'s direction table at w = 1/d and the unit vector u:
-    polar angle and azimuth of u, each table axis padded by two steps (so no index wraps)."""
-    x = w / a_step
-    i = min(max(int(x), 1), directions.shape[0] - 3)
-    y = math.acos(min(max(uz, -1.0), 1.0)) / angle_step + 2.0
-    azimuth = math.atan2(uy, ux)
-    z = (azimuth + 2.0 * math.pi if azimuth < 0.0 else azimuth) / angle_step + 2.0
-    j, k = int(y), int(z)
-    ty, tz = y - j, z - k
-    return _catmull_rom(_direction_slice(directions[i - 1], j, k, ty, tz), _direction_slice(directions[i], j, k, ty, tz),
-                        _direction_slice(directions[i + 1], j, k, ty, tz),
-                        _direction_slice(directions[i + 2], j, k, ty, tz), x - i)
+@nb.njit(cache=True, inline="always")
+def offsets_kernel(goals, s, rel):
+    """θ − s for every goal, one row per axis (D, G): the form the goal loops below vectorise over.
+    Mirrors numpy.subtract (``(goals - s).T``)."""
+    for g in range(goals.shape[0]):
+        for d in range(goals.shape[1]):
+            rel[d, g] = goals[g, d] - s[d]
 
 
-@nb.njit(cache=True)
+# -- the user model (Eqs. 2, 4, 5) --------------------------------------------------------------
+
+@nb.njit(cache=True, inline="always")
 def progress_kernel(dot, speed, before, dt, lambda_e):
-    """Eq. 5 from a·(θ − s), ‖a‖ and ‖θ − s‖, which callers compute in their own form (2D scalars, or
-    D-vectors). Mirrors ``lsa.core.model.UserModel.reward_kernel`` (the same stable form of the progress)."""
+    """Mirrors lsa.core.model.UserModel.reward (Eq. 5).
+    From a·(θ − s), ‖a‖ and ‖θ − s‖, in the stable form of ``UserModel.reward_kernel``."""
     gain = 2.0 * dt * dot - (dt * speed) ** 2
     after = math.sqrt(max(before * before - gain, 0.0))
     return gain / max(before + after, TINY) - lambda_e * speed
 
 
-@nb.njit(cache=True)
-def reward_kernel(a, speed, s, g, before, dt, lambda_e):
-    """Eq. 5 for one action and goal in D dimensions, given ‖a‖ and ‖θ − s‖.
-    Mirrors ``lsa.core.model.UserModel.reward_kernel`` (through ``progress_kernel``)."""
-    dot = 0.0
-    for d in range(a.shape[0]):
-        dot += a[d] * (g[d] - s[d])
-    return progress_kernel(dot, speed, before, dt, lambda_e)
+@nb.njit(cache=True, inline="always")
+def log_prob_kernel(ax, ay, az, speed, rx, ry, rz, three, before, log_z, beta_r, dt, lambda_e, out):
+    """Mirrors lsa.core.model.UserModel.log_prob (Eq. 4).
+    log π_H(a | s, θ) over the goals for the action (ax, ay[, az]) of length ``speed``, from the rows of θ − s
+    as ``offsets_kernel`` lays them out (rz read in 3D only), ‖θ − s‖ and log Z per goal: one pass the compiler
+    vectorises. The caller takes the rows out of its loops."""
+    for g in range(out.shape[0]):
+        dot = ax * rx[g] + ay * ry[g]
+        if three:
+            dot += az * rz[g]
+        out[g] = beta_r * progress_kernel(dot, speed, before[g], dt, lambda_e) - log_z[g]
 
 
-# exp by range reduction, y = k ln 2 + r with |r| <= ln 2 / 2 (ln 2 split in two so k ln 2 is exact), and
-# Taylor to r^13 (remainder below 2e-16 of the result): arithmetic only, so the compiler vectorises it.
-LN2_HI, LN2_LO = 6.93147180369123816490e-01, 1.90821492927058770002e-10
-LOG2E = 1.44269504088896338700e+00
-EXP_FLOOR = -708.0  # below it 2^k is no longer a normal double; such terms are under e^-708 of the largest
-_C = tuple(1.0 / math.factorial(i) for i in range(14))
-
-
-@nb.njit(cache=True)
-def exp_kernel(y, shift, mantissa, bits):
-    """exp(y − shift) for y <= shift as mantissa·2^k: ``mantissa`` gets exp(r) and ``bits`` the float64 bits
-    of 2^k, so ``mantissa * bits.view(np.float64)`` is the exponential within 2.3e-16 relative
-    (``tests/test_kernels.py``) down to EXP_FLOOR (less is taken as EXP_FLOOR). Mirrors ``numpy.exp``;
-    vectorised over y."""
-    for j in range(y.shape[0]):
-        v = max(y[j] - shift, EXP_FLOOR)
-        k = math.floor(v * LOG2E + 0.5)
-        r = (v - k * LN2_HI) - k * LN2_LO
-        p = _C[13]
-        for i in range(12, -1, -1):  # Horner; the compiler unrolls it
-            p = p * r + _C[i]
-        mantissa[j] = p
-        bits[j] = (np.int64(k) + 1023) << 52
-
-
-@nb.njit(cache=True)
-def log_z_kernel(s, g, before, axes, speeds, norm_, dt, lambda_e, work):
-    """Eq. 4's log Z(s, θ) for one goal at ‖θ − s‖ = ``before``, in D = 2 or 3 dimensions.
-    Mirrors ``lsa.core.model.UserModel.log_normaliser_kernel``: read from ``norm_``'s table at and beyond
-    its ``d_exact`` (2D, ``lsa.sim.batch.LogZTable``), else the log-sum-exp over the action set, whose
-    coordinates ``axes`` (D, n) are stored one axis per row so that the passes below vectorise.
-    ``work``: scratch of shape (3, n) (``log_z_work``), the caller's, so that threads allocate nothing."""
-    beta_r, table, w_step, d_exact, directions, a_step, angle_step = norm_
-    if before >= d_exact:
-        value = catmull_rom_kernel(table, 1.0 / before / w_step)
-        if angle_step > 0.0:  # 3D (lsa.sim.batch.LogZTable3D): what the direction of θ − s adds
-            value += direction_kernel(directions, a_step, angle_step, 1.0 / before, (g[0] - s[0]) / before,
-                                      (g[1] - s[1]) / before, (g[2] - s[2]) / before)
-        return value
-    n = speeds.shape[0]
-    x = work[0]
-    rx, ry = g[0] - s[0], g[1] - s[1]
-    ax, ay = axes[0], axes[1]
-    if s.shape[0] == 3:
-        rz, az = g[2] - s[2], axes[2]
-        for j in range(n):  # Eq. 5 (progress_kernel, with a·(θ − s) summed in the same order)
-            speed = speeds[j]
-            gain = 2.0 * dt * (ax[j] * rx + ay[j] * ry + az[j] * rz) - (dt * speed) ** 2
-            after = math.sqrt(max(before * before - gain, 0.0))
-            x[j] = beta_r * (gain / max(before + after, TINY) - lambda_e * speed)
-    else:
-        for j in range(n):
-            speed = speeds[j]
-            gain = 2.0 * dt * (ax[j] * rx + ay[j] * ry) - (dt * speed) ** 2
-            after = math.sqrt(max(before * before - gain, 0.0))
-            x[j] = beta_r * (gain / max(before + after, TINY) - lambda_e * speed)
-    m = x[0]
-    for j in range(1, n):
-        if x[j] > m:
-            m = x[j]
-    mantissa, scale = work[1], work[2]  # not x again: an output aliasing the input stops vectorising
-    exp_kernel(x, m, mantissa, scale.view(np.int64))
-    # four running sums in a fixed order: the same bits on any vector width
-    a0 = a1 = a2 = a3 = 0.0
-    j = 0
-    while j + 4 <= n:
-        a0 += mantissa[j] * scale[j]
-        a1 += mantissa[j + 1] * scale[j + 1]
-        a2 += mantissa[j + 2] * scale[j + 2]
-        a3 += mantissa[j + 3] * scale[j + 3]
-        j += 4
-    for i in range(j, n):
-        a0 += mantissa[i] * scale[i]
-    return m + math.log((a0 + a1) + (a2 + a3))
-
-
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def posterior_kernel(b, log_lik, floor):
-    """Eq. 2. Mirrors ``lsa.core.model.update_belief_kernel`` (floor kind "mix"): b·π_H in log space,
-    exponentiated against its largest term and divided by the sum, then the floor; in place
-    (``log_lik`` is overwritten)."""
+    """Mirrors lsa.core.model.update_belief (Eq. 2).
+    Floor kind "mix": b·π_H in log space, exponentiated against its largest term and divided by the sum,
+    then the floor; in place (``log_lik`` is overwritten)."""
     n = b.shape[0]
     m = -math.inf
     for g in range(n):
@@ -197,31 +134,368 @@ def posterior_kernel(b, log_lik, floor):
         b[g] = (1.0 - n * floor) * (log_lik[g] / acc) + floor
 
 
-@nb.njit(cache=True)
-def argmax_kernel(x):
-    """``np.argmax``: the first largest."""
-    best = 0
-    for i in range(1, x.shape[0]):
-        if x[i] > x[best]:
-            best = i
-    return best
+# -- the legible policy (Eqs. 7-9) --------------------------------------------------------------
+
+@nb.njit(cache=True, inline="always")
+def cone_frame_kernel(u, out):
+    """Mirrors lsa.core.legibility.cone_frame (Eq. 8).
+    Rows u and an orthonormal completion (2D: the left normal), into ``out``."""
+    dim = u.shape[0]
+    for d in range(dim):
+        out[0, d] = u[d]
+    if dim == 2:
+        out[1, 0], out[1, 1] = -u[1], u[0]
+        return
+    k = 0  # np.argmin(|u|): the first smallest
+    for d in range(1, 3):
+        if abs(u[d]) < abs(u[k]):
+            k = d
+    h0, h1, h2 = 1.0 if k == 0 else 0.0, 1.0 if k == 1 else 0.0, 1.0 if k == 2 else 0.0  # the unit vector e_k
+    x, y, z = u[1] * h2 - u[2] * h1, u[2] * h0 - u[0] * h2, u[0] * h1 - u[1] * h0  # u × e_k
+    r = math.sqrt(x ** 2 + y ** 2 + z ** 2)
+    out[1, 0], out[1, 1], out[1, 2] = x / r, y / r, z / r
+    e1 = out[1]
+    out[2, 0] = u[1] * e1[2] - u[2] * e1[1]
+    out[2, 1] = u[2] * e1[0] - u[0] * e1[2]
+    out[2, 2] = u[0] * e1[1] - u[1] * e1[0]
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
+def candidate_kernel(local, k, frame, three):
+    """Mirrors lsa.core.legibility.LegiblePolicy.candidates (Eq. 8).
+    Candidate k of the cone, ``local[k] @ frame``, as scalars (z = 0 in 2D), and its length: loops over D
+    here cost the 2D step half its speed (measured, benchmarks/README.md)."""
+    l0, l1 = local[k, 0], local[k, 1]
+    cx = 0.0 + l0 * frame[0, 0]
+    cx += l1 * frame[1, 0]
+    cy = 0.0 + l0 * frame[0, 1]
+    cy += l1 * frame[1, 1]
+    cz = 0.0
+    if three:
+        l2 = local[k, 2]
+        cx += l2 * frame[2, 0]
+        cy += l2 * frame[2, 1]
+        cz = 0.0 + l0 * frame[0, 2]
+        cz += l1 * frame[1, 2]
+        cz += l2 * frame[2, 2]
+    speed = 0.0 + cx * cx
+    speed += cy * cy
+    if three:
+        speed += cz * cz
+    return cx, cy, cz, math.sqrt(speed)
+
+
+@nb.njit(cache=True, inline="always")
+def legibility_kernel(log_prob, target):
+    """Mirrors lsa.core.legibility.legibility (Eq. 7).
+    The target's log π_H against its best rival's."""
+    rival = -math.inf
+    for g in range(log_prob.shape[0]):
+        if g != target and log_prob[g] > rival:
+            rival = log_prob[g]
+    return log_prob[target] - rival
+
+
+@nb.njit(cache=True, inline="always")
+def task_value_kernel(cx, cy, cz, s, goal, dt, three):
+    """Mirrors lsa.core.legibility.task_value (Eq. 9).
+    −‖θ* − (s + Δt·a)‖ for the action (cx, cy[, cz])."""
+    left = 0.0 + (goal[0] - (s[0] + dt * cx)) ** 2
+    left += (goal[1] - (s[1] + dt * cy)) ** 2
+    if three:
+        left += (goal[2] - (s[2] + dt * cz)) ** 2
+    return -math.sqrt(left)
+
+
+@nb.njit(cache=True, inline="always")
+def act_kernel(local, frame, s, goal, target, rel, before, judge_log_z, lam, p, log_prob, out_a_r):
+    """Mirrors lsa.core.legibility.LegiblePolicy.act (Eq. 8).
+    The candidate of largest λ L + Q / q_unit into ``out_a_r``, L over the judge's log π_H (Eq. 7's horizon
+    and β); returns its L. The judge's log π_H is ``log_prob_kernel``'s pass written out: through the call,
+    inlined, the 2D step ran 15 % slower and the 3D one 10 % (measured, benchmarks/README.md)."""
+    three = s.shape[0] == 3
+    best_score, best_leg = -math.inf, 0.0
+    rx, ry, rz = rel[0], rel[1], rel[rel.shape[0] - 1]
+    for k in range(local.shape[0]):
+        cx, cy, cz, speed = candidate_kernel(local, k, frame, three)
+        for g in range(log_prob.shape[0]):  # log_prob_kernel's pass, written out (see the docstring)
+            dot = cx * rx[g] + cy * ry[g]
+            if three:
+                dot += cz * rz[g]
+            log_prob[g] = p.beta_judge * progress_kernel(dot, speed, before[g], p.h_judge, p.lambda_e) - judge_log_z[g]
+        leg = legibility_kernel(log_prob, target)
+        score = lam * leg + task_value_kernel(cx, cy, cz, s, goal, p.h_q, three) / p.q_unit
+        if score > best_score:
+            best_score, best_leg = score, leg
+            out_a_r[0], out_a_r[1] = cx, cy
+            if three:
+                out_a_r[2] = cz
+    return best_leg
+
+
+# -- authority (Eqs. 10-13) and the methods of lsa.sim.baselines -----------------------------------
+
+@nb.njit(cache=True, inline="always")
+def confidence_modulation_kernel(b, b_thresh):
+    """Mirrors lsa.core.authority.Authority.confidence_modulation (Eq. 12)."""
+    return min(max((b - b_thresh) / (1.0 - b_thresh), 0.0), 1.0)
+
+
+@nb.njit(cache=True, inline="always")
+def distance_modulation_kernel(d, d_min, d_max):
+    """Mirrors lsa.core.authority.Authority.distance_modulation (Eq. 13)."""
+    return min(max((d_max - d) / (d_max - d_min), 0.0), 1.0)
+
+
+@nb.njit(cache=True, inline="always")
+def beta_kernel(alpha, gamma, beta_base, beta_min):
+    """Mirrors lsa.core.authority.Authority.beta (Eq. 11)."""
+    return beta_base - alpha * gamma * (beta_base - beta_min)
+
+
+@nb.njit(cache=True, inline="always")
+def blend_kernel(a_h, a_r, beta, updated, out):
+    """Mirrors lsa.core.authority.Authority.blend (Eq. 10).
+    a_R alone when the user is idle (not ``updated``), else β a_H + (1 − β) a_R, into ``out``."""
+    for d in range(out.shape[0]):
+        out[d] = beta * a_h[d] + (1.0 - beta) * a_r[d] if updated else a_r[d]
+
+
+@nb.njit(cache=True, inline="always")
+def fixed_share_kernel(beta_base):
+    """Mirrors lsa.sim.baselines.BlendFixed.fuse.
+    The robot's share of a fixed blend."""
+    return 1.0 - beta_base
+
+
+@nb.njit(cache=True, inline="always")
+def linear_share_kernel(b_target, n_goals, beta_min):
+    """Mirrors lsa.sim.baselines.BlendLinear.fuse.
+    The robot's share, linear in the confidence above uniform."""
+    conf = (b_target - 1.0 / n_goals) / (1.0 - 1.0 / n_goals)
+    return (1.0 - beta_min) * min(max(conf, 0.0), 1.0)
+
+
+@nb.njit(cache=True, inline="always")
+def share_blend_kernel(a_h, a_r, share, out):
+    """Mirrors lsa.sim.baselines.BlendFixed.fuse.
+    share a_R + (1 − share) a_H into ``out`` (both fixed and linear blends)."""
+    for d in range(out.shape[0]):
+        out[d] = share * a_r[d] + (1.0 - share) * a_h[d]
+
+
+@nb.njit(cache=True, inline="always")
+def hindsight_kernel(a_h, s, b, goals, hop, vmax, dt, c, after, out_a_r, out_a):
+    """Mirrors lsa.sim.baselines.Hindsight.fuse.
+    The hop a_R minimising Σ_θ b(θ) ‖θ − s − Δt clip(a_H + a_R)‖ into ``out_a_r``, and clip(a_H + a_R) into
+    ``out_a``."""
+    dim = s.shape[0]
+    best_cost, best = math.inf, 0
+    for k in range(hop.shape[0]):
+        for d in range(dim):
+            c[d] = a_h[d] + hop[k, d]
+        speed = length_kernel(c)
+        scale = vmax / speed if speed > vmax else 1.0
+        for d in range(dim):
+            after[d] = s[d] + dt * (c[d] * scale)
+        cost = 0.0
+        for g in range(goals.shape[0]):
+            cost += distance_kernel(goals[g], after) * b[g]
+        if cost < best_cost:
+            best_cost, best = cost, k
+    for d in range(dim):
+        out_a_r[d] = hop[best, d]
+        c[d] = a_h[d] + hop[best, d]
+    speed = length_kernel(c)
+    scale = vmax / speed if speed > vmax else 1.0
+    for d in range(dim):
+        out_a[d] = c[d] * scale
+
+
+# -- the simulated participant, the stick and the world ------------------------------------------
+
+@nb.njit(cache=True, inline="always")
 def decide_kernel(o, aim, release_conf, correct_conf):
-    """The simulated participant's mode (an index of ``MODES``) toward goal ``aim`` from its belief ``o``
-    about the robot. Mirrors ``lsa.sim.participants.SimulatedParticipant.decide``."""
+    """Mirrors lsa.sim.participants.SimulatedParticipant.decide.
+    The mode (an index of ``MODES``) toward goal ``aim`` from the participant's belief ``o`` about the robot."""
     rival = o[rival_kernel(o, aim)]
     return CORRECT if rival >= correct_conf else RELEASE if o[aim] >= release_conf else PUSH
 
 
-@nb.njit(cache=True)
+@nb.njit(cache=True, inline="always")
 def rival_kernel(o, aim):
-    """The goal other than ``aim`` the participant believes most (the first such): the one a correcting
-    participant steers away from (``SimulatedParticipant.stick``)."""
+    """Mirrors lsa.sim.participants.SimulatedParticipant.stick.
+    The goal other than ``aim`` the participant believes most (the first such): the one a correcting
+    participant steers away from."""
     wrong, top = 0, -math.inf
     for g in range(o.shape[0]):
         x = -1.0 if g == aim else o[g]
         if x > top:
             wrong, top = g, x
     return wrong
+
+
+@nb.njit(cache=True, inline="always")
+def user_input_kernel(stick, dead_zone, vmax, out):
+    """Mirrors lsa.sim.stick.user_input.
+    a_H for a stick deflection with the radial dead zone, into ``out``."""
+    deflection = length_kernel(stick)
+    if deflection <= dead_zone:
+        for d in range(stick.shape[0]):
+            out[d] = 0.0
+        return
+    gain = min(1.0, (deflection - dead_zone) / (1.0 - dead_zone))
+    for d in range(stick.shape[0]):
+        out[d] = vmax * (stick[d] / deflection * gain)
+
+
+@nb.njit(cache=True, inline="always")
+def aim_kernel(to_own, aim_err, shock, person, frame, v, out):
+    """Mirrors lsa.sim.participants.SimulatedParticipant._aim.
+    The unit direction ``to_own`` off by the Ornstein-Uhlenbeck error of the D − 1 perpendicular angles,
+    ``aim_err`` moved on by ``shock`` (standard normal draws) in place; into ``out``."""
+    dim = to_own.shape[0]
+    cone_frame_kernel(to_own, frame)
+    for j in range(dim - 1):
+        aim_err[j] = person.keep * aim_err[j] + person.shock_gain * (person.direction_sd * shock[j])
+    for d in range(dim):
+        acc = 0.0
+        for j in range(dim - 1):
+            acc += math.tan(aim_err[j]) * frame[j + 1, d]
+        v[d] = to_own[d] + acc
+    unit_kernel(v, out)
+
+
+@nb.njit(cache=True, inline="always")
+def stick_kernel(mode, s, goals, aim, o, noise_row, person, vmax, aim_err, ws, stick, meant):
+    """Mirrors lsa.sim.participants.SimulatedParticipant.stick.
+    The stick deflection of a frame in ``mode`` toward goal ``aim`` into ``stick``, and the command the
+    participant meant into ``meant``; returns whether it drew from its noise (a push)."""
+    dim = s.shape[0]
+    to_own, to_wrong, v, frame = ws.to_own, ws.to_wrong, ws.v, ws.frame
+    for d in range(dim):
+        stick[d] = 0.0
+        meant[d] = 0.0
+    if mode == RELEASE:
+        return False
+    for d in range(dim):
+        v[d] = goals[aim, d] - s[d]
+    unit_kernel(v, to_own)
+    if mode == CORRECT:
+        wrong = rival_kernel(o, aim)
+        for d in range(dim):
+            v[d] = goals[wrong, d] - s[d]
+        unit_kernel(v, to_wrong)
+        for d in range(dim):
+            v[d] = to_own[d] + (to_own[d] - to_wrong[d])
+        unit_kernel(v, stick)
+        user_input_kernel(stick, person.dead_zone, vmax, meant)  # a full push
+        return False
+    for d in range(dim):
+        v[d] = person.magnitude * to_own[d]
+    user_input_kernel(v, person.dead_zone, vmax, meant)
+    aim_kernel(to_own, aim_err, noise_row, person, frame, v, stick)
+    magnitude = min(max(person.magnitude + person.magnitude_sd * noise_row[dim - 1], 0.0), 1.0)
+    for d in range(dim):
+        stick[d] = magnitude * stick[d]
+    return True
+
+
+@nb.njit(cache=True, inline="always")
+def perceive_kernel(t, lag, a, meant, s, dt, seen, where, o, goals, axes, speeds, obs_norm, obs_beta_r,
+                    lambda_e, floor, ws):
+    """Mirrors lsa.sim.participants.SimulatedParticipant.perceive.
+    Queue the robot's visible share of the last motion, c = a − m, and update the belief ``o`` with what the
+    participant saw ``lag`` frames ago (its Eq. 4 observer, its Eq. 2 floor)."""
+    dim = s.shape[0]
+    if t >= 1:
+        k = (t - 1) % lag
+        for d in range(dim):
+            seen[k, d] = a[d] - meant[d]
+            where[k, d] = s[d] - dt * a[d]
+    if t >= lag:
+        k = (t - lag) % lag
+        c = seen[k]
+        if length_kernel(c) > 1e-9:
+            for g in range(goals.shape[0]):
+                ws.obs_before[g] = distance_kernel(goals[g], where[k])
+                ws.obs_log_z[g] = log_z_kernel(where[k], goals[g], ws.obs_before[g], axes, speeds, obs_norm, dt,
+                                               lambda_e, ws.work)
+            rel = ws.obs_rel
+            offsets_kernel(goals, where[k], rel)
+            log_prob_kernel(c[0], c[1], c[dim - 1], length_kernel(c), rel[0], rel[1], rel[dim - 1], dim == 3,
+                            ws.obs_before, ws.obs_log_z, obs_beta_r, dt, lambda_e, ws.log_lik)
+            posterior_kernel(o, ws.log_lik, floor)
+
+
+@nb.njit(cache=True, inline="always")
+def display_kernel(t, lag, b, shown, o):
+    """Mirrors lsa.sim.suite.run_trial.
+    The ``display`` method: the robot's belief, ``lag`` − 1 frames late, replaces the participant's own."""
+    k = t % lag
+    for g in range(b.shape[0]):
+        shown[k, g] = b[g]
+    if t >= lag - 1:
+        k = (t - lag + 1) % lag
+        for g in range(b.shape[0]):
+            o[g] = shown[k, g]
+
+
+@nb.njit(cache=True, inline="always")
+def switch_kernel(s, goals, aim, own, aim_d0, moment, confidence, b, goal_radius):
+    """Mirrors lsa.sim.suite.run_trial.
+    The confident-wrong switch: the participant heading for the decoy ``aim`` turns to its own goal once the
+    robot is confidently wrong (``moment`` of the way there, b(aim) >= ``confidence``) or the decoy is
+    reached; returns (aim, switched, confident)."""
+    d_aim = distance_kernel(goals[aim], s)
+    confident = 1.0 - d_aim / aim_d0 >= moment and b[aim] >= confidence
+    if confident or d_aim < goal_radius:
+        return own, True, confident
+    return aim, False, confident
+
+
+@nb.njit(cache=True, inline="always")
+def world_step_kernel(s, a, dt, vmax, lo, hi, v):
+    """Mirrors lsa.sim.worlds.KinematicWorld.step.
+    s + Δt·clip_speed(a, vmax), clipped to the box [lo, hi], in place; returns the distance moved and whether
+    the new state touches a wall."""
+    speed = length_kernel(a)
+    scale = vmax / speed if speed > vmax else 1.0
+    for d in range(s.shape[0]):
+        x = s[d] + dt * (a[d] * scale)
+        v[d] = min(max(x, lo[d]), hi[d])
+    moved = distance_kernel(v, s)
+    for d in range(s.shape[0]):
+        s[d] = v[d]
+    return moved, touches_wall_kernel(s, lo, hi)
+
+
+@nb.njit(cache=True, inline="always")
+def touches_wall_kernel(s, lo, hi):
+    """Mirrors lsa.sim.suite.trial_measures.
+    Whether ``s`` lies within 1e-9 of the box's walls (``hit_wall``)."""
+    hit = False
+    for d in range(s.shape[0]):
+        hit = hit or s[d] <= lo[d] + 1e-9 or s[d] >= hi[d] - 1e-9
+    return hit
+
+
+@nb.njit(cache=True, inline="always")
+def theta_seen_kernel(theta, prev_theta, own, time, since_switch, right_since, at_streak, changes):
+    """Mirrors lsa.sim.suite.trial_measures.
+    θ* at ``time``: when it became right for good (NaN while wrong), the stick travel since the switch at
+    that moment, and the count of θ* changes."""
+    if theta != own:
+        right_since = math.nan
+    elif math.isnan(right_since):
+        right_since, at_streak = time, since_switch
+    return right_since, at_streak, changes + (prev_theta >= 0 and theta != prev_theta)
+
+
+@nb.njit(cache=True, inline="always")
+def answer_kernel(o, own, answer_confidence):
+    """Mirrors lsa.sim.participants.SimulatedParticipant.answer.
+    (whether the participant says the robot understood, the goal it believes the robot inferred)."""
+    seen = argmax_kernel(o)
+    return seen == own and o[seen] >= answer_confidence, seen
+

@@ -42,7 +42,7 @@ Command line::
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numba as nb
 import numpy as np
@@ -53,6 +53,7 @@ import scipy.stats
 from lsa.core.assist import user_model
 from lsa.core.model import UserModel, norm
 from lsa.core.presets import StudyPreset
+from lsa.stats.logz import log_z_moments
 
 CHI2_95 = float(scipy.stats.chi2.ppf(0.95, 1))  # 3.84: the profile-likelihood 95 % threshold (twice the drop)
 MIN_FRAMES = 30  # non-idle frames a participant needs before its parameters are fitted
@@ -113,19 +114,32 @@ def form_of(preset: StudyPreset) -> ModelForm:
 
 @dataclass(frozen=True)
 class Frames:
-    """Non-idle frames to fit: state, input, index of the true goal, trial key (for folds), participant."""
+    """Non-idle frames to fit: state, input, index of the true goal, trial key (for folds), participant.
+
+    ``rows`` and ``shared`` tie a subset to the table it was cut from (``subset``): what ``GoalLikelihood``
+    computes once per table (every action's progress, most of a fit's cost) is kept in ``shared``, and a
+    participant or a fold reads its ``rows`` of it instead of computing them again.
+    """
 
     s: np.ndarray
     a: np.ndarray
     goal: np.ndarray
     trial: np.ndarray
     participant: np.ndarray
+    rows: np.ndarray | None = field(default=None, repr=False, compare=False)  # None: the whole table
+    shared: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def __post_init__(self):
+        if self.rows is None:
+            self.shared.setdefault("table", (self.s, self.a))
 
     def __len__(self) -> int:
         return self.goal.shape[0]
 
     def subset(self, keep) -> Frames:
-        return Frames(self.s[keep], self.a[keep], self.goal[keep], self.trial[keep], self.participant[keep])
+        rows = np.arange(len(self))[keep] if self.rows is None else self.rows[keep]
+        return Frames(self.s[keep], self.a[keep], self.goal[keep], self.trial[keep], self.participant[keep],
+                      rows, self.shared)
 
 
 def frames_to_fit(frames: pd.DataFrame, trials: pd.DataFrame, eps: float) -> Frames:
@@ -147,23 +161,22 @@ def frames_to_fit(frames: pd.DataFrame, trials: pd.DataFrame, eps: float) -> Fra
 class GoalLikelihood:
     """log P(θ_u | s, a_H) per frame for one form of Eq. 4 (see the module doc).
 
-    The progress terms do not depend on β_r or λ_e, so they are computed once;
-    each evaluation is then a few array operations.
+    The progress terms do not depend on β_r or λ_e, so they are computed once per table of frames (``Frames``)
+    and each evaluation is then one pass of ``log_z_moments``; an evaluation the optimisers ask for again
+    (the same β_r and λ_e) is read back, not recomputed.
     """
 
     def __init__(self, form: ModelForm, data: Frames, goals):
         self.form, self.data = form, data
         self.goals = np.asarray(goals, dtype=float)
         self.model = form.at(1.0, 0.0)  # λ_e = 0: reward_kernel gives the progress alone
-        self.progress = self.model.reward_kernel(data.a, data.s, self.goals, norm(data.a))  # (N, G)
         self.speed = norm(data.a)
-        if form.normalised:  # progress of every action of the set at every frame, (N, G, M)
-            self.action_progress = np.ascontiguousarray(np.moveaxis(self.model.reward_kernel(
-                self.model.actions, data.s[:, None, :], self.goals, self.model.action_speeds), 1, 2))
+        self.progress, self.action_progress = _progress(self.model, data, self.goals)
+        self._seen = {}
 
     def log_normaliser(self, beta_r: float, lambda_e: float) -> np.ndarray:
         """log Z(s, θ) of Eq. 4 at every frame, (N, G)."""
-        return _log_z(self.action_progress, self.model.action_speeds, beta_r, lambda_e)[0]
+        return log_z_moments(self.action_progress, self.model.action_speeds, beta_r, lambda_e)[0]
 
     def per_frame(self, beta_r: float, lambda_e: float) -> np.ndarray:
         return self._terms(beta_r, lambda_e)[0]
@@ -177,42 +190,41 @@ class GoalLikelihood:
         return _ordered_sum(terms[0]), _ordered_sum(terms[1]), _ordered_sum(terms[2])
 
     def _terms(self, beta_r, lambda_e):
-        if self.form.normalised:
-            log_z = _log_z(self.action_progress, self.model.action_speeds, beta_r, lambda_e)
-        else:
-            log_z = np.zeros((3,) + self.progress.shape)
-        return _posterior_terms(self.progress, self.speed, log_z, self.data.goal, beta_r, lambda_e)
+        key = (beta_r, lambda_e)
+        if key not in self._seen:
+            if self.form.normalised:
+                log_z = log_z_moments(self.action_progress, self.model.action_speeds, beta_r, lambda_e)
+            else:
+                log_z = np.zeros((3,) + self.progress.shape)
+            self._seen[key] = _posterior_terms(self.progress, self.speed, log_z, self.data.goal, beta_r, lambda_e)
+        return self._seen[key]
 
 
-# The compiled helpers below are not fastmath and add in loop order: the same bits on every CPU (module doc).
-@nb.njit(cache=True)
-def _log_z(progress, speeds, beta_r, lambda_e):
-    """log Z(s, θ) of Eq. 4 (``UserModel.log_normaliser_kernel`` on progress computed once), with its first two
-    derivatives in β_r: E[r] and Var[r] of the reward r under π_H. ``progress`` is (N, G, M); returns (3, N, G)."""
-    n, g_count, m_count = progress.shape
-    out = np.empty((3, n, g_count))
-    r = np.empty(m_count)
-    for i in range(n):
-        for g in range(g_count):
-            top = -math.inf
-            for j in range(m_count):
-                r[j] = progress[i, g, j] - lambda_e * speeds[j]
-                top = max(top, beta_r * r[j])
-            acc, first, second = 0.0, 0.0, 0.0
-            for j in range(m_count):
-                w = math.exp(beta_r * r[j] - top)
-                acc += w
-                first += w * r[j]
-                second += w * r[j] * r[j]
-            mean = first / acc
-            out[0, i, g], out[1, i, g], out[2, i, g] = top + math.log(acc), mean, second / acc - mean * mean
-    return out
+def _progress(model: UserModel, data: Frames, goals: np.ndarray):
+    """Eq. 5's progress (λ_e = 0 in ``model``) of each frame's input, (N, G), and of every action of the set
+    at every frame, (N, G, M) (None for a form without Z): computed once for the whole table ``data`` was cut
+    from, then its rows. Rows of the whole are the same bits as the rows computed alone: ``reward_kernel``
+    rescales by a power of two only."""
+    key = (model.dt, model.normalised, None if model.actions is None else model.actions.tobytes(), goals.tobytes())
+    if key not in data.shared:
+        s, a = data.shared["table"]
+        action = None
+        if model.normalised:
+            action = np.ascontiguousarray(np.moveaxis(model.reward_kernel(
+                model.actions, s[:, None, :], goals, model.action_speeds), 1, 2))
+        data.shared[key] = model.reward_kernel(a, s, goals, norm(a)), action
+    progress, action = data.shared[key]
+    if data.rows is None:
+        return progress, action
+    return progress[data.rows], None if action is None else np.ascontiguousarray(action[data.rows])
 
 
+# The compiled helpers below (and log_z_moments) are not fastmath and add in loop order: the same bits on every CPU.
 @nb.njit(cache=True)
 def _posterior_terms(progress, speed, log_z, goal, beta_r, lambda_e):
     """Per frame, log P(θ_u | s, a_H) and its first two derivatives in β_r, (3, N): ℓ(θ) = β_r r(θ) − log Z(s, θ)
-    with ``log_z`` as ``_log_z`` returns it (zeros for a form without Z), softmax over the goals."""
+    with ``log_z`` as ``log_z_moments`` returns it (zeros for a form without Z), softmax over the goals.
+    Mirrors lsa.core.model.update_belief_kernel (Eq. 2), from a uniform prior."""
     n, g_count = progress.shape
     out = np.empty((3, n))
     ell, d1 = np.empty(g_count), np.empty(g_count)
@@ -242,7 +254,7 @@ def _posterior_terms(progress, speed, log_z, goal, beta_r, lambda_e):
 
 @nb.njit(cache=True)
 def _ordered_sum(x):
-    """Σ x in index order."""
+    """Σ x in index order. Mirrors builtins.sum."""
     acc = 0.0
     for v in x:
         acc += v
@@ -447,7 +459,8 @@ def simulate_frames(form: ModelForm, goals, beta_r: float, lambda_e: float, n: i
 @nb.njit(cache=True)
 def _draw(x, u):
     """Per row of ``x`` (N, M), the action whose cumulative softmax probability first reaches ``u``: an inverse-CDF
-    draw from exp(x) / Σ exp(x) with the C library's exp, summed in order (the module doc says why)."""
+    draw from exp(x) / Σ exp(x) with the C library's exp, summed in order (the module doc says why).
+    Mirrors numpy.random.Generator.choice (p = the softmax of x)."""
     n, m_count = x.shape
     pick = np.empty(n, dtype=np.int64)
     for i in range(n):
@@ -478,8 +491,9 @@ def fit_table(frames: pd.DataFrame, trials: pd.DataFrame, goals, forms, *, progr
     rows = []
     people = sorted(pd.unique(frames["participant"]))
     jobs = [(f, p) for f in forms for p in [*people, "pooled"]]
+    tables = {}  # one per form: its progress is computed once (Frames)
     for form, who in tqdm(jobs, desc="fitting", disable=not progress):
-        data = frames_to_fit(frames, trials, form.eps)
+        data = tables.setdefault(id(form), frames_to_fit(frames, trials, form.eps))
         if who != "pooled":
             data = data.subset(data.participant == who)
         est = fit(form, data, goals, who=who)
