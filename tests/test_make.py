@@ -12,7 +12,7 @@ def test_help_is_the_default_and_lists_every_target():
     text = (ROOT / "Makefile").read_text()
     targets = set(re.findall(r"^([a-z][a-z-]*):", text, flags=re.M))
     out = subprocess.run(["make", "-s", "-C", str(ROOT)], capture_output=True, text=True, check=True).stdout
-    listed = set(re.findall(r"make (\S+)", out))
+    listed = set(re.findall(r"^  make (\S+)", out, flags=re.M))  # the target column, not "make" in a help text
     assert targets == listed, f"targets without a help line: {targets - listed}"
 
 
