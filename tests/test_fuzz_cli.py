@@ -34,7 +34,7 @@ ROOT = Path(__file__).resolve().parents[1]
 DEEP = b"[" * 200000  # the case: json's recursive decoder gives up near depth 1000
 SESSION = {"seed": 1, "per_condition": 1, "synthetic": False, "trials": 1}
 COMMANDS = ("analysis", "collect", "replay", "fit", "fetch", "cohorts", "serve", "book", "reproduce", "notebooks",
-            "precompile", "sweep", "docs", "__main__")  # __main__: `lsa COMMAND`
+            "precompile", "sweep", "docs", "validate", "__main__")  # __main__: `lsa COMMAND`
 
 # Bad contents by kind: each replaces one file of an otherwise sound input.
 JSON_BAD = {"deep": DEEP, "deep object": b'{"a":' * 100000, "a list": b"[]", "a number": b"7", "a string": b'"x"',
@@ -168,6 +168,8 @@ def cases():
                           ("sweep", ["--grid", "lam", "--out", "o"]), ("sweep", ["--grid", "nope=1", "--out", "o"]),
                           ("sweep", ["--grid", "lam=0", "--seeds", "x", "--out", "o"]),
                           ("docs", ["--readme", "{nowhere}"]), ("docs", ["--readme", "{a file}"]),
+                          ("validate", ["--out", "o", "--seed", "-1"]), ("validate", ["--out", "o", "--data", "{nowhere}"]),
+                          ("validate", ["--out", "o", "--data", "{sound}"]),
                           ("__main__", ["no-such-command"]), ("__main__", ["data", "zzz"])]:
         yield command, argv, f"argument {' '.join(argv)}"
 
