@@ -99,3 +99,30 @@ def test_a_judge_with_another_action_set_gets_its_own_pass():
     rec = system.step(s, push)
     np.testing.assert_array_equal(rec.a_r, policy.act(s, system.goals, [0.5, 0.5]))
     np.testing.assert_array_equal(system.belief, lsa.update_belief([0.5, 0.5], model, push, s, system.goals))
+
+
+def _robot_alone_near(preset, lam, goal, steps=400):
+    """The robot alone (stick idle) from 3 s of full speed off ``goal``, the belief held at 0.9 on it: distances left."""
+    system = lsa.SharedAutonomy.from_preset(preset, lam)
+    held = np.full(len(system.goals), 0.1 / (len(system.goals) - 1))
+    held[goal] = 0.9
+    away = np.array([0.93, 0.37, 0.0][:preset.dim])
+    s, left = system.goals[goal] + 3 * preset.vmax * away / np.linalg.norm(away), []
+    for _ in range(steps):
+        system.reset(held)
+        s = s + preset.dt * system.step(s, np.zeros(preset.dim)).action
+        left.append(float(np.linalg.norm(system.goals[goal] - s)))
+    return np.array(left)
+
+
+@pytest.mark.parametrize(("preset", "lam", "goal"), [(lsa.PAPER_2D, 5.0, 1), (lsa.PAPER_2D, 10.0, 0),
+                                                    (lsa.PAPER_2D, 0.0, 0), (lsa.PAPER_CR5, 1.0, 0)])
+def test_the_legible_policy_arrives_at_its_goal(preset, lam, goal):
+    left = _robot_alone_near(preset, lam, goal)
+    assert left[-1] < 1e-9 * preset.vmax  # landed (before issue 25 it circled at 1.67 px, one step away, at lam 5 and 10)
+    assert np.all(np.diff(left)[np.argmax(left < preset.vmax * preset.h_q):] <= 1e-12)  # and never moved away once in reach
+
+
+def test_without_landing_the_policy_circles_the_goal_as_the_authors_code_does():
+    left = _robot_alone_near(lsa.AUTHORS_2D, 5.0, 1)
+    assert left[-100:].min() > 1.0  # a step away, for good

@@ -74,7 +74,7 @@ class SharedAutonomy:
         judge = model if preset.h_legibility == preset.h_reward else model.scaled(preset.h_legibility)
         policy = LegiblePolicy(judge, lam=lam, vmax=preset.vmax, half_angle=preset.cone_half_angle,
                                n_candidates=preset.n_candidates, q_unit=preset.q_unit, q_horizon=preset.h_q,
-                               layout=preset.candidates, dim=preset.dim)
+                               layout=preset.candidates, dim=preset.dim, arrival=preset.arrival)
         authority = Authority(beta_base=preset.beta_base, beta_min=preset.beta_min,
                               b_thresh=preset.b_thresh, d_min=preset.d_min, d_max=preset.d_max,
                               eps=preset.eps)

@@ -8,6 +8,7 @@ import numpy as np
 
 from lsa.core import checks
 from lsa.core.model import UserModel, norm
+from lsa.core.presets import ARRIVALS
 
 GOLDEN_ANGLE = np.pi * (3.0 - np.sqrt(5.0))
 
@@ -150,6 +151,9 @@ class LegiblePolicy:
     A_R holds ``n_candidates`` actions of speed ``vmax`` around the direction to
     θ* (§III-D): spread over a cone of ``half_angle`` (``layout="cone"``), or the
     authors' CR5 axis and rings of 12 (``"rings"``). The first strict maximum wins.
+    With ``arrival="land"``, once θ* is within one look-ahead at full speed (‖θ* − s‖ ≤ vmax·Δt of Eq. 9),
+    A_R is the one move that lands on it, (θ* − s)/Δt: nothing is left to reveal there, and full-speed
+    candidates alone would circle the goal a step away (the kit's choice; the paper is silent).
 
     Parameters
     ----------
@@ -164,11 +168,13 @@ class LegiblePolicy:
         to a length, so λ only keeps its meaning across unit systems if Q's unit is fixed.
     dim : int
         2 or 3; only needed when the model has no action set to tell.
+    arrival : str
+        ``"land"`` or ``"none"`` (Eq. 8 over the full-speed candidates everywhere, as the authors' code).
     """
 
     def __init__(self, model: UserModel, lam: float, vmax: float, *, half_angle: float = np.deg2rad(60),
                  n_candidates: int = 31, q_unit: float = 1.0, q_horizon: float | None = None,
-                 layout: str = "cone", dim: int | None = None):
+                 layout: str = "cone", dim: int | None = None, arrival: str = "none"):
         self.model = model
         self.dim = dim or model.dim
         if self.dim not in (2, 3):
@@ -180,6 +186,8 @@ class LegiblePolicy:
         self.q_unit = checks.positive("q_unit", q_unit)
         self.q_horizon = model.dt if q_horizon is None else checks.positive("q_horizon", q_horizon)
         self.layout = checks.one_of("layout", layout, LAYOUTS)
+        self.arrival = checks.one_of("arrival", arrival, ARRIVALS)
+        self.landing_reach = self.vmax * self.q_horizon if arrival == "land" else -1.0
         if layout == "rings" and self.dim != 3:
             raise ValueError("layout 'rings' is the authors' 3D layout; a 2D policy uses 'cone'")
         local, self._frame = LAYOUTS[layout]
@@ -208,7 +216,9 @@ class LegiblePolicy:
         return self.candidates_along_kernel(offset, norm(offset))
 
     def candidates_along_kernel(self, offset, dist):
-        """A_R around ``offset`` = θ* − s, whose length ``dist`` is known."""
+        """A_R around ``offset`` = θ* − s, whose length ``dist`` is known (the landing move alone when in reach)."""
+        if dist <= self.landing_reach:
+            return offset[None] / self.q_horizon
         # On the goal itself the direction is undefined; any fixed one keeps results finite.
         axis = offset / dist if dist > 0 else np.eye(offset.shape[0])[0]
         return self.local_candidates @ self._frame(axis)

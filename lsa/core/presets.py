@@ -49,6 +49,7 @@ import numpy as np
 NORMALISERS = ("actions", "none")  # Eq. 4's Z over the action set (paper), or none (authors)
 UPDATE_ORDERS = ("act-then-update", "update-then-act")  # Eq. 1 as written, or the authors' loop
 CANDIDATE_LAYOUTS = ("cone", "rings")  # the kit's cone; the authors' CR5 axis + rings of 12
+ARRIVALS = ("land", "none")  # near θ*: the move that lands on it (the kit), or Eq. 8 as ever (the authors' code)
 FLOOR_KINDS = ("mix", "additive")  # Eq. 2's floor: uniform mix (kit), or log(b + floor) (authors)
 STICK_MAPPINGS = ("radial", "either-axis", "per-axis")  # see ``lsa.sim.stick``
 LENGTH_UNITS = ("px", "m", "mm")
@@ -125,6 +126,7 @@ class StudyPreset:
     belief_floor: float = parameter("-", "smallest belief share any goal keeps (Eq. 2)")
     floor_kind: str = parameter("-", "how the floor applies: 'mix' (uniform mix) or 'additive' (log(b + floor))")
     candidates: str = parameter("-", "candidate layout of Eq. 8: 'cone' or 'rings'")
+    arrival: str = parameter("-", "within one look-ahead of θ*: 'land' (A_R is the move onto θ*) or 'none'")
     cone_half_angle: float = parameter("rad", "half-angle the candidates spread over")
     n_candidates: int = parameter("-", "candidate robot actions per step (Eq. 8)")
     n_directions: int = parameter("-", "directions in the user-model action set")
@@ -156,7 +158,7 @@ class StudyPreset:
             if len(getattr(self, name)) != dim:
                 raise ValueError(f"{name}={getattr(self, name)} must have {dim} coordinates")
         for name, allowed in (("normaliser", NORMALISERS), ("update_order", UPDATE_ORDERS),
-                              ("candidates", CANDIDATE_LAYOUTS), ("floor_kind", FLOOR_KINDS),
+                              ("candidates", CANDIDATE_LAYOUTS), ("arrival", ARRIVALS), ("floor_kind", FLOOR_KINDS),
                               ("stick_mapping", STICK_MAPPINGS), ("length_unit", LENGTH_UNITS)):
             if getattr(self, name) not in allowed:
                 raise ValueError(f"{name} must be one of {allowed}, got {getattr(self, name)!r}")
@@ -233,6 +235,12 @@ class StudyPreset:
         return parameter_table(self, self.sources)
 
 
+# Next to θ*, both kit presets (the paper is silent on it)
+_LANDING = ("land", "chosen: (the paper is silent) once θ* is within one look-ahead at full speed, A_R is the one "
+            "move that lands on it; with only full-speed candidates Eq. 8 at λ > 0 circles the goal one step "
+            "away and never arrives (issue 25 item 7); trials end at goal_radius, far outside, so studies keep "
+            "their numbers")
+
 PAPER_2D = StudyPreset.of(
     name=("paper-2d", "label"),
     length_unit=("px", "paper §IV-A: screen pixels"),
@@ -273,6 +281,7 @@ PAPER_2D = StudyPreset.of(
     belief_floor=(1e-6, "chosen: a goal never drops below 1e-6, so ~14 nats of contrary evidence (a few seconds "
                         "of pushing at it) bring it back; Eq. 2 alone would lose it to underflow"),
     floor_kind=("mix", "chosen: the posterior is mixed with a uniform share, so the result is a distribution"),
+    arrival=_LANDING,
     candidates=("cone", "paper §III-D: candidates sampled uniformly in a cone around the goal direction"),
     cone_half_angle=(float(np.deg2rad(60.0)), "chosen: ±60°, close to the authors' ±57° (1 rad)"),
     n_candidates=(31, "chosen: 31 angles, 4° apart, including the straight-to-goal direction"),
@@ -321,6 +330,7 @@ PAPER_CR5 = StudyPreset.of(
     update_order=("act-then-update", "paper §III-A, Eqs. 1-3: a_R^t = π_R(s^t, b^t), then b^{t+1} from a_H^t"),
     belief_floor=(1e-6, "chosen: as in 2D, a goal never drops below 1e-6"),
     floor_kind=("mix", "chosen: as in 2D"),
+    arrival=_LANDING,
     candidates=("cone", "paper §III-D: candidates sampled uniformly in a cone around the goal direction"),
     cone_half_angle=(float(np.deg2rad(60.0)), "chosen: ±60°, close to the authors' outer ring (56.3°)"),
     n_candidates=(37, "chosen: 37 directions on the cone, as many as the authors' axis and 3 rings of 12"),
@@ -364,6 +374,7 @@ AUTHORS_2D = StudyPreset.of(
     update_order=("update-then-act", _AUTHORS + "the belief is updated first; the robot acts on the updated one"),
     belief_floor=(1e-100, _AUTHORS + "log b ← log(b + 1e-100) + β_r R before normalising"),
     floor_kind=("additive", _AUTHORS + "see belief_floor"),
+    arrival=("none", _AUTHORS + "always Eq. 8 over the full-speed candidates, also next to θ*"),
     candidates=("cone", _AUTHORS + "11 angles evenly in ±1.0 rad around the direction to θ* (a 2D cone)"),
     cone_half_angle=(1.0, _AUTHORS + "±1.0 rad"),
     n_candidates=(11, _AUTHORS + "11 angles"),
@@ -403,6 +414,7 @@ AUTHORS_CR5 = StudyPreset.of(
     update_order=("update-then-act", _AUTHORS + "the belief is updated first; the robot acts on the updated one"),
     belief_floor=(1e-100, _AUTHORS + "log b ← log(b + 1e-100) + β_r R before normalising"),
     floor_kind=("additive", _AUTHORS + "see belief_floor"),
+    arrival=("none", _AUTHORS + "always Eq. 8 over the full-speed candidates, also next to θ*"),
     candidates=("rings", _AUTHORS + "the unit axis toward θ*, then 3 rings of 12 around it (first strict max wins)"),
     cone_half_angle=(float(np.arctan(1.5)), _AUTHORS + "outer ring at lateral offset 1.5 (56.3°); rings at 0.5, 1, 1.5"),
     n_candidates=(37, _AUTHORS + "37 directions: the axis and 3 rings of 12"),
