@@ -33,9 +33,11 @@ def timed(fn):
 
 def whole_command() -> str:
     """``python -m lsa.fit cr5`` in a fresh process, wall time and its CPU time (its compiled code cached)."""
-    folder = str(paperdata.default_data_dir())
+    folder = paperdata.default_data_dir()
+    if folder is None:
+        raise SystemExit("bench_fit: the published CR5 logs are not found: set LSA_CR5_DATA (see the docstring)")
     with tempfile.TemporaryDirectory() as tmp:
-        command = [sys.executable, "-m", "lsa.fit", "cr5", "--data", folder, "--out", f"{tmp}/fit.csv"]
+        command = [sys.executable, "-m", "lsa.fit", "cr5", "--data", str(folder), "--out", f"{tmp}/fit.csv"]
         subprocess.run(command, check=True, capture_output=True)  # compile / load the kernels once
         before = os.times()
         _, seconds = timed(lambda: subprocess.run(command, check=True, capture_output=True))
