@@ -88,13 +88,14 @@ PARALLEL_FROM = 64  # trials; a parallel launch costs more than it saves below t
 CHUNKS = 64  # a batch's steps in this many runs (a fixed count: results never depend on the threads)
 # What the engine follows of a preset's options; any other value is refused by name.
 FOLLOWS = {"normaliser": ("actions",), "update_order": ("act-then-update",), "candidates": ("cone",),
-           "floor_kind": ("mix",), "stick_mapping": ("radial",), "wait_for_input": (False,)}
+           "floor_kind": ("mix",), "stick_mapping": ("radial",), "wait_for_input": (False,), "arrival": ("land", "none")}
 
 # The system's scalars (Eqs. 2, 4, 5, 8, 10-13, the world) and the suite's two measure thresholds, one tuple
 # for the kernels: dt is the control period, h_reward Eq. 5's Δt in the belief, h_judge and beta_judge Eq. 7's,
 # h_q Eq. 9's look-ahead.
 Params = namedtuple("Params", "beta_r lambda_e dt q_unit beta_base beta_min b_thresh d_min d_max eps floor vmax "
-                              "goal_radius timeout observer_sure max_changes h_reward h_judge beta_judge h_q")
+                              "goal_radius timeout observer_sure max_changes h_reward h_judge beta_judge h_q "
+                              "landing_reach")
 # Participant scalars (lsa.sim.participants.SimulatedParticipant).
 Person = namedtuple("Person", "lag keep shock_gain direction_sd magnitude magnitude_sd dead_zone observer_floor "
                               "answer_confidence")
@@ -126,7 +127,8 @@ def params(preset: StudyPreset, observer_sure: float = 0.8, max_changes: int = 3
     return Params(preset.beta_r, preset.lambda_e, preset.dt, preset.q_unit, preset.beta_base, preset.beta_min,
                   preset.b_thresh, preset.d_min, preset.d_max, preset.eps, preset.belief_floor, preset.vmax,
                   preset.goal_radius, preset.timeout, observer_sure, max_changes, preset.h_reward,
-                  preset.h_legibility, beta_judge, preset.h_q)
+                  preset.h_legibility, beta_judge, preset.h_q,
+                  preset.vmax * preset.h_q if preset.arrival == "land" else -1.0)  # as LegiblePolicy.landing_reach
 
 
 def ideal_observer(preset: StudyPreset) -> UserModel:

@@ -216,8 +216,14 @@ def act_kernel(local, frame, s, goal, target, rel, before, judge_log_z, lam, p, 
     three = s.shape[0] == 3
     best_score, best_leg = -math.inf, 0.0
     rx, ry, rz = rel[0], rel[1], rel[rel.shape[0] - 1]
-    for k in range(local.shape[0]):
-        cx, cy, cz, speed = candidate_kernel(local, k, frame, three)
+    landing = before[target] <= p.landing_reach  # θ* within one look-ahead: A_R is the one move onto it
+    for k in range(1 if landing else local.shape[0]):
+        if landing:
+            h = p.h_q
+            cx, cy, cz = rx[target] / h, ry[target] / h, rz[target] / h
+            speed = math.sqrt(cx * cx + cy * cy + (cz * cz if three else 0.0))
+        else:
+            cx, cy, cz, speed = candidate_kernel(local, k, frame, three)
         for g in range(log_prob.shape[0]):  # log_prob_kernel's pass, written out (see the docstring)
             dot = cx * rx[g] + cy * ry[g]
             if three:
