@@ -12,7 +12,7 @@ NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 LSA_CR5_DATA ?= $(abspath $(firstword $(wildcard data/external/cr5-study ../shared/paper-data/cr5-study)))
 export LSA_CR5_DATA
 
-.PHONY: help setup test lint notebooks lab study lock data reproduce book fetch-paper-data bench clean hub-proxy hub test-hub
+.PHONY: help setup test test-fast lint notebooks lab study lock data reproduce book fetch-paper-data bench clean hub-proxy hub test-hub
 
 help: ## list every target
 	@grep -E '^[a-zA-Z_-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-18s %s\n", $$1, $$2}'
@@ -39,13 +39,18 @@ lint: $(STAMP) ## ruff over lsa, tests, benchmarks and notebooks
 
 # The small synthetic cohorts the notebooks read are simulated once, first, into one output folder that the
 # browser tests' JupyterLab and nbval share; then both pytest runs spread their files over both cores
-# (--dist loadfile keeps each file, and so each module-scoped server or notebook, on one worker).
+# (--dist loadfile keeps each file, and so each module-scoped server or notebook, on one worker; for the tests,
+# loadgroup does the same with the units tests/conftest.py names, longest first, and both JupyterLab files on one).
 XDIST := -n 2 --dist loadfile
+TEST_XDIST := -n 2 --dist loadgroup --no-loadscope-reorder
 test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval (the class server has its own: test-hub)
 	out=$$(mktemp -d) && \
 	LSA_FAST=1 LSA_OUT=$$out $(PY) -c 'from lsa.study.cohorts import study_data; study_data("plane"); study_data("cr5")' && \
-	LSA_TEST_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(XDIST) --doctest-modules --ignore=tests/test_hub.py lsa tests && \
+	LSA_TEST_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(TEST_XDIST) --doctest-modules --ignore=tests/test_hub.py lsa tests && \
 	LSA_FAST=1 LSA_HEADLESS=1 LSA_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(XDIST) --nbval-lax --nbval-current-env notebooks
+
+test-fast: $(STAMP) ## the fast tests alone, without the end-to-end ones (servers, browsers, kernels, clusters): -m "not e2e"
+	$(PY) -m pytest -q -p no:cacheprovider $(TEST_XDIST) --doctest-modules -m "not e2e" --ignore=tests/test_hub.py lsa tests
 
 notebooks: $(STAMP) ## re-execute notebooks (fast mode) and store the key-number outputs nbval checks
 	$(LSA) notebooks refresh

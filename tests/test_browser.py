@@ -97,18 +97,7 @@ def running_lab():
         yield {"url": url, "token": token, "logs": work / "logs", "artifacts": artifacts, "log": work / "lab.log"}
 
 
-@pytest.fixture(scope="module")
-def lab():
-    with running_lab() as served:
-        yield served
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with sync_playwright() as pw:
-        b = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=FLAGS)
-        yield b
-        b.close()
+# The fixtures ``lab`` (one JupyterLab per worker) and ``browser`` are tests/conftest.py's.
 
 
 def _open(browser, lab, notebook: str):
@@ -190,16 +179,31 @@ def _run_last_cell(page) -> None:
                              window.jupyterapp.commands.execute('notebook:run-cell'); }""")
 
 
-def _hold_until(page, key: str, done, seconds: float = 60.0) -> bool:
-    """Hold ``key`` until ``done()`` or ``seconds`` pass; whether it came true."""
-    page.keyboard.down(key)
+def _hold_until(page, keys: str | tuple[str, ...], done, seconds: float = 60.0) -> bool:
+    """Hold ``keys`` (one or several) until ``done()`` or ``seconds`` pass; whether it came true."""
+    keys = (keys,) if isinstance(keys, str) else keys
+    for key in keys:
+        page.keyboard.down(key)
     try:
         deadline = time.time() + seconds
         while not done() and time.time() < deadline:
             time.sleep(0.25)
         return bool(done())
     finally:
-        page.keyboard.up(key)
+        for key in keys:
+            page.keyboard.up(key)
+
+
+def _to_goal(page) -> tuple[str, str]:
+    """The keys that steer the plane trial under way on to the goal its instruction names: right, with up for Goal 0
+    (above the start on screen) or down for Goal 1. Right alone, held from the midpoint pause, leaves some λ = 5
+    trials in the other goal's region, which ends no trial, until the 60 s timeout; with the second key every
+    condition ends at its goal (within 17 simulated seconds over 20 seeds each), so the trial ends the same way,
+    and soon, whichever order the session's fresh seed gives."""
+    message = page.locator(".lsa-study-message", has_text="move to Goal")
+    message.wait_for(timeout=15_000)
+    goal = int(re.search(r"move to Goal (\d)", message.inner_text()).group(1))
+    return "ArrowRight", ("ArrowUp", "ArrowDown")[goal]
 
 
 def play_study_trial(page, participant: str, record: Path, shots: Path, prefix: str = "") -> dict:
@@ -210,6 +214,7 @@ def play_study_trial(page, participant: str, record: Path, shots: Path, prefix: 
     page.locator(".lsa-study-begin").click()
     page.locator(".lsa-study-go").click()
     page.locator(".lsa-study-view .lsa-keys-pad:focus").wait_for(timeout=10_000)
+    to_goal = _to_goal(page)
     submit = page.locator(".lsa-q-submit")
     assert _hold_until(page, "ArrowRight", submit.is_visible, 30.0), "the trial never reached its pause"
     page.screenshot(path=shots / f"{prefix}04-midpoint-questions.png")
@@ -218,7 +223,7 @@ def play_study_trial(page, participant: str, record: Path, shots: Path, prefix: 
     page.locator(".lsa-q-submit:enabled").wait_for(timeout=5_000)
     submit.click()
     page.locator(".lsa-study-view .lsa-keys-pad:focus").wait_for(timeout=10_000)
-    assert _hold_until(page, "ArrowRight", record.exists), f"the finished trial was not logged to {record}"
+    assert _hold_until(page, to_goal, record.exists), f"the finished trial was not logged to {record}"
     page.screenshot(path=shots / f"{prefix}05-trial-logged.png")
     return json.loads(record.read_text())
 
@@ -289,6 +294,7 @@ def test_plane_study_in_the_browser(browser, lab):
     assert page.locator(".lsa-study-begin").is_disabled(), "Begin must be locked while a session runs"
     study_keys = page.locator(".lsa-study-view .lsa-keys-pad:focus")
     study_keys.wait_for(timeout=10_000)  # Start trial hands the keyboard to the view
+    to_goal = _to_goal(page)
     page.mouse.move(5, 600)  # the pointer nowhere near the view: the keys still steer
     submit = page.locator(".lsa-q-submit")
     assert _hold_until(page, "ArrowRight", submit.is_visible, 30.0), "the trial never reached its pause"
@@ -302,7 +308,7 @@ def test_plane_study_in_the_browser(browser, lab):
     submit.click()
     study_keys.wait_for(timeout=10_000)  # and back to the view once the questions are answered
     record = lab["logs"] / "plane" / "P801" / "trial-001.json"
-    assert _hold_until(page, "ArrowRight", record.exists), "the finished trial was not logged"
+    assert _hold_until(page, to_goal, record.exists), "the finished trial was not logged"
     saved = page.locator(".lsa-study-saved", has_text="Trial 1 of 18 saved")
     saved.wait_for(timeout=10_000)
     time.sleep(3)  # the next trial's instructions are up, and the saved line is still there
@@ -497,6 +503,7 @@ def test_participant_app_in_voila_from_the_form_to_the_saved_log(browser):
         page.locator(".lsa-study-go").click()
         keys = page.locator(".lsa-study-view .lsa-keys-pad:focus")
         keys.wait_for(timeout=10_000)
+        to_goal = _to_goal(page)
         submit = page.locator(".lsa-q-submit")
         assert _hold_until(page, "ArrowRight", submit.is_visible, 30.0), "the trial never reached its pause"
         page.screenshot(path=shots / "11-voila-question.png")
@@ -505,7 +512,7 @@ def test_participant_app_in_voila_from_the_form_to_the_saved_log(browser):
         submit.click()
         keys.wait_for(timeout=10_000)
         record = root / "plane" / "P901" / "trial-001.json"
-        assert _hold_until(page, "ArrowRight", record.exists), "the finished trial was not logged"
+        assert _hold_until(page, to_goal, record.exists), "the finished trial was not logged"
         page.locator(".lsa-study-saved", has_text="Trial 1 of 6 saved").wait_for(timeout=10_000)
         page.screenshot(path=shots / "12-voila-saved.png")
         logged = json.loads(record.read_text())

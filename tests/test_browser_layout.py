@@ -4,7 +4,7 @@ and keys, resume codes, and bad input answered on the page.
 Layouts are judged from the DOM: during play the whole view, and at a question every question and its button, lie
 inside the visible area, and no label or button text is cut off or runs past the window's edge. Screenshots of
 each state at 1280 × 720 and 1920 × 1080 go to the artifacts folder (``$LSA_BROWSER_SHOTS`` to keep them). The
-browser, the servers and the skip rule are tests/test_browser.py's.
+servers and the skip rule are tests/test_browser.py's; the browser and the shared JupyterLab are tests/conftest.py's.
 """
 
 from __future__ import annotations
@@ -18,24 +18,17 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import test_browser as tb
-from test_browser import FAKE_GAMEPAD, _artifacts, _hold_until, pytestmark, run_all, running_study  # noqa: F401
+from test_browser import (  # noqa: F401
+    FAKE_GAMEPAD,
+    _artifacts,
+    _hold_until,
+    _to_goal,
+    pytestmark,
+    run_all,
+    running_study,
+)
 
 import lsa
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with tb.sync_playwright() as pw:
-        chromium = pw.chromium.launch(executable_path=tb.CHROMIUM, headless=True, args=tb.FLAGS)
-        yield chromium
-        chromium.close()
-
-
-@pytest.fixture(scope="module")
-def lab():
-    with tb.running_lab() as served:
-        yield served
 
 SIZES = ((1280, 720), (1920, 1080))
 
@@ -139,6 +132,7 @@ def test_plane_app_at_laptop_and_desktop_sizes_and_resume_needs_the_code(browser
         code = _resume_code(page)
         page.locator(".lsa-study-go").click()
         page.locator(".lsa-study-view .lsa-keys-pad:focus").wait_for(timeout=10_000)
+        to_goal = _to_goal(page)
         page.keyboard.down("ArrowRight")
         time.sleep(1.0)
         check_layout(page, shots, "21-voila-plane-play", PLAY)
@@ -149,8 +143,10 @@ def test_plane_app_at_laptop_and_desktop_sizes_and_resume_needs_the_code(browser
         page.locator(".lsa-q-goal button", has_text="Goal 1").click()
         page.locator(".lsa-q-submit:enabled").wait_for(timeout=5_000)
         submit.click()
+        # keys pressed before the view has the keyboard back never reach it (the robot alone then ran the trial out)
+        page.locator(".lsa-study-view .lsa-keys-pad:focus").wait_for(timeout=10_000)
         record = root / "plane" / "P951" / "trial-001.json"
-        assert _hold_until(page, "ArrowRight", record.exists), "the finished trial was not logged"
+        assert _hold_until(page, to_goal, record.exists), "the finished trial was not logged"
         saved = record.read_bytes()
 
         # another person, a fresh page: P951's session opens with neither a ticked box nor a wrong code

@@ -5,6 +5,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import lsa
+from lsa.core.model import update_belief_kernel
 
 coord = st.floats(-1000, 1000, allow_nan=False)
 settings.register_profile("lsa", deadline=None, max_examples=60)
@@ -19,14 +20,23 @@ def test_belief_stays_a_finite_distribution_over_1e5_random_updates():
     rng = np.random.default_rng(0)
     model = _model()
     goals = rng.uniform(0, 800, (3, 2))
-    b = np.full(3, 1 / 3)
-    for i in range(100_000):
+    n = 100_000
+    states, pushes = np.empty((n, 2)), np.empty((n, 2))
+    for i in range(n):
         # every tenth state sits exactly on a goal, where distances vanish
-        s = goals[i % 3] if i % 10 == 0 else rng.uniform(-100, 900, 2)
-        a = rng.normal(0, 40, 2) * rng.choice([0.0, 1.0, 10.0])
-        b = lsa.update_belief(b, model, a, s, goals)
+        states[i] = goals[i % 3] if i % 10 == 0 else rng.uniform(-100, 900, 2)
+        pushes[i] = rng.normal(0, 40, 2) * rng.choice([0.0, 1.0, 10.0])
+    # Eq. 2's likelihoods do not depend on the belief, so Eq. 4 scores all updates in batches (the same bits as one
+    # call each, checked below); the 1e5 updates then chain one by one through update_belief's own kernel
+    log_pi = np.concatenate([model.log_prob(pushes[i:i + 5000], states[i:i + 5000], goals)
+                             for i in range(0, n, 5000)])
+    b = np.full(3, 1 / 3)
+    for i in range(n):
+        prior, b = b, update_belief_kernel(b, log_pi[i], 1e-6, "mix")  # update_belief's default floor
         if not (np.all(np.isfinite(b)) and np.all(b >= 1e-6) and abs(b.sum() - 1) < 1e-9):
-            raise AssertionError(f"belief {b} after update {i} (s={s}, a={a})")
+            raise AssertionError(f"belief {b} after update {i} (s={states[i]}, a={pushes[i]})")
+        if i % 50 == 0:  # every 50th update through the public function, input checks included: the same bits
+            assert np.array_equal(lsa.update_belief(prior, model, pushes[i], states[i], goals), b), i
 
 
 @given(b=st.floats(0, 1), d=st.floats(0, 5000), base=st.floats(0, 1), lo=st.floats(0, 1),
