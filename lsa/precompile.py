@@ -3,7 +3,7 @@
 Run by ``make setup`` and when the class server starts (``lsa.sim.cache`` says where the folder
 is and how a student's kernel reads it). Compiles what a synthetic cohort, a sweep and the
 what-if apps run (both studies, over all cores and on one thread), then marks the folder
-complete; quick when it already is. Other engines (``Engine.step``, ``lsa.sim.batch``, the
+complete; quick when it already is. The rest of the engine (``Engine.step`` and its thin wrapper ``lsa.sim.batch``, the
 fitting stack) still compile on first use.
 """
 

@@ -6,5 +6,5 @@ One naming rule for every equation: ``name`` is the checked function a user call
 (it validates shapes, ranges and finiteness and names any bad value), and
 ``name_kernel`` is the same equation on inputs already checked, for callers that
 checked once (``SharedAutonomy.step``, the simulated participant). The compiled
-engine (``lsa.sim.batch``) names the kernel each of its functions mirrors.
+engine (``lsa.sim.engine``, its stages in ``lsa.sim.kernels``) names the function each stage mirrors.
 """

@@ -24,8 +24,8 @@ The model, in the order it acts each control period:
    * ``push``: otherwise it pushes toward its goal with noise.
    Each frame's mode is logged in the frame table (``sim_mode``), with o(θ).
    The stick's noise comes from a stream of its own per trial (``stick_noise``), so a
-   trial's noise does not depend on what earlier trials drew: the batched engine
-   (``lsa.sim.batch``) runs all trials at once on the very same draws.
+   trial's noise does not depend on what earlier trials drew: the compiled engine
+   (``lsa.sim.engine``) runs all trials at once on the very same draws.
 4. **Answers** at the 50 % pause come from the observer: "understood" when its most
    likely robot goal is its own with o ≥ ``answer_confidence``; the inferred goal
    is argmax o.
