@@ -8,7 +8,7 @@ installed from the same ``environment.lock``). Results come back in grid order,
 so the same call gives the same table wherever it runs.
 
     >>> from lsa.sim.sweep import sweep
-    >>> table = sweep({"lam": [0.0, 5.0]}, seeds=[1], participants=2, progress=False)
+    >>> table = sweep({"lam": [0.0, 5.0]}, seeds=[1], participants=2, workers=0, progress=False)  # 0: no processes
     >>> table[["lam", "seed", "n_participants"]].values.tolist()
     [[0.0, 1.0, 2.0], [5.0, 1.0, 2.0]]
 
