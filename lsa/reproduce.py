@@ -28,9 +28,10 @@ from lsa.stats import analysis, paperdata, reported
 from lsa.study import cohorts
 
 BUILD = paths.ROOT / "build" / "notebooks"
-# Notebook run times, longest first (make reproduce on 2 cores; see benchmarks/README.md): the order they start in
-LONGEST_FIRST = ("11-open-questions.ipynb", "08-simulated-participants.ipynb", "09-paper-and-code.ipynb",
-                 "07-what-if.ipynb", "10-learning-from-logs.ipynb")
+# The order they start in, longest first, as make reproduce timed them on a fresh clone of 6159140 (2-core EPYC,
+# idle): 10 231 s, 11 188 s, 08 177 s, 09 150 s, 07 74 s; the rest under 20 s each
+LONGEST_FIRST = ("10-learning-from-logs.ipynb", "11-open-questions.ipynb", "08-simulated-participants.ipynb",
+                 "09-paper-and-code.ipynb", "07-what-if.ipynb")
 # What each notebook reads that may be absent, and how to get it.
 NEEDS = {name: ("the authors' published CR5 logs", paperdata.default_data_dir, "make fetch-paper-data")
          for name in ("06-cr5-analysis.ipynb", "08-simulated-participants.ipynb", "09-paper-and-code.ipynb",
