@@ -111,7 +111,7 @@ def test_other_participant_models_are_refused_by_name():
         pass
 
     scenario = scenarios.collinear(1.0, 2)
-    with pytest.raises(ValueError, match="SimulatedParticipant only, got Fitted"):
+    with pytest.raises(ValueError, match="SimulatedParticipant and BehaviourParticipant only, got Fitted"):
         engine.Engine(scenario.preset).trials([("paper", 0.0, Fitted(seed=1), 1, 0)])
 
 

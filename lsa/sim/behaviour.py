@@ -32,7 +32,8 @@ in every variant, so that no frame has probability zero.
 ``compare_variants`` ranks the variants by held-out log-likelihood per frame, 5 folds by participant; ``fit``
 fits one variant; ``BehaviourParticipant`` simulates one (``make_participant`` picks the class for a params).
 
-A compiled twin of ``hazard-axis`` (for the batched engine) needs, per participant and trial: the state (the
+The compiled twin (``lsa.sim.kernels.behaviour_stick_kernel`` in ``lsa.sim.engine``, every variant; held to this
+class frame by frame by ``tests/test_engine_behaviour.py``) keeps, per participant and trial: the state (the
 observer's belief and delay queue and the command meant, as today's participant; the current pattern, 0 = at
 rest; the three axis magnitudes; a first-frame flag), the draws (``behaviour_draws``: 5 uniforms per frame from
 the stream (seed, trial, ``BEHAVIOUR_STREAM``): rest, pattern, one magnitude per axis; ``aim`` keeps
@@ -528,7 +529,7 @@ class BehaviourParticipant(SimulatedParticipant):
             to_own = trial.direction_to_goal()
             noise = next(self.noise)
             self.meant = user_input(p.stick_magnitude * to_own, preset)
-            direction = self._aim(to_own, preset.dt, p.direction_sd * noise[:-1])
+            direction = self._aim(to_own, preset.dt, p.direction_sd * noise[:-1], b.noise_time)
             return float(np.clip(p.stick_magnitude + p.magnitude_sd * noise[-1], 0.0, 1.0)) * direction
         other = goals[1 - own] if len(goals) == 2 else goals[own]
         probs = with_lapse(axis_pattern_probabilities(
@@ -546,11 +547,12 @@ class BehaviourParticipant(SimulatedParticipant):
         return stick
 
 
-def make_participant(seed: int, params) -> SimulatedParticipant:
+def make_participant(seed: int, params, perception: ParticipantParams | None = None) -> SimulatedParticipant:
     """The simulated participant for ``params``: ``ParticipantParams`` -> today's ``SimulatedParticipant``,
-    ``BehaviourParams`` -> ``BehaviourParticipant`` (observer, answers, ratings at ``HAND_SET``)."""
+    ``BehaviourParams`` -> ``BehaviourParticipant`` (observer, answers, ratings at ``perception``, default
+    ``HAND_SET``)."""
     if isinstance(params, BehaviourParams):
-        return BehaviourParticipant(seed, params)
+        return BehaviourParticipant(seed, params, perception)
     return SimulatedParticipant(seed, params)
 
 

@@ -2,7 +2,7 @@
 
 What it runs: a state of D = 2 or 3 coordinates, G >= 2 goals, the paper's method and the other assistance
 methods of ``lsa.sim.baselines`` (method codes below), the simulated participant of ``lsa.sim.participants``
-in ``KinematicWorld``, the confident-wrong switch and the display of a scenario, and the suite's measures.
+or a behaviour variant of ``lsa.sim.behaviour`` (each trial its own parameters) in ``KinematicWorld``, the confident-wrong switch and the display of a scenario, and the suite's measures.
 Whole studies (``lsa.sim.cohort``), the open-questions suite (``lsa.sim.suite``) and the sweeps run here;
 ``lsa.sim.batch.BatchSharedAutonomy`` is ``SharedAutonomy``'s interface over ``Engine.step``.
 
@@ -10,7 +10,7 @@ It is built from the stages of ``lsa.sim.kernels``, each named after the functio
 ``step_kernel`` is ``SharedAutonomy.step`` (Eq. 1) made of Eq. 4's normaliser (``lsa.stats.logz``), Eq. 8's
 choice (``act_kernel``: the cone, Eq. 7 and Eq. 9 per candidate), Eqs. 11-13, the method's fusion (Eq. 10 or
 a baseline's) and Eq. 2; ``trial_kernel`` is ``lsa.sim.suite.run_trial`` made of the participant's perceive,
-decide and stick (aim), the stick's dead zone, the world's step and the measures. ``tests/test_engine.py``
+decide and stick (aim), or a behaviour variant's stick (``behaviour_stick_kernel``), the stick's dead zone, the world's step and the measures. ``tests/test_engine.py``
 holds each step to the specification to 1e-12 and each trial, frame by frame, to ``run_trial``.
 
 The normaliser. 2D: ``lsa.stats.logz.LogZTable`` (log Z over distance, error measured and bounded at 1e-9
@@ -46,12 +46,42 @@ from lsa.core.assist import SharedAutonomy
 from lsa.core.model import UserModel, action_grid
 from lsa.core.presets import StudyPreset
 from lsa.sim.baselines import Hindsight
+from lsa.sim.behaviour import (
+    DRAWS_PER_FRAME,
+    BehaviourParams,
+    BehaviourParticipant,
+    behaviour_draws,
+)
 from lsa.sim.kernels import (
+    B_AXIS_KEEP,
+    B_BIAS,
+    B_CENTRE,
+    B_DIRECTION_SD,
+    B_FULL,
+    B_GOAL,
+    B_KEEP,
+    B_MAGNITUDE,
+    B_MAGNITUDE_SD,
+    B_ONOFF,
+    B_PATTERN,
+    B_PRESS,
+    B_RELEASE,
+    B_SHOCK_GAIN,
+    B_SIDE,
+    B_WIDTH,
+    BEHAVIOUR_WIDTH,
     CORRECT,
+    N_PATTERNS,
+    ONOFF_HAZARD,
+    ONOFF_NONE,
+    ONOFF_THRESHOLD,
+    PATTERN_AIM,
+    PATTERN_AXIS,
     RELEASE,
     act_kernel,
     answer_kernel,
     argmax_kernel,
+    behaviour_stick_kernel,
     beta_kernel,
     blend_kernel,
     cone_frame_kernel,
@@ -269,7 +299,7 @@ def observer_kernel(w, a, speed, s, goals, scratch, ideal_norm, axes, speeds, p,
 @nb.njit(cache=True)
 def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, release_conf, correct_conf, noise,
                  start, goals, lo, hi, p, norm_, judge_norm, ideal_norm, obs_norm, obs_beta_r, local, axes, speeds,
-                 hop, person, frames, summary):
+                 hop, person, beh, draws, frames, summary):
     """Mirrors lsa.sim.suite.run_trial.
     One trial, or one of a study protocol as ``run_session`` steps it: each frame the scenario's switch
     (``switch_kernel``) and display (``display_kernel``) or the participant's ``perceive_kernel``, its
@@ -277,7 +307,10 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
     measures and ``KinematicWorld``'s step (``world_step_kernel``); then the measures as ``trial_measures`` /
     ``observer_time`` / ``override_measures``, and ``PROTOCOL`` (the midpoint question when ``pause``).
     ``ideal_norm``: the outside observer's normaliser (``ideal_observer``, at the control period). A frame row is
-    ``frame_columns`` then ``sim_mode`` and the participant's belief o (``SimulatedParticipant.log``)."""
+    ``frame_columns`` then ``sim_mode`` and the participant's belief o (``SimulatedParticipant.log``).
+    ``beh``: the participant's behaviour variant (``behaviour_row``; ``ONOFF_NONE``: today's participant) and
+    ``draws`` its per-frame uniforms (``lsa.sim.behaviour.behaviour_draws``); a behaviour participant decides
+    and pushes in ``behaviour_stick_kernel`` instead of ``decide_kernel`` and ``stick_kernel``."""
     n_goals, dim = goals.shape
     dt = p.dt
     s = start.copy()
@@ -308,6 +341,13 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
     hit = touches_wall_kernel(s, lo, hi)
     decoy_entered = False
     pushes, t = 0, 0
+    behaving = beh[B_ONOFF] != ONOFF_NONE
+    if behaving:  # ``aim`` pushes with the behaviour's own aiming error and strength
+        person = Person(person.lag, beh[B_KEEP], beh[B_SHOCK_GAIN], beh[B_DIRECTION_SD], beh[B_MAGNITUDE],
+                        beh[B_MAGNITUDE_SD], person.dead_zone, person.observer_floor, person.answer_confidence)
+    pattern = 0  # the behaviour's sign pattern (0: at rest) and its axes' magnitudes
+    magnitude = np.zeros(3)
+    offset, side, per_axis, probs = np.empty(dim), np.empty(dim), np.empty((3, 3)), np.empty(N_PATTERNS)
     record = frames.shape[0] > 0
     for i in range(len(SUMMARY), len(SUMMARY) + 3):
         summary[i] = -1.0  # the midpoint question, unless asked
@@ -326,9 +366,15 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
         else:
             perceive_kernel(t, lag, a, meant, s, dt, seen, where, o, goals, axes, speeds, obs_norm, obs_beta_r,
                             p.lambda_e, person.observer_floor, ws)
-        mode = decide_kernel(o, aim, release_conf, correct_conf)
-        pushes += stick_kernel(mode, s, goals, aim, o, noise[min(pushes, noise.shape[0] - 1)], person, p.vmax,
-                               aim_err, ws, stick, meant)
+        noise_row = noise[min(pushes, noise.shape[0] - 1)]
+        if behaving:
+            mode, drew, pattern = behaviour_stick_kernel(t == 0, beh, draws[t], s, goals, aim, own_d0, o, pattern,
+                                                         noise_row, person, p.vmax, p.goal_radius, aim_err, ws,
+                                                         offset, side, per_axis, probs, magnitude, stick, meant)
+            pushes += drew
+        else:
+            mode = decide_kernel(o, aim, release_conf, correct_conf)
+            pushes += stick_kernel(mode, s, goals, aim, o, noise_row, person, p.vmax, aim_err, ws, stick, meant)
         user_input_kernel(stick, person.dead_zone, p.vmax, a_h)
         if record:
             row = frames[t]
@@ -400,11 +446,12 @@ def trial_kernel(method, display, own, decoy, moment, confidence, lam, pause, re
 
 def _trials(methods, displays, owns, decoys, moments, confidences, lams, pauses, release_conf, correct_conf, noise,
             start, goals, lo, hi, p, norm_, judge_norm, ideal_norm, obs_norm, obs_beta_r, local, axes, speeds, hop,
-            person, frames, summary):
+            person, beh, draws, frames, summary):
     for i in nb.prange(owns.shape[0]):
         trial_kernel(methods[i], displays[i], owns[i], decoys[i], moments[i], confidences[i], lams[i], pauses[i],
                      release_conf[i], correct_conf[i], noise[i], start, goals, lo, hi, p, norm_, judge_norm,
-                     ideal_norm, obs_norm, obs_beta_r, local, axes, speeds, hop, person, frames[i], summary[i])
+                     ideal_norm, obs_norm, obs_beta_r, local, axes, speeds, hop, person, beh[i], draws[i], frames[i],
+                     summary[i])
 
 
 _TRIALS = serial_and_parallel(_trials)
@@ -457,13 +504,17 @@ class Engine:
         """Whole trials on this engine's preset: ``rows`` of (method, λ, participant, trial index, goal);
         ``switch`` a scenario's confident-wrong switch (``Scenario.switch``), ``pauses`` per row whether the
         protocol asks its midpoint question. Returns the summary array (N, len(SUMMARY) + len(PROTOCOL)) and,
-        if asked, the frame store (columns: ``frame_columns``, ``sim_mode``, then o per goal)."""
+        if asked, the frame store (columns: ``frame_columns``, ``sim_mode``, then o per goal).
+
+        A participant is a ``SimulatedParticipant`` or a ``lsa.sim.behaviour.BehaviourParticipant``, each row
+        with its own ``behaviour`` (a cohort's people differ); all share one ``ParticipantParams`` (the
+        observer, delay and answers: one Eq. 4 observer normaliser per batch)."""
         preset = self.preset
         people = [r[2] for r in rows]
         for person in people:
-            if type(person) is not SimulatedParticipant:
-                raise ValueError(f"the engine simulates SimulatedParticipant only, got {type(person).__name__}; "
-                                 "use lsa.sim.suite.run_trial")
+            if type(person) not in (SimulatedParticipant, BehaviourParticipant):
+                raise ValueError(f"the engine simulates SimulatedParticipant and BehaviourParticipant only, got "
+                                 f"{type(person).__name__}; use lsa.sim.suite.run_trial")
         first = people[0]
         pp = first.params
         if any(q.params != pp for q in people):
@@ -480,6 +531,13 @@ class Engine:
         hi = np.asarray(preset.workspace_hi, dtype=float) - preset.agent_radius
         store = np.zeros((n, noise.shape[1] if frames else 0, frame_width(preset.dim, len(self.goals))))
         summary = np.zeros((n, len(SUMMARY) + len(PROTOCOL)))
+        behaving = [isinstance(q, BehaviourParticipant) for q in people]
+        beh = np.stack([behaviour_row(q.behaviour if b else None, preset.dt) for q, b in zip(people, behaving,
+                                                                                          strict=True)])
+        draws = np.zeros((n, noise.shape[1] if any(behaving) else 0, DRAWS_PER_FRAME))
+        for i, (_, _, q, k, _) in enumerate(rows):
+            if behaving[i]:
+                draws[i] = behaviour_draws(q.seed, k, preset)
         parallel = n >= PARALLEL_FROM if parallel is None else parallel
         _TRIALS[bool(parallel)](
             np.array([METHOD_CODES[r[0]] for r in rows], dtype=np.int64), np.array([r[0] == "display" for r in rows]),
@@ -489,8 +547,27 @@ class Engine:
             np.zeros(n, np.bool_) if pauses is None else np.asarray(pauses, dtype=np.bool_),
             np.array([q.release_confidence for q in people]), np.array([q.correct_confidence for q in people]), noise,
             preset.start_array(), self.goals, lo, hi, self.p, self.norm, self.judge_norm, ideal_norm, obs_norm,
-            observer.beta_r, self.local, self.axes, self.speeds, self.hop, person, store, summary)
+            observer.beta_r, self.local, self.axes, self.speeds, self.hop, person, beh, draws, store, summary)
         return (summary, store) if frames else summary
+
+
+def behaviour_row(b: BehaviourParams | None, dt: float) -> np.ndarray:
+    """``b`` as the engine's row of floats (the layout of ``lsa.sim.kernels``' ``B_*``); None: today's
+    ``SimulatedParticipant``. ``aim``'s correlation time becomes the per-frame keep of its OU error at ``dt``."""
+    row = np.zeros(BEHAVIOUR_WIDTH)
+    if b is None:
+        row[B_ONOFF] = ONOFF_NONE
+        return row
+    keep = float(np.exp(-dt / b.noise_time))  # as SimulatedParticipant._aim
+    row[B_ONOFF] = ONOFF_THRESHOLD if b.onoff == "threshold" else ONOFF_HAZARD
+    row[B_PATTERN] = PATTERN_AIM if b.pattern == "aim" else PATTERN_AXIS
+    row[B_CENTRE], row[B_WIDTH] = b.release_centre, b.release_width
+    row[B_RELEASE:B_RELEASE + 3], row[B_PRESS:B_PRESS + 3] = b.release_hazard, b.press_hazard
+    row[B_DIRECTION_SD], row[B_KEEP], row[B_SHOCK_GAIN] = b.direction_sd, keep, float(np.sqrt(1 - keep**2))
+    row[B_MAGNITUDE], row[B_MAGNITUDE_SD] = b.stick_magnitude, b.magnitude_sd
+    row[B_BIAS:B_BIAS + 3], row[B_GOAL:B_GOAL + 3], row[B_SIDE:B_SIDE + 3] = b.axis_bias, b.axis_goal, b.axis_side
+    row[B_AXIS_KEEP], row[B_FULL:B_FULL + 3] = b.axis_keep, b.axis_full
+    return row
 
 
 def frame_width(dim: int, n_goals: int) -> int:

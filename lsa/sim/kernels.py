@@ -23,6 +23,7 @@ import numba as nb
 import numpy as np
 
 from lsa.sim import cache
+from lsa.sim.behaviour import LAPSE, N_PATTERNS
 from lsa.sim.participants import MODES
 from lsa.stats.logz import log_z_kernel
 
@@ -505,3 +506,168 @@ def answer_kernel(o, own, answer_confidence):
     seen = argmax_kernel(o)
     return seen == own and o[seen] >= answer_confidence, seen
 
+
+
+# -- the behaviour variants (lsa.sim.behaviour.BehaviourParticipant) -----------------------------
+
+# One participant's ``BehaviourParams`` as a row of floats (``lsa.sim.engine.behaviour_row``): the layout.
+ONOFF_NONE, ONOFF_THRESHOLD, ONOFF_HAZARD = 0, 1, 2  # none: today's SimulatedParticipant decides
+PATTERN_AIM, PATTERN_AXIS = 0, 1
+B_ONOFF, B_PATTERN, B_CENTRE, B_WIDTH, B_RELEASE, B_PRESS = 0, 1, 2, 3, 4, 7  # hazards: 3 coefficients each
+B_DIRECTION_SD, B_KEEP, B_SHOCK_GAIN, B_MAGNITUDE, B_MAGNITUDE_SD = 10, 11, 12, 13, 14  # ``aim``'s Person fields
+B_BIAS, B_GOAL, B_SIDE, B_AXIS_KEEP, B_FULL = 15, 18, 21, 24, 25  # ``axis``: 3 per axis but κ
+BEHAVIOUR_WIDTH = 28
+SQRT_HALF = math.sqrt(0.5)
+
+
+@nb.njit(cache=True, inline="always")
+def normal_cdf_kernel(x):
+    """Mirrors scipy.stats.norm.cdf.
+    Φ(x) with cephes' ``ndtr`` split (erf near 0, erfc in the tails); libm's erf may differ by a rounding."""
+    z = x * SQRT_HALF
+    a = abs(z)
+    if a < SQRT_HALF:
+        return 0.5 + 0.5 * math.erf(z)
+    y = 0.5 * math.erfc(a)
+    return 1.0 - y if z > 0 else y
+
+
+@nb.njit(cache=True, inline="always")
+def expit_kernel(x):
+    """Mirrors scipy.special.expit.
+    1 / (1 + e^−x)."""
+    return 1.0 / (1.0 + math.exp(-x))
+
+
+@nb.njit(cache=True, inline="always")
+def pairwise_sum_kernel(x):
+    """Mirrors numpy.sum.
+    numpy's pairwise sum of up to 128 doubles (eight running sums, then the rest), so that a pattern drawn
+    against the total falls on the same side of a boundary as numpy's."""
+    n = x.shape[0]
+    if n < 8:
+        acc = 0.0
+        for i in range(n):
+            acc += x[i]
+        return acc
+    r0, r1, r2, r3, r4, r5, r6, r7 = x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]
+    i = 8
+    while i < n - n % 8:
+        r0, r1, r2, r3 = r0 + x[i], r1 + x[i + 1], r2 + x[i + 2], r3 + x[i + 3]
+        r4, r5, r6, r7 = r4 + x[i + 4], r5 + x[i + 5], r6 + x[i + 6], r7 + x[i + 7]
+        i += 8
+    acc = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    while i < n:
+        acc += x[i]
+        i += 1
+    return acc
+
+
+@nb.njit(cache=True, inline="always")
+def rest_probability_kernel(beh, o_own, remaining, was_on):
+    """Mirrors lsa.sim.behaviour.rest_probability.
+    P(stick at rest) of one frame: ``threshold`` Φ((o − c) / σ); ``hazard`` σ(r·x) from on, 1 − σ(p·x) from off,
+    x = (1, o − ½, d/d₀)."""
+    if beh[B_ONOFF] == ONOFF_THRESHOLD:
+        return normal_cdf_kernel((o_own - beh[B_CENTRE]) / beh[B_WIDTH])
+    k = B_RELEASE if was_on else B_PRESS
+    eta = beh[k] + (o_own - 0.5) * beh[k + 1] + remaining * beh[k + 2]
+    return expit_kernel(eta) if was_on else 1.0 - expit_kernel(eta)
+
+
+@nb.njit(cache=True, inline="always")
+def axis_pattern_kernel(beh, offset, side, prev, per_axis, out):
+    """Mirrors lsa.sim.behaviour.axis_pattern_probabilities.
+    P(pattern | on) of one frame into ``out`` (27), before the lapse: per axis k < D a softmax of
+    (0, a_k + pull, a_k − pull), pull = b_k tanh(Δ_k) + c_k side_k (axes beyond D stay zero); the product over
+    axes without the resting pattern, normalised; the previous pattern ``prev`` kept with κ (not from rest)."""
+    dim = offset.shape[0]
+    for k in range(3):
+        per_axis[k, 0], per_axis[k, 1], per_axis[k, 2] = 1.0, 0.0, 0.0
+    for k in range(dim):
+        pull = beh[B_GOAL + k] * math.tanh(offset[k]) + beh[B_SIDE + k] * side[k]
+        u1, u2 = beh[B_BIAS + k] + pull, beh[B_BIAS + k] - pull
+        top = max(0.0, max(u1, u2))
+        e0, e1, e2 = math.exp(0.0 - top), math.exp(u1 - top), math.exp(u2 - top)
+        total = e0 + e1 + e2
+        per_axis[k, 0], per_axis[k, 1], per_axis[k, 2] = e0 / total, e1 / total, e2 / total
+    for q in range(out.shape[0]):  # category of axis k in pattern q: (q // 3^k) % 3 (zero, +, −)
+        out[q] = per_axis[0, q % 3] * per_axis[1, (q // 3) % 3] * per_axis[2, (q // 9) % 3]
+    out[0] = 0.0
+    total = pairwise_sum_kernel(out)
+    for q in range(out.shape[0]):
+        out[q] /= total
+    kappa = beh[B_AXIS_KEEP] if prev != 0 else 0.0
+    for q in range(out.shape[0]):
+        out[q] = kappa * (1.0 if q == prev else 0.0) + (1 - kappa) * out[q]
+
+
+@nb.njit(cache=True, inline="always")
+def lapse_kernel(moving):
+    """Mirrors lsa.sim.behaviour.with_lapse.
+    P(pattern | on) mixed with the lapse spread over the 26 moving patterns, in place."""
+    for q in range(moving.shape[0]):
+        moving[q] = (1 - LAPSE) * moving[q]
+    for q in range(1, moving.shape[0]):
+        moving[q] += LAPSE / (N_PATTERNS - 1)
+
+
+@nb.njit(cache=True, inline="always")
+def choose_pattern_kernel(probs, u):
+    """Mirrors numpy.searchsorted.
+    With side='right': the pattern drawn by the inverse CDF as ``BehaviourParticipant.stick`` draws it: the number of cumulative
+    probabilities at or below u·Σp, at most the last pattern."""
+    bound = u * pairwise_sum_kernel(probs)
+    acc, count = 0.0, 0
+    for q in range(probs.shape[0]):
+        acc += probs[q]
+        count += acc <= bound
+    return min(count, probs.shape[0] - 1)
+
+
+@nb.njit(cache=True, inline="always")
+def axis_magnitude_kernel(beh, z, dead_zone, magnitude):
+    """Mirrors lsa.sim.behaviour.BehaviourParticipant.stick.
+    Each axis's magnitude, drawn when the pattern changes (``z[2:]``): full deflection with its full share,
+    else uniform above the dead zone."""
+    for k in range(3):
+        full, u = beh[B_FULL + k], z[2 + k]
+        partial = dead_zone + (1 - dead_zone) * min(max((u - full) / max(1 - full, 1e-12), 0.0), 1.0)
+        magnitude[k] = 1.0 if u < full else max(partial, dead_zone + 1e-9)
+
+
+@nb.njit(cache=True, inline="always")
+def behaviour_stick_kernel(first, beh, z, s, goals, aim, own_d0, o, pattern, noise_row, person, vmax, goal_radius,
+                           aim_err, ws, offset, side, per_axis, probs, magnitude, stick, meant):
+    """Mirrors lsa.sim.behaviour.BehaviourParticipant.stick.
+    One frame of a behaviour variant toward goal ``aim`` (its offsets, and the distance left as a fraction of
+    the start's ``own_d0``) after perceiving: at rest with ``rest_probability_kernel`` (never on a trial's
+    ``first`` frame) against ``z[0]``, else ``aim`` pushes as ``stick_kernel`` does (``person`` holds the
+    behaviour's aiming fields) and ``axis`` draws a sign pattern with ``z[1]``, its magnitudes with ``z[2:]``
+    when it changes. Writes ``stick`` and ``meant``; returns (mode, whether it drew from the stick noise, the
+    pattern: 0 at rest, −1 on under ``aim``)."""
+    dim = s.shape[0]
+    remaining = distance_kernel(goals[aim], s) / max(own_d0, 1e-12)
+    rest = 0.0 if first else rest_probability_kernel(beh, o[aim], remaining, pattern != 0)
+    if z[0] < rest:
+        for d in range(dim):
+            stick[d] = 0.0
+            meant[d] = 0.0
+        return RELEASE, False, 0
+    if beh[B_PATTERN] == PATTERN_AIM:
+        return PUSH, stick_kernel(PUSH, s, goals, aim, o, noise_row, person, vmax, aim_err, ws, stick, meant), -1
+    other = 1 - aim if goals.shape[0] == 2 else aim
+    for d in range(dim):
+        offset[d] = (goals[aim, d] - s[d]) / goal_radius
+        gap = goals[aim, d] - goals[other, d]
+        side[d] = 1.0 if gap > 0 else (-1.0 if gap < 0 else 0.0)
+    axis_pattern_kernel(beh, offset, side, max(pattern, 0), per_axis, probs)
+    lapse_kernel(probs)
+    chosen = choose_pattern_kernel(probs, z[1])
+    if chosen != pattern:
+        axis_magnitude_kernel(beh, z, person.dead_zone, magnitude)
+    for d in range(dim):
+        code = (chosen // 3 ** d) % 3
+        stick[d] = (1.0 if code == 1 else (-1.0 if code == 2 else 0.0)) * magnitude[d]
+    user_input_kernel(stick, person.dead_zone, vmax, meant)
+    return PUSH, False, chosen

@@ -183,10 +183,10 @@ class SimulatedParticipant(Participant):
             magnitude = float(np.clip(p.stick_magnitude + p.magnitude_sd * z[-1], 0.0, 1.0))
         return magnitude * direction
 
-    def _aim(self, direction: np.ndarray, dt: float, shock: np.ndarray) -> np.ndarray:
+    def _aim(self, direction: np.ndarray, dt: float, shock: np.ndarray, noise_time: float | None = None) -> np.ndarray:
         """Aim off by a smoothly drifting error: an Ornstein-Uhlenbeck process on the
-        D − 1 angles perpendicular to the intended direction."""
-        keep = np.exp(-dt / self.params.noise_time)
+        D − 1 angles perpendicular to the intended direction (correlation time ``noise_time``, default the params')."""
+        keep = np.exp(-dt / (self.params.noise_time if noise_time is None else noise_time))
         self.aim_error = keep * self.aim_error + np.sqrt(1 - keep**2) * shock
         return unit(direction + np.tan(self.aim_error) @ cone_frame(direction)[1:])
 
