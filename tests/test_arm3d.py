@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 from lsa.sim.worlds import arm
-from lsa.study import arm3d, live
+from lsa.study import apps, arm3d, views
+from lsa.study.loop import FrameClock
 from lsa.study.session import CR5
 
 
@@ -42,7 +43,7 @@ def test_the_scene_is_the_one_pybullet_builds(view, world):
     assert scene["joints"] == joints  # the order of ArmWorld.joint_positions
     assert [g["label"] for g in scene["goals"]] == ["Goal 0", "Goal 1"]
     # the study's colours, as goal_legend names them under the view
-    legend = live._study_box_colours()
+    legend = views._study_box_colours()
     assert ["#" + "".join(f"{round(c * 255):02x}" for c in g["colour"]) for g in scene["goals"]] == list(legend)
     assert [g["centre"][:2] for g in scene["goals"]] == world.goals[:, :2].tolist()
 
@@ -72,11 +73,11 @@ def _play(view, world, frames, velocity, behind_at=()):
     for k in range(frames):
         world.step(velocity(k))
         before = view.frames_drawn
-        token = live.FrameClock._behind.set(k in behind_at)
+        token = FrameClock._behind.set(k in behind_at)
         try:
             view.draw(world.state, world.goals, world=world)
         finally:
-            live.FrameClock._behind.reset(token)
+            FrameClock._behind.reset(token)
         sent.append(view.frames_drawn > before)
         f = arm3d.read_frame(view.scene.frame)
         ahead = min((view.count - f["number"]) * CR5.preset.dt, arm3d.HORIZON)
@@ -130,7 +131,7 @@ def test_a_trial_that_ends_leaves_the_arm_at_rest(view, world):
 
 def test_a_participant_app_sends_no_status_line(tmp_path, monkeypatch):
     monkeypatch.delenv("LSA_ARM_VIEW", raising=False)
-    app = live.StudyApp(CR5, root=tmp_path, per_condition=1)
+    app = apps.StudyApp(CR5, root=tmp_path, per_condition=1)
     world = CR5.make_world(CR5.preset)
     try:
         world.reset(seed=0)
@@ -144,12 +145,12 @@ def test_a_participant_app_sends_no_status_line(tmp_path, monkeypatch):
 
 def test_free_play_sends_its_status_line_five_times_a_second(monkeypatch):
     monkeypatch.delenv("LSA_ARM_VIEW", raising=False)
-    app = live.PlayApp(CR5, lam=1.0, goal=1)
+    app = apps.PlayApp(CR5, lam=1.0, goal=1)
     lines = []
     app.status.observe(lambda change: lines.append(change["new"]), "value")
     for _ in range(60):
         app._tick(0.0, app.stand_in)
-    assert len(lines) == 60 // live.STATUS_EVERY and lines[-1].startswith("t =")  # was 60 a second, 18 kB/s
+    assert len(lines) == 60 // apps.STATUS_EVERY and lines[-1].startswith("t =")  # was 60 a second, 18 kB/s
 
 
 def test_the_clock_never_slows_simulated_time_after_a_stall():
@@ -157,7 +158,7 @@ def test_the_clock_never_slows_simulated_time_after_a_stall():
     anything past 0.5 s and went on as if the second had not passed."""
 
     async def run():
-        clock, lateness = live.FrameClock(1 / 30), []
+        clock, lateness = FrameClock(1 / 30), []
         async for late in clock.frames():
             lateness.append(late)
             if len(lateness) == 3:
@@ -183,7 +184,7 @@ def test_a_browser_error_falls_back_to_the_picture_in_one_line(view):
 
 def test_picture_mode_by_setting(monkeypatch):
     monkeypatch.setenv("LSA_ARM_VIEW", "picture")
-    view = live.make_view(CR5)
+    view = views.make_view(CR5)
     assert view.mode == "picture" and "LSA_ARM_VIEW=picture" in view.notice.value
     assert view.scene is None and view.stage.children == (view.image,)  # the module is not even sent
 

@@ -15,7 +15,7 @@ pinned in ``arm3d/package-lock.json`` (``make arm-scene``), committed and shippe
 nothing is fetched at run time.
 
 Where the browser cannot draw the scene (no WebGL, the module did not load) or with
-``LSA_ARM_VIEW=picture``, the view falls back to ``lsa.study.live.ArmView``'s TinyRenderer picture
+``LSA_ARM_VIEW=picture``, the view falls back to ``lsa.study.views.ArmView``'s TinyRenderer picture
 and says so in one line under it.
 """
 
@@ -33,7 +33,8 @@ import numpy as np
 import traitlets
 
 from lsa.sim.worlds import arm, cr5
-from lsa.study.live import ArmView, FrameClock
+from lsa.study.loop import FrameClock
+from lsa.study.views import ArmView, Carrier
 
 BUNDLE = Path(__file__).with_name("arm3d") / "arm3d.js"
 # the 3D view waits this long into a live trial for the browser to say it draws, once a browser is known to show
@@ -123,7 +124,8 @@ class Arm3DView(ArmView):
         self.picture_every = ArmView.every
         self.text_every = 15  # the line under the 3D view: 2 times/s
         self.dropped = 0
-        self._last = self._sent = None  # (frame number, joints, tool point[, their rates]) of the last drawn/sent
+        # the six joint angles then the tool point, carried on by the browser between frames
+        self.carrier = Carrier(design.preset.dt, KEEP, KEEP, HORIZON, [TOLERANCE["joints"]] * 6 + [TOLERANCE["tool"]] * 3)
         self.notice = w.HTML(layout={"width": f"{width_px}px"})
         self.notice.add_class("lsa-arm3d-notice")
         # room for the teaching overlay's two lines from the start, so turning it on never pushes the controls
@@ -149,6 +151,7 @@ class Arm3DView(ArmView):
                            "error")
         # at most 10 frames/s at 30 Hz control (the browser carries the pose on at its own repaint rate)
         self.mode, self.every = "3d", 3
+        self.carrier.every = self.every
         self._banner_shown = True
         self.stage.children = (self.scene,)
 
@@ -176,7 +179,7 @@ class Arm3DView(ArmView):
 
     def clear_trail(self):
         super().clear_trail()
-        self._last = self._sent = None
+        self.carrier.reset()
 
     def draw(self, state, goals, overlay: dict | None = None, world=None) -> None:
         behind = FrameClock.behind_now() and world is not None
@@ -196,45 +199,26 @@ class Arm3DView(ArmView):
             return
         if self.show_status and not behind and (self.count - 1) % self.text_every == 0:
             self.overlay_text.value = f"<small>{status_line(state, overlay)}</small>"
-        joints, tool = world.joint_positions(), np.asarray(state, dtype=float)
-        last, self._last = self._last, (self.count, joints, tool)
-        if self._sent is not None:
-            since = self.count - self._sent[0]
-            if since < self.every or (since < KEEP and self._predicted(joints, tool)):
-                return
+        pose = np.concatenate([world.joint_positions(), np.asarray(state, dtype=float)])
+        if not self.carrier.due(self.count, pose):
+            return
         if behind:
             self.dropped += 1
             return
-        if last is not None and last[0] == self.count - 1:  # the rates over the frame just run
-            dt = self.design.preset.dt
-            rates = ((joints - last[1]) / dt, (tool - last[2]) / dt)
-        else:
-            rates = (np.zeros(6), np.zeros(3))
-        self._send(joints, tool, *rates)
+        self._send(pose, self.carrier.rates())
 
-    def _predicted(self, joints, tool) -> bool:
-        """Whether the browser, carrying the last frame sent on at its rates, still shows the arm where it is."""
-        number, q, x, q_rate, x_rate = self._sent
-        ahead = min((self.count - number) * self.design.preset.dt, HORIZON)
-        return (np.abs(q + ahead * q_rate - joints).max() < TOLERANCE["joints"]
-                and np.abs(x + ahead * x_rate - tool).max() < TOLERANCE["tool"])
-
-    def _send(self, joints, tool, joint_rates, tool_rates) -> None:
-        message = frame_message(self.count, joints, tool, joint_rates, tool_rates)
+    def _send(self, pose, rates) -> None:
+        message = frame_message(self.count, pose[:6], pose[6:], rates[:6], rates[6:])
         self.scene.frame = message
-        f = read_frame(message)  # what the browser reads: predict from the float32 values, not the float64 ones
-        self._sent = (self.count, f["joints"], f["tool"], f["joint_rates"], f["tool_rates"])
+        f = np.frombuffer(message, dtype="<f4").astype(float)  # predict from the float32 values the browser reads
+        self.carrier.sent = (self.count, f[1:10], f[10:19])
         self.frames_drawn += 1
 
     def hold(self) -> None:
         """The trial ended or paused: send the pose at rest, so that the browser does not carry it on."""
-        if self.mode != "3d" or self._last is None:
-            return
-        sent = self._sent
-        if sent is not None and sent[0] == self._last[0] and not (sent[3].any() or sent[4].any()):
-            return  # that very pose went out at rest already
-        _, joints, tool = self._last
-        self._send(joints, tool, np.zeros(6), np.zeros(3))
+        if self.mode != "3d" or self.carrier.last is None or self.carrier.at_rest():
+            return  # nothing drawn yet, or that very pose went out at rest already
+        self._send(self.carrier.last[1], np.zeros(9))
 
 
 def status_line(state, overlay: dict | None) -> str:
