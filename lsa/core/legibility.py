@@ -95,9 +95,15 @@ def cone_frame(u: np.ndarray) -> np.ndarray:
     if u.shape[0] == 2:
         return np.array([[u[0], u[1]], [-u[1], u[0]]])
     helper = np.eye(3)[np.argmin(np.abs(u))]
-    e1 = np.cross(u, helper)
+    e1 = _cross(u, helper)
     e1 /= np.linalg.norm(e1)
-    return np.vstack([u, e1, np.cross(u, e1)])
+    return np.vstack([u, e1, _cross(u, e1)])
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``np.cross`` of two 3-vectors, the same products and differences without its per-call overhead (a live CR5
+    frame spent about a tenth of its decision in it)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
 
 
 def local_rings(half_angle: float, n: int) -> np.ndarray:
