@@ -143,7 +143,7 @@ def test_a_participant_app_sends_no_status_line(tmp_path, monkeypatch):
     assert app.view.frames_drawn > 0 and app.view.overlay_text.value == ""
 
 
-def test_free_play_sends_its_status_line_five_times_a_second(monkeypatch):
+def test_free_play_sends_its_status_line_twice_a_second(monkeypatch):
     monkeypatch.delenv("LSA_ARM_VIEW", raising=False)
     app = apps.PlayApp(CR5, lam=1.0, goal=1)
     lines = []

@@ -51,14 +51,27 @@ def test_a_live_2d_student_is_sent_under_10_kb_a_second(sent):
     assert len(view) / seconds <= 10, len(view) / seconds  # at most every second frame, mostly far fewer
 
 
-def test_the_overlay_goes_with_a_frame_and_stops_when_turned_off(sent):
+def test_the_overlay_goes_with_a_frame_and_the_browser_turns_the_same_fan(sent):
+    """The teaching overlay (notebook 03's default) too stays under 10 kB/s: its fan is sent once and turned."""
     app = _free_play(sent, overlay=True)
-    assert app.view.scene.overlay["belief"] and len(app.view.scene.overlay["candidates"]) == PLANE.preset.n_candidates
-    app.overlay.value = False
+    assert sum(size for _, size in sent) / app.trial.time <= 10_000, sum(size for _, size in sent) / app.trial.time
     app._new_trial()
-    for _ in range(3 * app.view.every):
+    for k in range(60):  # to a sent frame more than a second in, far from the goals: the whole fan
+        drawn = app.view.frames_drawn
         app._tick(0.0, app.stand_in)
-    assert app.view.scene.overlay == {}
+        if k > 30 and app.view.frames_drawn > drawn:
+            break
+    ev, f = app.trial.last.evaluation, np.frombuffer(app.view.scene.overlay, dtype="<f4").astype(float)
+    assert f[6] == 1 and f[9:].tolist() == np.float32(app.trial.last.belief).tolist()
+    local = np.frombuffer(app.view.scene.fan, dtype="<f4").astype(float).reshape(-1, 2)
+    ux, uy = f[7:9]
+    fan = np.column_stack([local[:, 0] * ux - local[:, 1] * uy, local[:, 0] * uy + local[:, 1] * ux])
+    assert np.abs(fan - ev.candidates).max() < 1e-3  # px/s: the kernel's candidates, to float32
+    assert np.abs(f[4:6] - ev.action).max() < 1e-4
+    app.overlay.value = False
+    for _ in range(2 * views.PlaneView.KEEP):
+        app._tick(0.0, app.stand_in)
+    assert app.view.scene.overlay == b""
 
 
 def _frame(view) -> np.ndarray:

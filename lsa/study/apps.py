@@ -10,14 +10,13 @@ from __future__ import annotations
 
 import asyncio
 import html
-import os
 from pathlib import Path
 
 import ipywidgets as w
 import numpy as np
 
 from lsa.core.assist import SharedAutonomy
-from lsa.data import logs
+from lsa.data import logs, settings
 from lsa.data.protocol import Participant, goal_name
 from lsa.sim.trial import Trial
 from lsa.study import joystick as js
@@ -91,7 +90,7 @@ def input_joystick(dim: int, keys: js.KeyCapture):
 
 
 WIDE = {"description_width": "initial"}
-STATUS_EVERY = 6  # free play's status line at 5 times a second (at 30 Hz control), and at the trial's end
+STATUS_EVERY = 15  # free play's status line twice a second (at 30 Hz control; ~0.85 kB a message), and at the end
 
 
 def free_play_help(dim: int) -> str:
@@ -212,7 +211,8 @@ class PlayApp(LiveApp):
         if self.overlay.value:
             ev = rec.evaluation  # the candidates this step's a_R was chosen from
             overlay = {"belief": rec.belief, "beta": rec.beta, "legibility": rec.legibility, "theta_star": rec.theta_star,
-                       "lam": self.lam.value, "candidates": ev.candidates, "a_r": ev.action}
+                       "lam": self.lam.value, "candidates": ev.candidates, "a_r": ev.action,
+                       "local": trial.system.policy.local_candidates}
         self.view.draw(trial.state, trial.system.goals, overlay, world=trial.world)
         self._ticks += 1
         if not trial.done and self._ticks % STATUS_EVERY != 1:  # the text changes each frame: not sent each frame
@@ -583,8 +583,8 @@ def participant_app(study: str | None = None, root=None, per_condition: int | No
     from lsa.study.session import CR5, PLANE
 
     designs = {"plane": PLANE, "cr5": CR5}
-    name = study or os.environ.get("LSA_STUDY", "plane")
+    name = study or settings.get("LSA_STUDY")
     if name not in designs:
         raise ValueError(f"study {name!r} must be one of {sorted(designs)}")
-    per = per_condition or int(os.environ.get("LSA_PER_CONDITION", "5"))
+    per = per_condition or settings.get("LSA_PER_CONDITION")
     return StudyApp(designs[name], root=root, per_condition=per)

@@ -1,8 +1,9 @@
 // The 2D workspace drawn in the browser (lsa.study.views.PlaneView): an anywidget module, plain canvas, no
 // dependencies. The kernel sends the scene (walls, goals, labels) once, then now and then a binary `frame`:
 // [number, trail, agent, x, y, vx, vy] as float32, which the browser carries on between frames at its rates,
-// drawing the trail as it goes; `overlay` (the teaching overlay) comes with a frame while it is on, and `trail`
-// (the kernel's whole trail) when a trial pauses or ends, so that the picture then is exactly the kernel's.
+// drawing the trail as it goes; `overlay` (the teaching overlay, lsa.study.views.overlay_message) comes with a
+// frame while it is on, `fan` (its candidates around the axis) once, and `trail` (the kernel's whole trail) when a
+// trial pauses or ends, so that the picture then is exactly the kernel's.
 
 const FLOATS = 7;
 
@@ -43,7 +44,8 @@ function render({ model, el }) {
     while (trail.length && trail[0][0] < time - scene.trail) trail.shift();
   };
 
-  const overlayOn = (o, x, y) => {
+  const overlayOn = (f, x, y) => {
+    const o = { theta_star: f[0], beta: f[1], legibility: f[2], lam: f[3], a_r: [f[4], f[5]], belief: Array.from(f.subarray(9)) };
     o.belief.forEach((b, i) => {
       c.fillStyle = scene.colours[i % scene.colours.length];
       c.fillRect(20, 20 + 26 * i, 200 * b, 18);
@@ -56,14 +58,20 @@ function render({ model, el }) {
     c.fillText(`β = ${o.beta.toFixed(2)} (your share)   L(a_R) = ${sign}${Math.abs(o.legibility).toFixed(3)} nats   `
       + `λ = ${o.lam}`, 20, 40 + 26 * o.belief.length);
     const ray = (a, scale) => { c.beginPath(); c.moveTo(x, y); c.lineTo(x + scale * a[0], y + scale * a[1]); c.stroke(); };
-    if (o.candidates) {
-      c.strokeStyle = '#edae49';
-      c.lineWidth = 1;
-      o.candidates.forEach((a) => ray(a, 1.2));
-      c.strokeStyle = '#00798c';
-      c.lineWidth = 3;
-      ray(o.a_r, 1.6);
+    const [ux, uy] = [f[7], f[8]];
+    const local = decode(model.get('fan')) || [];
+    const fan = [];
+    if (f[6] === 1) {  // the fixed set turned onto the axis u toward θ*
+      for (let k = 0; k + 1 < local.length; k += 2) fan.push([local[k] * ux - local[k + 1] * uy, local[k] * uy + local[k + 1] * ux]);
+    } else if (f[6] === 2) {
+      fan.push([ux, uy]);  // the one landing move
     }
+    c.strokeStyle = '#edae49';
+    c.lineWidth = 1;
+    fan.forEach((a) => ray(a, 1.2));
+    c.strokeStyle = '#00798c';
+    c.lineWidth = 3;
+    ray(o.a_r, 1.6);
   };
 
   const paint = (now) => {
@@ -97,8 +105,8 @@ function render({ model, el }) {
       trail.forEach(([, px, py], k) => (k ? c.lineTo(px, py) : c.moveTo(px, py)));
       c.stroke();
     }
-    const o = model.get('overlay');
-    if (agent && o && o.belief) overlayOn(o, x, y);
+    const o = decode(model.get('overlay'));
+    if (agent && o && o.length > 9) overlayOn(o, x, y);
     if (agent) {
       c.fillStyle = '#d1495b';
       c.beginPath();

@@ -47,15 +47,15 @@ class Carrier:
         self.last = self.before = None  # (frame number, values) of the frame just run, and of the one before
         self.sent = None  # (frame number, values, rates) as the browser read them
 
-    def due(self, number: int, values, force: bool = False) -> bool:
-        """Whether frame ``number`` (pose ``values``) should go out; ``force`` sends it as soon as ``every`` allows."""
+    def due(self, number: int, values, keep: int | None = None) -> bool:
+        """Whether frame ``number`` (pose ``values``) should go out; ``keep`` overrides how long the view may wait."""
         self.before, self.last = self.last, (number, values)
         if self.sent is None:
             return True
         since = number - self.sent[0]
         if since < self.every:
             return False
-        return force or since >= self.keep or not self.predicted(number, values)
+        return since >= (keep or self.keep) or not self.predicted(number, values)
 
     def predicted(self, number: int, values) -> bool:
         """Whether the browser, carrying the last frame sent on at its rates, still shows ``values``."""
@@ -83,12 +83,14 @@ def _plane_bundle() -> str:
 class PlaneScene(anywidget.AnyWidget):
     """The browser side of ``PlaneView``: ``scene`` once, ``frame`` (binary, 7 float32: number, trail, agent, x, y,
     vx, vy) when the agent strays from where the last one said it would be, ``overlay`` with a frame while the
-    teaching overlay is on, ``trail`` (binary: trail, then x, y of each state) when a trial pauses or ends."""
+    teaching overlay is on (binary, ``overlay_message``) and ``fan`` once (the candidates around the axis),
+    ``trail`` (binary: trail, then x, y of each state) when a trial pauses or ends."""
 
     _esm = traitlets.Unicode().tag(sync=True)
     scene = traitlets.Dict().tag(sync=True)
     frame = traitlets.Bytes().tag(sync=True)
-    overlay = traitlets.Dict().tag(sync=True)
+    overlay = traitlets.Bytes().tag(sync=True)
+    fan = traitlets.Bytes().tag(sync=True)
     trail = traitlets.Bytes().tag(sync=True)
 
     def __init__(self, **kwargs):
@@ -108,11 +110,12 @@ class PlaneView:
     The browser draws the walls, goals and labels once, and the agent and its trail from the frames: one
     message every ``every``-th control frame at most, when the motion turns (``Carrier``, ``TOLERANCE`` px), and
     at least every ``KEEP``-th; the old ipycanvas view sent the whole picture, trail and all, every frame
-    (135 kB/s). With the teaching overlay on, a frame and the overlay go every ``every``-th control frame.
+    (135 kB/s). With the teaching overlay on, a frame and the overlay go at least every ``OVERLAY_EVERY``-th.
     Frames the clock reports as behind are dropped (``dropped``), never control periods.
     """
 
     every, KEEP, HORIZON, TOLERANCE = 2, 15, 0.6, 0.5
+    OVERLAY_EVERY = 3  # the overlay's bars and numbers 10 times a second; its fan turns with the agent between
 
     def __init__(self, preset, width_px: int = 640, trail: int = 600):
         w_, h_ = (np.subtract(preset.workspace_hi, preset.workspace_lo)).astype(int)
@@ -132,7 +135,6 @@ class PlaneView:
         self.keys = js.KeyCapture()
         self.widget = self.keys.overlay(self.scene)
         self.overlay_text = w.HTML(layout={"min_height": "1.5em", "width": f"{width_px}px"})
-        self._overlaid = False
 
     def clear_trail(self):
         self.trail, self.count = [], 0
@@ -167,16 +169,18 @@ class PlaneView:
             return
         self.trail.append(state)
         self.trail = self.trail[-self.trail_len:]
-        if not self.carrier.due(self.count, state, force=overlay is not None or self._overlaid):
+        if not self.carrier.due(self.count, state, keep=self.OVERLAY_EVERY if overlay is not None else None):
             return
         if FrameClock.behind_now():
             self.dropped += 1
             return
         with self.scene.hold_sync():  # the frame and its overlay in one message
             self._send(state, self.carrier.rates())
-            if overlay is not None or self._overlaid:
-                self.scene.overlay = _overlay_message(overlay) if overlay is not None else {}
-                self._overlaid = overlay is not None
+            if overlay is not None:
+                self.scene.fan = np.asarray(overlay["local"], dtype="<f4").tobytes()  # sent when it changes only
+                self.scene.overlay = overlay_message(overlay)
+            else:
+                self.scene.overlay = b""
 
     def _send(self, state, rates) -> None:
         message = plane_frame(self.count, self.trails, True, state, rates)
@@ -186,15 +190,20 @@ class PlaneView:
         self.frames_drawn += 1
 
 
-def _overlay_message(o: dict) -> dict:
-    """The teaching overlay as the browser draws it (belief bars, θ*, β, the candidate fan, L of a_R)."""
-    message = {"belief": [round(float(b), 4) for b in o["belief"]], "theta_star": int(o["theta_star"]),
-               "beta": round(float(o["beta"]), 4), "legibility": round(float(o["legibility"]), 5),
-               "lam": float(o["lam"])}
-    if "candidates" in o:
-        message["candidates"] = np.round(np.asarray(o["candidates"], dtype=float), 2).tolist()
-        message["a_r"] = np.round(np.asarray(o["a_r"], dtype=float), 2).tolist()
-    return message
+def overlay_message(o: dict) -> bytes:
+    """The teaching overlay as the browser draws it, as little-endian float32: θ*, β, L(a_R), λ, a_R (2), the fan's
+    kind and vector (2), then the belief per goal. The fan (Eq. 8's candidates) is the policy's fixed set ``local``
+    turned onto the axis toward θ* (kind 1: the vector is that unit axis, and the browser turns ``fan`` by it), or
+    the one landing move when θ* is in reach (kind 2: the vector is that move)."""
+    cands, local = np.asarray(o["candidates"], dtype=float), np.asarray(o["local"], dtype=float)
+    if len(cands) == 1:
+        kind, vector = 2, cands[0]
+    else:  # candidate = local @ [[ux, uy], [-uy, ux]]: as complex numbers, c = l · u
+        k = int(np.argmax(np.abs(local).sum(axis=1)))
+        u = complex(*cands[k]) / complex(*local[k])
+        kind, vector = 1, (u.real, u.imag)
+    head = [o["theta_star"], o["beta"], o["legibility"], o["lam"], *o["a_r"], kind, *vector]
+    return np.concatenate([head, o["belief"]]).astype("<f4").tobytes()
 
 
 class ArmView:
