@@ -17,6 +17,10 @@ part of the lesson:
 * the what-if slider (notebook 07): the first draw, then the kernel's time for each of five releases (median,
   worst), aim 1 s with one CPU-bound process beside it.
 
+After the runs, for the largest class of each load, it prints what deploy/README.md's class sizing states: the
+per-student table (CPU share, bytes per second, lateness, each as the range over the students) and the arithmetic
+for a class of 30 (cores, memory with each student's JupyterLab server, network, slider bursts).
+
 ``--hogs K`` starts K CPU-bound processes (``python -c 'while True: pass'``) beside the class for the time it
 plays: the measurement of "live play keeps time under load".
 
@@ -253,6 +257,54 @@ def report(n: int, hog_count: int, rows: list[dict]) -> None:
               + (f" (aim {RELEASE_AIM:g} s with one CPU-bound process)" if hog_count == 1 else ""))
 
 
+PARTS = (("2d", "live 2D trial (notebook 03)"), ("cr5", "live CR5 free play (notebook 04)"),
+         ("cr5-study", "CR5 study trial (`make study STUDY=cr5`)"))
+CLASS = 30
+SERVER_MB = 100  # each student's JupyterLab server beside the kernel (measured once: 99 MB resident); not run here
+
+
+def _spread(values, scale: float, unit: str, digits: int = 1) -> str:
+    """``a–b unit`` over the students (one value when they agree to the digits shown)."""
+    lo, hi = (f"{v * scale:.{digits}f}" for v in (min(values), max(values)))
+    return f"{lo} {unit}" if lo == hi else f"{lo}–{hi} {unit}"
+
+
+def sizing(n: int, hog_count: int, rows: list[dict], size: int = CLASS) -> None:
+    """What deploy/README.md's "How big a server a class of 30 needs" states, from this run: the per-student table
+    and the arithmetic for ``size`` students (each figure the worst part or student, so an upper bound)."""
+    good = [r for r in rows if "error" not in r]
+    if not good:
+        return
+    print(f"\nFor deploy/README.md (a class of {size}), from {n} student(s) at once, {hog_count} CPU-bound "
+          f"process(es) beside them:\n")
+    print("| part of the lesson | CPU (one core) | to the browser | frame lateness median / p95 |")
+    print("| --- | --- | --- | --- |")
+    for part, name in PARTS:
+        ps = [r[part] for r in good]
+        scene = "" if part == "2d" else f", of which the 3D scene {_spread([p['scene_bytes_per_s'] for p in ps], 1e-3, 'kB/s')}"
+        print(f"| {name} | {_spread([p['cpu'] / p['wall'] for p in ps], 100, '%')} "
+              f"| {_spread([p['bytes_per_s'] for p in ps], 1e-3, 'kB/s')}{scene} "
+              f"| {_spread([p['late_median'] for p in ps], 1e3, 'ms')} / {_spread([p['late_p95'] for p in ps], 1e3, 'ms')} |")
+    wi = [r["whatif"] for r in good]
+    print(f"| what-if slider release (notebook 07) | {_spread([w['release_cpu'] for w in wi], 1, 's', 2)} of a core "
+          f"| one PNG | {_spread([w['release'] for w in wi], 1, 's', 2)} with {n} at once |")
+    live_cpu = max(r[part]["cpu"] / r[part]["wall"] for r in good for part, _ in PARTS)
+    rate = max(r[part]["bytes_per_s"] for r in good for part, _ in PARTS)
+    rss = max(w["rss_mb"] for w in wi)
+    release = max(w["release_cpu"] for w in wi)
+    cores = size * live_cpu
+    print(f"\n* memory: a kernel that played both studies and drew the what-if holds {rss:.0f} MB resident; with "
+          f"{SERVER_MB} MB for each student's JupyterLab server, {size} × {(rss + SERVER_MB) / 1000:.2f} GB = "
+          f"{size * (rss + SERVER_MB) / 1000:.1f} GB")
+    print(f"* CPU: {size} students playing live at once need {size} × {live_cpu:.1%} = {cores:.1f} cores (the "
+          f"costliest part); {size} slider releases at once take {size} × {release:.2f} s of CPU, "
+          + ", ".join(f"{size * release / c:.1f} s on {c} cores" for c in (4, 8, 16)))
+    print(f"* network: {size} × {rate / 1000:.1f} kB/s = {size * rate * 8 / 1e6:.1f} Mbit/s while everyone plays "
+          "(the costliest part)")
+    print(f"* lateness: worst CR5 p95 {max(r['cr5-study']['late_p95'] for r in good) * 1000:.1f} ms, frames lost "
+          f"{sum(r[part]['lost'] for r in good for part, _ in PARTS):.2f} s in all")
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--students", type=int, nargs="+", default=[1, 4, 8])
@@ -273,6 +325,9 @@ def main(argv=None) -> int:
             rows = class_of(n, hog_count, args.limit)
             report(n, hog_count, rows)
             everything.append({"students": n, "hogs": hog_count, "rows": rows})
+    for hog_count in args.hogs:  # the largest class of each load, as deploy/README.md states it
+        largest = max((e for e in everything if e["hogs"] == hog_count), key=lambda e: e["students"])
+        sizing(largest["students"], hog_count, largest["rows"])
     if args.json:
         with open(args.json, "w") as out:
             json.dump(everything, out, indent=1)
