@@ -1,8 +1,10 @@
 """python -m lsa.validate --out FILE.csv: every number of §IV-B and §V-B predicted by SYNTHETIC cohorts, with intervals.
 
 The 2D study's unseen parameters are calibrated by ABC-SMC on a declared subset of §IV-B (``lsa.sim.calibrate``);
-every other number is held out. ``--trials-out`` checks the participant model on real CR5 participants held out
-of each fold. ``--quick`` runs a tiny budget (a smoke test: its calibration does not converge).
+every other number is held out. ``--model`` picks who the simulated participants are: ``population`` (default:
+each draws its own parameters from the population fitted on the real CR5 participants, ``lsa.sim.population``) or
+``fitted`` (one fitted participant for everyone, ``lsa.sim.fitted.FITTED_CR5``). ``--trials-out`` checks that
+model on real CR5 participants held out of each fold. ``--quick`` runs a tiny budget (a smoke test: its calibration does not converge).
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ from lsa.data import paths
 
 
 def _data_folder(given: Path | None) -> Path:
-    from lsa.stats import paperdata
+    from lsa.data import paperdata
 
     folder = given or paperdata.default_data_dir()
     if folder is None:
@@ -42,12 +44,14 @@ def _client(address: str | None):
 
 
 def main(argv=None) -> int:
-    parser = cli.parser("lsa.validate", __doc__.split(": ")[1].split("\n")[0])
+    parser = cli.parser("validate", __doc__.split(": ")[1].split("\n")[0])
     parser.add_argument("--out", required=True, type=Path, help="CSV file: one row per paper number")
     parser.add_argument("--trials-out", type=Path, help="CSV file: held-out real CR5 participants, KS per measure")
     parser.add_argument("--data", type=Path, help="the published CR5 logs (default: $LSA_CR5_DATA, data/external)")
     parser.add_argument("--address", help="a Dask scheduler (host:port) to run the calibration's cohorts on")
     parser.add_argument("--seed", type=int, default=2026, help="base seed: the same seed gives the same tables")
+    parser.add_argument("--model", choices=("population", "fitted"), default="population",
+                        help="the participant model: a population (default) or one fitted participant")
     parser.add_argument("--quick", action="store_true", help="a tiny budget: a smoke test, not a validation")
     parser.add_argument("--history", type=Path, help="keep pyabc's History (sqlite) here instead of a temp folder")
     args = parser.parse_args(argv)
@@ -61,7 +65,7 @@ def main(argv=None) -> int:
 
     start = time.monotonic()
     try:
-        result = calibrate.validate(data, budget=calibrate.QUICK if args.quick else calibrate.FULL, seed=args.seed,
+        result = calibrate.validate(data, model=calibrate.MODELS[args.model](), budget=calibrate.QUICK if args.quick else calibrate.FULL, seed=args.seed,
                                     client=client, trials_out=args.trials_out is not None, db=args.history)
     finally:
         if client is not None:

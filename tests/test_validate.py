@@ -28,7 +28,13 @@ def _run(tmp, seed=3):
 
 @pytest.fixture(scope="module")
 def quick(tmp_path_factory):
-    return _run(tmp_path_factory.mktemp("quick"))
+    import contextlib
+    import io
+
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        out = _run(tmp_path_factory.mktemp("quick"))
+    return (*out, printed.getvalue())
 
 
 @needs_data
@@ -59,6 +65,11 @@ def test_quick_run_is_not_converged_and_says_so(quick):
     table = pd.read_csv(quick[0])
     assert table.calibration.str.startswith("not converged").all()
     assert not table.inside.any()
+
+
+@needs_data
+def test_the_default_model_is_the_population(quick):
+    assert "population of the CR5 participants" in quick[2]
 
 
 @needs_data
@@ -102,6 +113,18 @@ def test_folder_without_scores_files_is_one_line(tmp_path, capsys):
     status, err = _bad(["--data", str(tmp_path), "--out", str(tmp_path / "o.csv")], capsys)
     assert status == 2 and len(err) == 1 and str(tmp_path) in err[0] and "Scores" in err[0]
     assert not (tmp_path / "o.csv").exists()
+
+
+def test_unknown_model_is_one_line(tmp_path, capsys):
+    with pytest.raises(SystemExit) as stopped:  # argparse's one line (lsa.cli), status 2
+        validate.main(["--data", str(tmp_path), "--out", str(tmp_path / "o.csv"), "--model", "crowd"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert stopped.value.code == 2 and len(err) == 1 and "crowd" in err[0] and "population" in err[0]
+
+
+def test_the_population_is_the_default_model_and_the_fitted_participant_stays_by_name():
+    assert calibrate.MODELS["fitted"]().name.startswith("fitted participant")
+    assert isinstance(calibrate.MODELS["population"](), calibrate.Population)
 
 
 def test_unknown_address_is_one_line(tmp_path, capsys):

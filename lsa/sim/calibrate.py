@@ -2,8 +2,10 @@
 
 Everything simulated here is SYNTHETIC. The paper's 2D participants left no frames, only the aggregates of §IV-B.
 What the CR5 frames tell about people (how hard they push, where they aim, when they let go) comes from the
-participant model (``ParticipantModel``: today ``Single(FITTED_CR5)``, fitted on the real CR5 frames by
-``lsa.sim.fitted``). What they cannot tell is calibrated on a declared subset of §IV-B's numbers
+participant model (``ParticipantModel``): by default ``Population``, each simulated participant its own
+``BehaviourParams`` drawn from the population fitted on the 15 real CR5 participants' frames
+(``lsa.sim.population``); ``Single(FITTED_CR5)``, one fitted participant for everyone (``lsa.sim.fitted``),
+stays by name (``MODELS``). What they cannot tell is calibrated on a declared subset of §IV-B's numbers
 (``CALIBRATION_SUBSET``) by pyabc's ABC-SMC, whose result is a posterior (a pyabc ``History``), not a point:
 
 * how people answer the midpoint questions (``answer_confidence``);
@@ -20,7 +22,7 @@ from __future__ import annotations
 
 import logging
 import tempfile
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Protocol
 
@@ -29,9 +31,11 @@ import pandas as pd
 import scipy.stats
 
 from lsa.core.presets import AUTHORS_CR5, PAPER_2D, PAPER_CR5
-from lsa.sim import fitted
+from lsa.data.protocol import COHORT_SIZES
+from lsa.sim import behaviour, fitted, population
+from lsa.sim.behaviour import BehaviourParams
 from lsa.sim.cohort import simulate_study
-from lsa.sim.participants import ParticipantParams
+from lsa.sim.participants import HAND_SET, ParticipantParams
 from lsa.stats import analysis, ratings, reported
 
 # The parameters the CR5 frames cannot tell: name -> (prior low, prior high, why it is calibrated on the 2D study).
@@ -85,8 +89,8 @@ QUICK = Budget(population=6, generations=1, plane_cohorts=3, cr5_cohorts=2, chec
 
 
 class ParticipantModel(Protocol):
-    """Who the simulated participants are, and how their cohorts run. Pluggable: ``Single`` today; a population
-    (each participant its own parameters, ``lsa.sim.population``) is another implementation."""
+    """Who the simulated participants are, and how their cohorts run: ``Population`` (each participant its own
+    parameters, ``lsa.sim.population``) or ``Single`` (one parameter set for everyone)."""
 
     name: str
 
@@ -115,17 +119,20 @@ def with_theta(params: ParticipantParams, theta: dict | None) -> ParticipantPara
 _EXACT_BETAS: set = set()  # β whose tabulated log Z misses the engine's tolerance: summed exactly instead
 
 
-def engine_cohort(study: str, params: ParticipantParams, seed: int, phases=(1, 2), frames: bool = False):
-    """A SYNTHETIC cohort of the paper's size on the engine (``simulate_study``), everyone with ``params``."""
-    kind = "exact" if (study, params.observer_beta_r) in _EXACT_BETAS else "auto"
+def engine_cohort(study: str, params, seed: int, phases=(1, 2), frames: bool = False,
+                  perception: ParticipantParams | None = None):
+    """A SYNTHETIC cohort of the paper's size on the engine (``simulate_study``): everyone with ``params`` (a
+    ``ParticipantParams``), or one ``BehaviourParams`` per participant (a list) seeing with ``perception``."""
+    observer = params if isinstance(params, ParticipantParams) else perception
+    kind = "exact" if (study, observer.observer_beta_r) in _EXACT_BETAS else "auto"
     try:
         out = simulate_study(study, PAPER_2D if study == "plane" else PAPER_CR5, seed=seed, params=params,
-                             phases=phases, frames=frames, normaliser=kind)
+                             perception=perception, phases=phases, frames=frames, normaliser=kind)
     except ValueError as err:
         if kind == "exact" or "tabulated log Z" not in str(err):
             raise
-        _EXACT_BETAS.add((study, params.observer_beta_r))
-        return engine_cohort(study, params, seed, phases, frames)
+        _EXACT_BETAS.add((study, observer.observer_beta_r))
+        return engine_cohort(study, params, seed, phases, frames, perception)
     return out.trials, out.frames
 
 
@@ -150,6 +157,58 @@ class Single:
 
     def replay_protocol(self, protocol, seed):
         return fitted.simulate_trials(self.params, AUTHORS_CR5, protocol, seed)
+
+
+# How the population drives each study. The CR5 study: ``hazard-axis`` as fitted, since the CR5 frames show
+# per-axis driving and the authors' per-axis stick (one axis per key or stick direction) forces it. The 2D study:
+# the population's on/off part (``hazard``: when people rest the stick, with or without being sure: a property
+# of the person, not of the stick) with the ``aim`` pattern at the calibrated ``direction_sd`` (CALIBRATED):
+# a 2D thumb stick moves both axes at once, so nothing forces one-axis driving there and the CR5's per-axis
+# pattern is not carried over. Both are the kit's modelling choices, not the paper's.
+PLANE_PATTERN = "aim"
+
+
+@dataclass(frozen=True)
+class Population:
+    """Each simulated participant draws its own ``BehaviourParams`` from ``population`` (default
+    ``lsa.sim.population.load()``, the 15 CR5 participants' population), seeded by the cohort's seed
+    (``draw_participants``); everyone sees, answers and rates with ``perception`` (``HAND_SET``, with the 2D
+    study's calibrated values when given). On the plane the pattern is ``PLANE_PATTERN`` (see above), on the
+    CR5 the population's own. ``fit`` refits the population (and the logs' clock) on training participants as
+    ``lsa.sim.population.heldout_check`` does; ``replay_protocol`` is ``population.replay``."""
+
+    population: population.Population = field(default_factory=population.load)
+    perception: ParticipantParams = HAND_SET
+    clock: tuple | None = None
+    name: str = "population of the CR5 participants (lsa.sim.population, hazard-axis)"
+    table: pd.DataFrame | None = field(default=None, compare=False, repr=False)  # the real frames' stick_table
+
+    def with_table(self, trials: pd.DataFrame, frames: pd.DataFrame) -> Population:
+        """This model with the real frames' ``behaviour.stick_table`` made once, so ``fit`` slices it per fold."""
+        return replace(self, table=behaviour.stick_table(frames, trials))
+
+    def people(self, study: str, seed: int, theta: dict | None = None) -> list[BehaviourParams]:
+        """The cohort's participants' own parameters (``COHORT_SIZES[study]`` of them)."""
+        drawn = population.draw_participants(self.population, COHORT_SIZES[study], seed)
+        if study != "plane":
+            return drawn
+        sd = self.population.base.direction_sd if theta is None else float(theta["direction_sd"])
+        return [replace(b, pattern=PLANE_PATTERN, direction_sd=sd) for b in drawn]
+
+    def cohort(self, study, seed, theta=None, phases=(1, 2), frames=False):
+        return engine_cohort(study, self.people(study, seed, theta), seed, phases, frames,
+                             perception=with_theta(self.perception, theta))
+
+    def fit(self, trials, frames, participants) -> Population:
+        keep = sorted(set(participants))
+        table = self.table if self.table is not None else \
+            behaviour.stick_table(frames[frames.participant.isin(keep)], trials[trials.participant.isin(keep)])
+        pop, _, clock = population.fit_fold(trials, frames, table, keep, self.population.variant)
+        return replace(self, population=pop, clock=clock,
+                       name=f"{self.name}, refitted on {len(keep)} participants")
+
+    def replay_protocol(self, protocol, seed):
+        return population.replay(self.population, protocol, seed, self.clock)
 
 
 # -- the paper's statistics of one cohort ------------------------------------------------------------------------
@@ -392,11 +451,9 @@ def held_out_trials(model: ParticipantModel, trials: pd.DataFrame, frames: pd.Da
     fold (folds by participant), against SYNTHETIC trials of their own protocol by the model fitted on the other
     folds, on the robot they used (``AUTHORS_CR5``, the per-step kit). KS distance and both medians."""
     people = sorted(trials.participant.unique())
-    fold_of = {p: i % folds for i, p in enumerate(people)}
     real_t, real_f, sim_t, sim_f = [], [], [], []
-    for k in range(folds):
-        test = [p for p in people if fold_of[p] == k]
-        fold = model.fit(trials, frames, [p for p in people if fold_of[p] != k])
+    for k, test in enumerate(behaviour.folds_by_participant(people, folds)):  # population.heldout_check's folds
+        fold = model.fit(trials, frames, [p for p in people if p not in test])
         held = trials[trials.participant.isin(test)]
         if budget.check_trials is not None:
             held = held.groupby("participant").head(budget.check_trials)
@@ -410,6 +467,9 @@ def held_out_trials(model: ParticipantModel, trials: pd.DataFrame, frames: pd.Da
             progress.update()
     out = fitted.check(pd.concat(real_t), pd.concat(real_f), pd.concat(sim_t), pd.concat(sim_f))
     return out.rename(columns={"synthetic_median": "sim_median"})[TRIAL_COLUMNS]
+
+
+MODELS = {"population": Population, "fitted": Single}  # lsa validate --model NAME
 
 
 # -- the whole validation ----------------------------------------------------------------------------------------
@@ -466,14 +526,14 @@ def validate(data, *, model: ParticipantModel | None = None, budget: Budget = FU
              target: float = EPSILON_TARGET) -> Validation:
     """Calibrate, predict every paper number, and (``trials_out``) check held-out real CR5 participants.
 
-    ``data`` is the published CR5 logs' folder (``lsa.stats.paperdata``); ``db`` where pyabc keeps its History
+    ``data`` is the published CR5 logs' folder (``lsa.data.paperdata``); ``db`` where pyabc keeps its History
     (default: a temporary folder, removed afterwards).
     """
     from tqdm.auto import tqdm
 
-    from lsa.stats import paperdata
+    from lsa.data import paperdata
 
-    model = model or Single()
+    model = model or Population()
     quiet_pyabc()
     real_trials, real_frames = paperdata.read_cr5_study(data, length_unit=AUTHORS_CR5.length_unit)
     predictor = RatingPredictor.fit(real_trials, real_frames)
@@ -489,6 +549,8 @@ def validate(data, *, model: ParticipantModel | None = None, budget: Budget = FU
                   disable=not progress) as bar:
             draws = predictive(model, calibration, predictor, budget, seed, bar)
     checked = None
+    if trials_out and isinstance(model, Population) and model.table is None:
+        model = model.with_table(real_trials, real_frames)
     if trials_out:
         with tqdm(total=5, desc="held-out CR5 folds", disable=not progress) as bar:
             checked = held_out_trials(model, real_trials, real_frames, budget, seed, progress=bar)

@@ -1,6 +1,6 @@
 """Whole synthetic studies on the compiled engine: the §IV-A plane study and the §V-A CR5 study.
 
-The participants, seeds and protocol are those of ``make data`` (``lsa.study.cohorts``):
+The participants, seeds and protocol are those of ``make data`` (``lsa.study.synthetic``):
 participant k gets session seed ``seed·1000 + k`` and participant seed
 ``seed·1000 + 500 + k``. Only the world differs: the engine's is ``KinematicWorld``'s box
 clip, where ``make data`` runs pymunk's ``PlaneWorld`` (whose walls stop the agent by
@@ -14,6 +14,7 @@ Used by the what-if apps (notebook 07), ``lsa.sim.sweep``, the fitted participan
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,10 +22,12 @@ import pandas as pd
 
 from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
 from lsa.data import __version__
-from lsa.data.logs import TRIAL_FIELDS, coerce_trials, frame_columns
+from lsa.data.logs import coerce_trials, frame_columns
 from lsa.data.protocol import COHORT_SIZES, cr5_protocol, plane_protocol
+from lsa.data.schema import TRIAL_FIELDS
+from lsa.sim.behaviour import BehaviourParams, make_participant
 from lsa.sim.engine import PROTOCOL, SUMMARY, Engine
-from lsa.sim.participants import MODES, ParticipantParams, SimulatedParticipant
+from lsa.sim.participants import MODES, ParticipantParams
 
 SOURCE = f"lsa {__version__} batched engine, simulated participant (synthetic)"
 STUDIES = {"plane": (PAPER_2D, plane_protocol), "cr5": (PAPER_CR5, cr5_protocol)}
@@ -35,7 +38,7 @@ NO_GOAL = -1
 class CohortRun:
     """A synthetic study run on the engine. SYNTHETIC, never the paper's data.
 
-    ``trials`` is a kit trial table (``lsa.data.logs.TRIAL_FIELDS``, ``synthetic`` true), so
+    ``trials`` is a kit trial table (``lsa.data.schema.TRIAL_FIELDS``, ``synthetic`` true), so
     ``lsa.stats.analysis`` reads it as it reads logs; ``frames`` (if asked for) has the
     columns of a logged frame table plus ``participant`` and ``trial``.
     """
@@ -45,9 +48,9 @@ class CohortRun:
 
 
 def simulate_study(study: str, preset: StudyPreset | None = None, *, participants: int | None = None,
-                   seed: int = 2026, params: ParticipantParams | None = None, per_condition: int = 5,
-                   phases=(1, 2), normaliser: str = "auto", frames: bool = False,
-                   parallel: bool = True) -> CohortRun:
+                   seed: int = 2026, params: ParticipantParams | BehaviourParams | Sequence | None = None,
+                   perception: ParticipantParams | None = None, per_condition: int = 5, phases=(1, 2),
+                   normaliser: str = "auto", frames: bool = False, parallel: bool = True) -> CohortRun:
     """Simulate study ``study`` ("plane" or "cr5") with ``participants`` simulated participants, all at once.
 
     Parameters
@@ -59,8 +62,13 @@ def simulate_study(study: str, preset: StudyPreset | None = None, *, participant
         Defaults to the study's (``PAPER_2D``, ``PAPER_CR5``); vary it with ``preset.replace(...)``.
     participants, seed, per_condition : int
         Cohort size (default: the paper's, 20 and 15), base seed, trials per λ.
-    params : ParticipantParams
-        The simulated participants' parameters (default: ``ParticipantParams()``).
+    params : ParticipantParams, BehaviourParams, or a sequence of them
+        The simulated participants' parameters (default: ``ParticipantParams()``): one for everyone, or one per
+        participant (``lsa.sim.population.draw_participants``), so that the cohort's people differ. A
+        ``BehaviourParams`` participant is a ``lsa.sim.behaviour.BehaviourParticipant``.
+    perception : ParticipantParams
+        What ``BehaviourParams`` participants see, answer and rate with (their observer, delay and answer
+        threshold; default ``HAND_SET``). Ignored for ``ParticipantParams`` participants.
     phases : tuple of int
         Protocol phases to run (plane: 1, midpoint questions; 2, ratings).
     normaliser : {"auto", "table", "exact"}
@@ -88,22 +96,45 @@ def simulate_study(study: str, preset: StudyPreset | None = None, *, participant
         raise ValueError(f"phases must be a non-empty subset of (1, 2), got {phases!r}")
     fast = Engine(preset, normaliser)
     params = params or ParticipantParams()
+    own = list(params) if isinstance(params, Sequence) else [params] * int(participants)
+    if len(own) != int(participants):
+        raise ValueError(f"params: {len(own)} given for {int(participants)} participants (one each, or one for all)")
     people, specs = [], []
     for k in range(int(participants)):
-        person = SimulatedParticipant(seed=seed * 1000 + 500 + k, params=params)
+        person = make_participant(seed * 1000 + 500 + k, own[k], perception)
         session_seed = seed * 1000 + k
         for spec in protocol(session_seed, preset, per_condition=per_condition):
             if spec.phase in phases:
                 people.append((f"S{k + 1:02d}", person, session_seed))
                 specs.append(spec)
-    out = fast.trials([("paper", sp.lam, person, sp.trial, sp.goal) for (_, person, _), sp in zip(people, specs, strict=True)],
-                      pauses=[sp.pause for sp in specs], frames=frames, parallel=parallel)
-    summary, store = out if frames else (out, None)
+    summary, store = _batches(fast, [("paper", sp.lam, person, sp.trial, sp.goal)
+                                     for (_, person, _), sp in zip(people, specs, strict=True)],
+                              [sp.pause for sp in specs], frames, parallel)
     rows = [_record(study, pid, person, session_seed, spec, summary[i], preset.length_unit)
             for i, ((pid, person, session_seed), spec) in enumerate(zip(people, specs, strict=True))]
     trials = coerce_trials(pd.DataFrame(rows)[list(TRIAL_FIELDS)],
                            [f"batched {r['participant']} trial {r['trial']}" for r in rows])
     return CohortRun(trials, _frame_table(store, summary, preset, rows) if frames else None)
+
+
+def _batches(fast: Engine, rows: list, pauses: list, frames: bool, parallel: bool):
+    """``fast.trials`` of ``rows`` in one batch per ``ParticipantParams`` (the engine's one observer per batch),
+    put back in the rows' order: (summary, frame store or None)."""
+    groups: dict = {}
+    for i, row in enumerate(rows):
+        groups.setdefault(row[2].params, []).append(i)
+    summary, store = None, None
+    for index in groups.values():
+        out = fast.trials([rows[i] for i in index], pauses=[pauses[i] for i in index], frames=frames,
+                          parallel=parallel)
+        part, part_store = out if frames else (out, None)
+        if summary is None:
+            summary = np.empty((len(rows), part.shape[1]))
+            store = np.empty((len(rows), *part_store.shape[1:])) if frames else None
+        summary[index] = part
+        if frames:
+            store[index] = part_store
+    return summary, store
 
 
 def simulate_plane_study(preset: StudyPreset = PAPER_2D, **options) -> CohortRun:

@@ -146,6 +146,40 @@ def named(name: str):
     return models[name]
 
 
+_FOLDS: dict = {}  # fit_fold's results by the content of what they were fitted on (a fit takes about a minute)
+
+
+def fit_fold(trials: pd.DataFrame, frames: pd.DataFrame, table: pd.DataFrame, train, variant: str = "hazard-axis",
+             population: bool = True) -> tuple[Population | None, BehaviourParams, tuple[float, float]]:
+    """One fold of the held-out check, fitted on the participants ``train`` only: their population (if asked),
+    the pooled fit and the logs' clock (``lsa.sim.fitted.log_clock``). ``table``: ``behaviour.stick_table``
+    of at least their frames. The same frames give the same fit, so a fold fitted before in this process is
+    read back (keyed by a hash of the very rows it was fitted on)."""
+    from lsa.sim import fitted
+
+    keep = trials.participant.isin(train)
+    train_f = frames[frames.participant.isin(trials.participant[keep])]
+    train_x = table[table.participant.isin(train)]
+    key = (variant, population, *(int(pd.util.hash_pandas_object(d, index=False).sum())
+                                  for d in (trials[keep], train_f, train_x)))
+    if key not in _FOLDS:
+        clock = fitted.log_clock(trials[keep], train_f)
+        pop = fit_population(train_x, variant) if population else None
+        _FOLDS[key] = pop, (pop.base if pop is not None else behaviour.fit(train_x, variant)), clock
+    return _FOLDS[key]
+
+
+def replay(pop: Population, protocol: pd.DataFrame, seed: int, clock: tuple[float, float] | None = None):
+    """SYNTHETIC trials of a real CR5 ``protocol`` (participant, trial, lam, true_goal) by participants drawn
+    from ``pop`` (seeded by ``seed``, one per protocol participant in sorted order), against the robot they
+    used (``AUTHORS_CR5``) on the per-step kit, on the logs' ``clock``: ``lsa.sim.fitted.simulate_trials``."""
+    from lsa.sim import fitted
+
+    ids = sorted(pd.unique(protocol.participant))
+    people = dict(zip(ids, draw_participants(pop, len(ids), seed), strict=True))
+    return fitted.simulate_trials(people, AUTHORS_CR5, protocol, seed, clock=clock)
+
+
 def heldout_check(trials: pd.DataFrame, frames: pd.DataFrame, variant: str = "hazard-axis", folds: int = 5,
                   seed: int = 2026, check_trials: int | None = None, table: pd.DataFrame | None = None,
                   models: tuple = ("pooled", "population"), progress: bool = True) -> dict:
@@ -168,20 +202,17 @@ def heldout_check(trials: pd.DataFrame, frames: pd.DataFrame, variant: str = "ha
     held_keys = []
     for k, test in enumerate(tqdm(behaviour.folds_by_participant(trials.participant.unique(), folds),
                                   desc=f"held-out check ({variant})", disable=not progress)):
-        train = ~trials.participant.isin(test)
-        clock = fitted.log_clock(trials[train], frames[frames.participant.isin(trials.participant[train])])
-        train_x = x[~x.participant.isin(test)]
-        pop = fit_population(train_x, variant) if "population" in models else None
-        pooled = pop.base if pop is not None else behaviour.fit(train_x, variant)
+        train = sorted(set(trials.participant) - set(test))
+        pop, pooled, clock = fit_fold(trials, frames, x, train, variant, population="population" in models)
         held = trials[trials.participant.isin(test)]
         if check_trials is not None:
             held = held.groupby("participant").head(int(check_trials))
         protocol = held[["participant", "trial", "lam", "true_goal"]]
         held_keys.append(protocol[["participant", "trial"]])
         for name in models:
-            params = {"pooled": pooled, "hand-set": HAND_SET}.get(name) or \
-                dict(zip(test, draw_participants(pop, len(test), seed * 100 + k), strict=True))
-            sims[name].append(fitted.simulate_trials(params, AUTHORS_CR5, protocol, seed * 100 + k, clock=clock))
+            sims[name].append(replay(pop, protocol, seed * 100 + k, clock) if name == "population" else
+                              fitted.simulate_trials({"pooled": pooled, "hand-set": HAND_SET}[name], AUTHORS_CR5,
+                                                     protocol, seed * 100 + k, clock=clock))
     keys = pd.MultiIndex.from_frame(pd.concat(held_keys))
     real = trials[pd.MultiIndex.from_frame(trials[["participant", "trial"]]).isin(keys)]
     real_frames = frames[pd.MultiIndex.from_frame(frames[["participant", "trial"]]).isin(keys)]
