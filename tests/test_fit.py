@@ -105,6 +105,20 @@ def test_the_interval_is_where_twice_the_drop_is_chi2(small_paper_form):
     assert like.total(est.beta_r * 1.01, est.lambda_e) < est.loglik > like.total(est.beta_r / 1.01, est.lambda_e)
 
 
+def test_a_fold_reads_the_same_bits_from_the_whole_as_it_computes_alone(small_paper_form):
+    # the held-out folds read the participant's evaluations (GoalLikelihood.subset) instead of computing them
+    data = _data(small_paper_form, 5)
+    keep = np.arange(len(data)) % 5 != 2
+    whole = fit.GoalLikelihood(small_paper_form, data, GOALS)
+    whole.score(2500.0, 0.02)
+    alone = fit.GoalLikelihood(small_paper_form, data.subset(keep), GOALS)
+    part = whole.subset(keep)
+    assert part.per_frame(2500.0, 0.02).tobytes() == alone.per_frame(2500.0, 0.02).tobytes()
+    assert part.score(2500.0, 0.02) == alone.score(2500.0, 0.02)
+    assert fit.heldout_loglik(small_paper_form, data, GOALS, like=whole, beta_r=2500.0) == pytest.approx(
+        fit.heldout_loglik(small_paper_form, data, GOALS), rel=1e-9)  # only the folds' starting point differs
+
+
 def test_the_likelihood_is_eq_2_from_a_uniform_prior(small_paper_form):
     data = _data(small_paper_form, 2, n=20)
     like = fit.GoalLikelihood(small_paper_form, data, GOALS)

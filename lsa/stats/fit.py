@@ -60,6 +60,9 @@ MIN_FRAMES = 30  # non-idle frames a participant needs before its parameters are
 FOLDS = 5
 LOG_BETA_RANGE = 12.0  # search β_r within e^±12 of the model's current value
 LAMBDA_E_MAX = 10.0  # s: the λ_e search range is [0, LAMBDA_E_MAX]
+GTOL = 1e-6  # nats: |d ll / d log β_r| where the β_r search stops
+XTOL = 1e-4  # the β_r search's last step in log β_r: the error after it is of order 1e-8 (Newton's is quadratic)
+NEWTON_STEPS = 100
 
 
 class FitError(ValueError):
@@ -173,6 +176,14 @@ class GoalLikelihood:
         self.speed = norm(data.a)
         self.progress, self.action_progress = _progress(self.model, data, self.goals)
         self._seen = {}
+        self._parent, self._rows = None, None
+
+    def subset(self, keep) -> GoalLikelihood:
+        """The likelihood of ``data.subset(keep)`` (a fold), reading this one's evaluations where it has them:
+        the terms are per frame, so a row of the whole is the same bits as the row alone."""
+        child = GoalLikelihood(self.form, self.data.subset(keep), self.goals)
+        child._parent, child._rows = self, np.arange(len(self.data))[keep]
+        return child
 
     def log_normaliser(self, beta_r: float, lambda_e: float) -> np.ndarray:
         """log Z(s, θ) of Eq. 4 at every frame, (N, G)."""
@@ -191,6 +202,8 @@ class GoalLikelihood:
 
     def _terms(self, beta_r, lambda_e):
         key = (beta_r, lambda_e)
+        if key not in self._seen and self._parent is not None and key in self._parent._seen:
+            self._seen[key] = np.ascontiguousarray(self._parent._seen[key][:, self._rows])
         if key not in self._seen:
             if self.form.normalised:
                 log_z = log_z_moments(self.action_progress, self.model.action_speeds, beta_r, lambda_e)
@@ -282,52 +295,69 @@ class Estimate:
     note: str
 
 
-def _best_beta(like: GoalLikelihood, lambda_e: float, lo: float, hi: float):
-    """The best log β_r in [lo, hi]: trust-region Newton (scipy) on x = log β_r with the analytic
-    derivatives of ``GoalLikelihood.score``; returns (x, log-likelihood, converged)."""
-    cache = {}
+def _best_beta(like: GoalLikelihood, lambda_e: float, lo: float, hi: float, start: float | None = None, *,
+               value: bool = True):
+    """The best x = log β_r in [lo, hi]: Newton with the analytic derivatives of ``GoalLikelihood.score``, from
+    β_r = ``start`` (default: the form's current β_r), each step at most 1 in x and halved while the likelihood
+    falls. It stops where |d ll / dx| < GTOL, or after a step shorter than XTOL: Newton's error after it is of
+    the order of its square. One evaluation per step, and none after the last unless ``value`` (the likelihood
+    there) is asked for: returns (x, log-likelihood or None, converged)."""
+    start = like.form.beta_r if start is None else start
+    first = math.log(start)
 
     def terms(x):
-        key = float(np.clip(x[0], lo - 1.0, hi + 1.0))  # past the range only to see that the optimum lies beyond
-        if key not in cache:
-            b = math.exp(key)
-            ll, g, h = like.score(b, lambda_e)
-            cache[key] = (-ll, np.array([-b * g]), np.array([[-(b * b * h + b * g)]]))
-        return cache[key]
+        b = start if x == first else math.exp(x)  # start itself, not exp(log(start)): its evaluation may be shared
+        ll, g, h = like.score(b, lambda_e)
+        return ll, b * g, b * b * h + b * g
 
-    start = float(np.clip(math.log(like.form.beta_r), lo, hi))
-    res = scipy.optimize.minimize(lambda x: terms(x)[0], [start], jac=lambda x: terms(x)[1],
-                                  hess=lambda x: terms(x)[2], method="trust-exact", options={"gtol": 1e-6})
-    x = float(res.x[0])
+    x = float(np.clip(first, lo, hi))
+    ll, g, h = terms(x)
+    for _ in range(NEWTON_STEPS):
+        if abs(g) < GTOL:
+            break
+        step = float(np.clip(-g / h if h < 0 else math.copysign(1.0, g), -1.0, 1.0))
+        if abs(step) < XTOL and h < 0 and lo <= x + step <= hi:
+            x, ll, g = x + step, like.total(math.exp(x + step), lambda_e) if value else None, 0.0
+            break
+        while True:  # past the range only to see that the optimum lies beyond
+            new = float(np.clip(x + step, lo - 1.0, hi + 1.0))
+            if new == x:
+                break
+            got = terms(new)
+            if got[0] >= ll or abs(step) < XTOL:
+                break
+            step /= 2
+        if new == x:
+            break
+        x, (ll, g, h) = new, got
     if not lo <= x <= hi:  # the optimum lies beyond the search range: its edge is the best allowed value
         x = float(np.clip(x, lo, hi))
         return x, like.total(math.exp(x), lambda_e), False
-    # trust-exact stops short of gtol when the step shrinks below rounding; a zero-gradient point is still the optimum
-    ok = bool(res.success) or abs(float(terms(res.x)[1][0])) < 1e-6 * max(1.0, abs(float(res.fun)))
-    return x, -float(res.fun), ok
+    return x, ll, abs(g) < GTOL * (1.0 if ll is None else max(1.0, abs(ll)))
 
 
 def _beta_bound(like: GoalLikelihood, lambda_e: float, best_x: float, best_ll: float, edge: float):
-    """Where the log-likelihood in x = log β_r drops by CHI2_95 / 2 on the side of ``edge``: Newton
-    (scipy's root_scalar) from a step of the curvature's width; (edge, False) if it never does before edge."""
+    """Where the log-likelihood in x = log β_r drops by CHI2_95 / 2 on the side of ``edge``: Halley's method
+    (scipy's root_scalar, the second derivative is at hand) from a step of the curvature's width; (edge, False)
+    if it never does before edge (looked at first only when the curvature puts the bound past it)."""
     target = best_ll - CHI2_95 / 2
 
     def gap(x):
         b = math.exp(np.clip(x, min(best_x, edge) - 1.0, max(best_x, edge) + 1.0))
-        ll, g, _ = like.score(b, lambda_e)
-        return ll - target, b * g
+        ll, g, h = like.score(b, lambda_e)
+        return ll - target, b * g, b * b * h + b * g
 
-    if gap(edge)[0] > 0:
-        return edge, False
     b = math.exp(best_x)
     _, g, h = like.score(b, lambda_e)
     curvature = -(b * b * h + b * g)
     step = np.sqrt(CHI2_95 / max(curvature, 1e-12))
+    if step >= abs(edge - best_x) and gap(edge)[0] > 0:  # the curvature puts the bound past the edge: is it?
+        return edge, False
     start = best_x + np.sign(edge - best_x) * min(step, abs(edge - best_x))
-    res = scipy.optimize.root_scalar(gap, x0=start, fprime=True, method="newton", xtol=1e-9)
+    res = scipy.optimize.root_scalar(gap, x0=start, fprime=True, fprime2=True, method="halley", xtol=1e-9)
     if res.converged and min(best_x, edge) <= res.root <= max(best_x, edge) and (res.root - best_x) * (edge - best_x) > 0:
         return float(res.root), True
-    f = lambda x: like.total(math.exp(x), lambda_e)  # noqa: E731  (Newton strayed: bracket instead)
+    f = lambda x: like.total(math.exp(x), lambda_e)  # noqa: E731  (Halley strayed: bracket instead)
     return _profile_bound(f, best_x, best_ll, edge)
 
 
@@ -339,19 +369,21 @@ def _profile_bound(f, best_x, best_ll, edge) -> tuple[float, bool]:
     return float(scipy.optimize.brentq(gap, min(best_x, edge), max(best_x, edge), xtol=1e-7)), True
 
 
-def fit(form: ModelForm, data: Frames, goals, *, fit_lambda_e: bool = False, who: str = "pooled") -> Estimate:
+def fit(form: ModelForm, data: Frames, goals, *, fit_lambda_e: bool = False, who: str = "pooled",
+        like: GoalLikelihood | None = None) -> Estimate:
     """Maximum-likelihood β_r (and, with ``fit_lambda_e``, λ_e) with profile-likelihood 95 % intervals.
 
     Without Z, λ_e cancels and keeps its current value (``fit_lambda_e`` is refused). With Z it is
     weakly identified (see ``lambda_e_profile``); jointly it costs about 20 times a β_r fit. A fit whose
     optimum sits on the search range's edge, or whose interval never closes, is reported in
-    ``converged`` and ``note``, never as NaN.
+    ``converged`` and ``note``, never as NaN. ``like``: the likelihood of ``data``, if the caller has it
+    (``fit_table`` reuses its evaluations for the held-out folds).
     """
     if len(data) < MIN_FRAMES:
         raise FitError(f"participant {who}: {len(data)} non-idle frames, need at least {MIN_FRAMES}")
     if fit_lambda_e and not form.normalised:
         raise ValueError(f"λ_e cancels in the {form.name!r} form (no Z): it cannot be fitted")
-    like = GoalLikelihood(form, data, goals)
+    like = GoalLikelihood(form, data, goals) if like is None else like
     centre = math.log(form.beta_r)
     lo, hi = centre - LOG_BETA_RANGE, centre + LOG_BETA_RANGE
     notes = []
@@ -373,7 +405,7 @@ def fit(form: ModelForm, data: Frames, goals, *, fit_lambda_e: bool = False, who
         lam = form.lambda_e
         x, ll, ok = _best_beta(like, lam, lo, hi)
         if not ok:
-            notes.append("Newton (trust-exact) did not converge")
+            notes.append("Newton did not converge")
         lam_lo, lam_hi = lam, lam
         notes.append("λ_e cancels without Z: not fitted" if not form.normalised
                      else f"λ_e fixed at {lam:g} s (weakly identified: lambda_e_profile)")
@@ -412,26 +444,25 @@ def lambda_e_profile(form: ModelForm, data: Frames, goals, values) -> pd.DataFra
     return out.assign(drop=out.loglik.max() - out.loglik)
 
 
-def heldout_loglik(form: ModelForm, data: Frames, goals, folds: int = FOLDS, seed: int = 0) -> float:
-    """Mean log P(θ_u | s, a_H) per frame on held-out trials: fit on the other folds of trials, score each fold."""
+def heldout_loglik(form: ModelForm, data: Frames, goals, folds: int = FOLDS, seed: int = 0, *,
+                   like: GoalLikelihood | None = None, beta_r: float | None = None) -> float:
+    """Mean log P(θ_u | s, a_H) per frame on held-out trials: fit on the other folds of trials, score each fold.
+
+    ``like`` and ``beta_r``: the likelihood of ``data`` and its fitted β_r, if the caller has them. Each fold's
+    search then starts there, near its own optimum, and its first evaluation is read from ``like``'s."""
     trials = np.unique(data.trial)
     if trials.size < folds:
         raise FitError(f"{trials.size} trials with non-idle frames, need at least {folds} for {folds}-fold validation")
     fold_of = dict(zip(np.random.default_rng(seed).permutation(trials), np.arange(trials.size) % folds, strict=True))
     which = np.array([fold_of[t] for t in data.trial])
+    like = GoalLikelihood(form, data, goals) if like is None else like
+    centre = math.log(form.beta_r)
     total = 0.0
     for k in range(folds):
-        train, test = data.subset(which != k), data.subset(which == k)
-        est = _point(form, train, goals)
-        total += GoalLikelihood(form, test, goals).total(est[0], est[1])
+        x, _, _ = _best_beta(like.subset(which != k), form.lambda_e, centre - LOG_BETA_RANGE,
+                             centre + LOG_BETA_RANGE, beta_r, value=False)
+        total += like.subset(which == k).total(math.exp(x), form.lambda_e)
     return total / len(data)
-
-
-def _point(form: ModelForm, data: Frames, goals) -> tuple[float, float]:
-    like = GoalLikelihood(form, data, goals)
-    centre = math.log(form.beta_r)
-    x, _, _ = _best_beta(like, form.lambda_e, centre - LOG_BETA_RANGE, centre + LOG_BETA_RANGE)
-    return math.exp(x), form.lambda_e
 
 
 def simulate_frames(form: ModelForm, goals, beta_r: float, lambda_e: float, n: int, seed: int, lo, hi) -> pd.DataFrame:
@@ -496,12 +527,14 @@ def fit_table(frames: pd.DataFrame, trials: pd.DataFrame, goals, forms, *, progr
         data = tables.setdefault(id(form), frames_to_fit(frames, trials, form.eps))
         if who != "pooled":
             data = data.subset(data.participant == who)
-        est = fit(form, data, goals, who=who)
-        current = GoalLikelihood(form, data, goals).total(form.beta_r, form.lambda_e) / len(data)
+        like = GoalLikelihood(form, data, goals)
+        est = fit(form, data, goals, who=who, like=like)
+        current = like.total(form.beta_r, form.lambda_e) / len(data)
         rows.append({"participant": who, "model": form.name, "beta_r": est.beta_r, "beta_r_lo": est.beta_r_lo,
                      "beta_r_hi": est.beta_r_hi, "lambda_e": est.lambda_e, "lambda_e_lo": est.lambda_e_lo,
                      "lambda_e_hi": est.lambda_e_hi, "frames": len(data),
-                     "loglik_heldout": heldout_loglik(form, data, goals), "current_beta_r": form.beta_r,
+                     "loglik_heldout": heldout_loglik(form, data, goals, like=like, beta_r=est.beta_r),
+                     "current_beta_r": form.beta_r,
                      "current_lambda_e": form.lambda_e, "loglik_current": current,
                      "loglik_chance": -math.log(len(goals)), "converged": est.converged, "note": est.note,
                      "source": form.source})
