@@ -11,6 +11,7 @@ import numba as nb
 import numpy as np
 import pytest
 import scipy.special
+import scipy.stats
 
 import lsa
 from lsa import fit as fit_command
@@ -97,6 +98,7 @@ def test_the_recovery_does_not_depend_on_numpys_exp_and_log(small_paper_form, mo
 
 
 def test_the_interval_is_where_twice_the_drop_is_chi2(small_paper_form):
+    assert fit.CHI2_95 == scipy.stats.chi2.ppf(0.95, 1)
     data = _data(small_paper_form, 1)
     est = fit.fit(small_paper_form, data, GOALS)
     like = fit.GoalLikelihood(small_paper_form, data, GOALS)

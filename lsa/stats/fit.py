@@ -48,14 +48,14 @@ import numba as nb
 import numpy as np
 import pandas as pd
 import scipy.optimize
-import scipy.stats
 
 from lsa.core.assist import user_model
 from lsa.core.model import UserModel, norm
 from lsa.core.presets import StudyPreset
 from lsa.stats.logz import log_z_moments
 
-CHI2_95 = float(scipy.stats.chi2.ppf(0.95, 1))  # 3.84: the profile-likelihood 95 % threshold (twice the drop)
+# the profile-likelihood 95 % threshold (twice the drop): scipy.stats.chi2.ppf(0.95, 1), whose import costs the command 1 s
+CHI2_95 = 3.841458820694124
 MIN_FRAMES = 30  # non-idle frames a participant needs before its parameters are fitted
 FOLDS = 5
 LOG_BETA_RANGE = 12.0  # search β_r within e^±12 of the model's current value
