@@ -45,7 +45,7 @@ XDIST := -n 2 --dist loadfile
 TEST_XDIST := -n 2 --dist loadgroup --no-loadscope-reorder
 test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval (the class server has its own: test-hub)
 	out=$$(mktemp -d) && \
-	LSA_FAST=1 LSA_OUT=$$out $(PY) -c 'from lsa.study.cohorts import study_data; study_data("plane"); study_data("cr5")' && \
+	LSA_FAST=1 LSA_OUT=$$out $(PY) -c 'from lsa.study.synthetic import study_data; study_data("plane"); study_data("cr5")' && \
 	LSA_TEST_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(TEST_XDIST) --doctest-modules --ignore=tests/test_hub.py lsa tests && \
 	LSA_FAST=1 LSA_HEADLESS=1 LSA_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(XDIST) --nbval-lax --nbval-current-env notebooks
 

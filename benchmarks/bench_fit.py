@@ -21,8 +21,9 @@ from functools import partial
 from machine import describe
 
 from lsa.core.presets import AUTHORS_CR5, PAPER_CR5
+from lsa.data import paperdata
 from lsa.sim import fitted
-from lsa.stats import fit, paperdata, replay
+from lsa.stats import fit, replay
 
 
 def timed(fn):

@@ -13,7 +13,7 @@ from pathlib import Path
 from lsa import cli
 from lsa.data import logs
 from lsa.sim.cohort import TOLERANCES, agreement
-from lsa.study.cohorts import DIGESTS, SYNTHETIC_ROOT, check_digests, designs, generate
+from lsa.study.synthetic import DIGESTS, SYNTHETIC_ROOT, check_digests, designs, generate
 
 DEFAULT_SEED = 2026
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import sys
 
 from lsa import cli
-from lsa.stats.fetch import DEFAULT_BASE_URL, fetch
-from lsa.stats.paperdata import manifest
+from lsa.data.fetch import DEFAULT_BASE_URL, fetch
+from lsa.data.paperdata import manifest
 
 
 def main(argv=None) -> int:

@@ -7,7 +7,8 @@ import sys
 import pandas as pd
 
 from lsa import cli
-from lsa.stats import fit, paperdata, replay
+from lsa.data import paperdata
+from lsa.stats import fit, replay
 
 
 def main(argv=None) -> int:

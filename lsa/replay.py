@@ -6,7 +6,8 @@ import sys
 from pathlib import Path
 
 from lsa import cli
-from lsa.stats import paperdata, replay
+from lsa.data import paperdata
+from lsa.stats import replay
 
 
 def main(argv=None) -> int:

@@ -22,10 +22,10 @@ import pandas as pd
 from nbconvert.preprocessors import ExecutePreprocessor
 
 from lsa import cli
-from lsa.data import paths
+from lsa.data import paperdata, paths
 from lsa.notebooks import invalid, local_kernel
-from lsa.stats import analysis, paperdata, reported
-from lsa.study import cohorts
+from lsa.stats import analysis, reported
+from lsa.study import synthetic
 
 BUILD = paths.ROOT / "build" / "notebooks"
 # The order they start in, longest first, as make reproduce timed them on a fresh clone of 6159140 (2-core EPYC,
@@ -157,8 +157,8 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     notebooks = sorted((paths.ROOT / "notebooks").glob("*.ipynb"))
     missing = []
-    for name in cohorts.designs():  # the synthetic cohorts, simulated only if missing
-        done = cohorts.generate(name)
+    for name in synthetic.designs():  # the synthetic cohorts, simulated only if missing
+        done = synthetic.generate(name)
         print(f"synthetic {name} cohort: {'simulated ' + str(len(done)) if done else 'already there'}", flush=True)
     if paperdata.default_data_dir() is not None:  # notebook 08 reads the full validation's tables: made first
         from lsa import validate

@@ -10,9 +10,9 @@ import pytest
 from conftest import cr5_data_dir
 
 from lsa.core.presets import AUTHORS_CR5
+from lsa.data import paperdata
 from lsa.sim import behaviour, fitted, population
 from lsa.sim.participants import HAND_SET, SimulatedParticipant
-from lsa.stats import paperdata
 
 DATA = cr5_data_dir()
 needs_data = pytest.mark.skipif(DATA is None and not os.environ.get("CI"),

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from lsa import cohorts as cohorts_cli
-from lsa.study import cohorts
+from lsa.study import synthetic
 
 
 def _fast_cohorts(tmp_path_factory) -> Path:
@@ -17,7 +17,7 @@ def _fast_cohorts(tmp_path_factory) -> Path:
     root = Path(shared) / "data" / "raw" / "synthetic" if shared else None
     if root is None or not (root / "plane").is_dir():
         root = tmp_path_factory.mktemp("bytes") / "synthetic"
-        cohorts.generate("plane", root, participants=2, progress=False, workers=2)
+        synthetic.generate("plane", root, participants=2, progress=False, workers=2)
     return root
 
 
@@ -31,7 +31,7 @@ def test_parallel_cohorts_equal_the_committed_bytes(fast_root):
     assert checked, "no simulated participant to check"
     for name in ("plane", "cr5"):
         if (fast_root / name).is_dir():
-            assert cohorts.check_digests(name, fast_root) == [], f"{name}: bytes differ from the committed digests"
+            assert synthetic.check_digests(name, fast_root) == [], f"{name}: bytes differ from the committed digests"
 
 
 def test_a_changed_byte_is_caught(fast_root, tmp_path):
@@ -41,7 +41,7 @@ def test_a_changed_byte_is_caught(fast_root, tmp_path):
     shutil.copytree(fast_root / "plane" / "S01", copy)
     trial = copy / "trial-003.json"
     trial.write_bytes(trial.read_bytes().replace(b"0", b"1", 1))
-    assert cohorts.check_digests("plane", tmp_path / "synthetic") == ["S01"]
+    assert synthetic.check_digests("plane", tmp_path / "synthetic") == ["S01"]
 
 
 def test_the_command_stops_on_changed_bytes(fast_root, tmp_path):

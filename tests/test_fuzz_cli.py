@@ -26,9 +26,8 @@ import pytest
 from test_logs import _frames, _record
 
 from lsa import cli
-from lsa.data import export, logs
-from lsa.stats import paperdata
-from lsa.study import cohorts
+from lsa.data import export, logs, paperdata
+from lsa.study.synthetic import MARKER_TEXT
 
 ROOT = Path(__file__).resolve().parents[1]
 DEEP = b"[" * 200000  # the case: json's recursive decoder gives up near depth 1000
@@ -113,7 +112,7 @@ def bad(tmp_path_factory):
     for what, data in [*JSON_BAD.items(), ("cells a number", {"cells": 3, "nbformat": 4, "nbformat_minor": 5, "metadata": {}})]:
         made[f"notebook: {what}"] = _write(base / f"notebook {what}" / "x.ipynb", data).parent
     synthetic = base / "synthetic"  # a simulated participant to resume, whose session.json is deep
-    _write(synthetic / "plane" / "S01" / logs.SYNTHETIC_MARKER, cohorts.MARKER_TEXT.encode())
+    _write(synthetic / "plane" / "S01" / logs.SYNTHETIC_MARKER, MARKER_TEXT.encode())
     _write(synthetic / "plane" / "S01" / logs.SESSION_FILE, DEEP)
     made["synthetic cohort: deep session.json"] = synthetic
     made["base"] = base

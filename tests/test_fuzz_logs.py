@@ -23,9 +23,8 @@ from conftest import cr5_data_dir
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from lsa.data import logs
-from lsa.stats import paperdata
-from lsa.study import cohorts
+from lsa.data import logs, paperdata
+from lsa.study import synthetic
 
 OPS = ("truncate", "flip", "duplicate", "delete", "rename", "reorder", "nest")
 CASES = {"kit": 150, "cr5": 30, "published": 10}
@@ -38,7 +37,7 @@ def _kit_tree(root):
 
     for pid in ("S01", "S02", "S03"):
         log = logs.TrialLogger(root, "plane", pid)
-        (log.folder / logs.SYNTHETIC_MARKER).write_text(cohorts.MARKER_TEXT)
+        (log.folder / logs.SYNTHETIC_MARKER).write_text(synthetic.MARKER_TEXT)
         logs.write_session(log.folder, SESSION | {"trials": 3})
         for k in range(3):
             log.write(_record(duration=10.0 + k + int(pid[1:]) / 10, intuitiveness=k + 1, collaboration=9 - k),

@@ -17,8 +17,9 @@ from conftest import cr5_data_dir
 from lsa import analysis as analysis_cli
 from lsa import cli
 from lsa import replay as replay_cli
+from lsa.data import fetch, paperdata
 from lsa.data.logs import LogError
-from lsa.stats import analysis, fetch, paperdata
+from lsa.stats import analysis
 
 DATA = cr5_data_dir()
 needs_data = pytest.mark.skipif(DATA is None and not os.environ.get("CI"),

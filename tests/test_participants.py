@@ -13,7 +13,7 @@ from lsa.sim.participants import MODES, ParticipantParams, SimulatedParticipant
 from lsa.sim.stick import apply_dead_zone
 from lsa.sim.trial import Trial
 from lsa.sim.worlds import KinematicWorld
-from lsa.study import cohorts, joystick
+from lsa.study import joystick, synthetic
 
 P = lsa.PAPER_2D
 
@@ -76,21 +76,21 @@ def test_the_same_seed_gives_the_same_participant():
 
 
 def test_cohorts_are_balanced_labelled_and_byte_identical(tmp_path):
-    assert cohorts.generate("plane", tmp_path / "a" / "synthetic", participants=2, progress=False) == ["S01", "S02"]
+    assert synthetic.generate("plane", tmp_path / "a" / "synthetic", participants=2, progress=False) == ["S01", "S02"]
     # byte-identical to the bytes the kit committed (a second run here could only repeat this run's process)
-    assert cohorts.check_digests("plane", tmp_path / "a" / "synthetic") == []
+    assert synthetic.check_digests("plane", tmp_path / "a" / "synthetic") == []
     trials = logs.load_trials(tmp_path / "a" / "synthetic")
     assert len(trials) == 36 and trials.synthetic.all() and trials.source.str.contains("synthetic").all()
     assert Counter(trials[trials.phase == 1].lam) == {0.0: 10, 5.0: 10, 10.0: 10}
     frames = logs.load_frames(tmp_path / "a" / "synthetic")
     assert set(frames.sim_mode) <= set(MODES)
     # already complete: skipped, nothing rewritten
-    assert cohorts.generate("plane", tmp_path / "a" / "synthetic", participants=2, progress=False) == []
+    assert synthetic.generate("plane", tmp_path / "a" / "synthetic", participants=2, progress=False) == []
 
 
 def test_cohorts_refuse_a_root_that_is_not_synthetic(tmp_path):
     with pytest.raises(ValueError, match="path containing 'synthetic'"):
-        cohorts.generate("plane", tmp_path / "raw", participants=1, progress=False)
+        synthetic.generate("plane", tmp_path / "raw", participants=1, progress=False)
 
 
 def test_replaying_a_logged_trial_reproduces_it():

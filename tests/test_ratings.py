@@ -8,7 +8,8 @@ import pandas as pd
 import pytest
 from conftest import cr5_data_dir
 
-from lsa.stats import paperdata, ratings
+from lsa.data import paperdata
+from lsa.stats import ratings
 
 
 def _synthetic(n=600, seed=0):

@@ -10,7 +10,8 @@ import pytest
 from conftest import cr5_data_dir
 
 from lsa.core.presets import AUTHORS_2D, AUTHORS_CR5, PAPER_CR5
-from lsa.stats import paperdata, replay
+from lsa.data import paperdata
+from lsa.stats import replay
 
 DATA = cr5_data_dir()
 needs_data = pytest.mark.skipif(DATA is None and os.environ.get("CI") != "true",

@@ -14,7 +14,7 @@ import pytest
 from lsa import analysis, cli, fetch, notebooks, study
 from lsa import cohorts as cohorts_cli
 from lsa.data import logs
-from lsa.study import cohorts
+from lsa.study import synthetic
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -28,7 +28,7 @@ def _tree_bytes(root):
 def reference(tmp_path_factory):
     """One simulated participant, run without interruption."""
     root = tmp_path_factory.mktemp("ref") / "synthetic"
-    cohorts.generate("plane", root, participants=1, progress=False)
+    synthetic.generate("plane", root, participants=1, progress=False)
     return root
 
 
@@ -47,11 +47,11 @@ def test_a_cohort_killed_mid_run_resumes_to_the_same_bytes(tmp_path, reference):
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
     assert len(list(s01.glob("trial-*[0-9].json"))) < 18  # it really was interrupted
-    assert cohorts.generate("plane", killed, participants=1, progress=False) == ["S01"]
+    assert synthetic.generate("plane", killed, participants=1, progress=False) == ["S01"]
     assert _tree_bytes(killed) == _tree_bytes(reference)
 
 
-def _marked(folder, marker=cohorts.MARKER_TEXT):
+def _marked(folder, marker=synthetic.MARKER_TEXT):
     folder.mkdir(parents=True)
     (folder / logs.SYNTHETIC_MARKER).write_text(marker)
     (folder / "trial-001.json").write_text("{}")
@@ -68,8 +68,8 @@ def test_regenerate_deletes_only_folders_with_the_exact_marker_and_only_the_kits
     assert (humans / "plane" / "S01" / "consent.txt").read_text() == "signed"
     root = tmp_path / "synthetic"
     cases = {"no marker": (root / "plane" / "S01", None),
-             "a marker with other bytes": (root / "plane" / "S01", cohorts.MARKER_TEXT.lower()),
-             "someone else's file": (root / "plane" / "S01", cohorts.MARKER_TEXT)}
+             "a marker with other bytes": (root / "plane" / "S01", synthetic.MARKER_TEXT.lower()),
+             "someone else's file": (root / "plane" / "S01", synthetic.MARKER_TEXT)}
     for what, (folder, marker) in cases.items():
         if marker is None:
             folder.mkdir(parents=True)
@@ -79,7 +79,7 @@ def test_regenerate_deletes_only_folders_with_the_exact_marker_and_only_the_kits
         if what == "someone else's file":
             (folder / "notes.txt").write_text("keep me")
         with pytest.raises(logs.LogError, match="not removed by --regenerate|not a file the kit writes"):
-            cohorts.generate("plane", root, participants=1, regenerate=True, progress=False)
+            synthetic.generate("plane", root, participants=1, regenerate=True, progress=False)
         assert (folder / "trial-001.json").exists(), what
         for p in folder.iterdir():
             p.unlink()
@@ -89,7 +89,7 @@ def test_regenerate_deletes_only_folders_with_the_exact_marker_and_only_the_kits
     for name in ("trial-001-frames.csv", logs.SESSION_FILE, logs.LOCK_FILE, ".trial-002.json.0a1b.tmp",
                  ".trial-002-frames.csv.interrupted-0a1b"):
         (folder / name).write_text("")
-    cohorts.remove_synthetic_folder(folder)
+    synthetic.remove_synthetic_folder(folder)
     assert not folder.exists()
 
 
@@ -98,26 +98,26 @@ def test_a_folder_without_the_marker_is_never_written_into(tmp_path):
     folder.mkdir(parents=True)
     (folder / "mine.txt").write_text("x")
     with pytest.raises(logs.LogError, match="exists without the kit's SYNTHETIC.txt"):
-        cohorts.generate("plane", tmp_path / "synthetic", participants=1, progress=False)
+        synthetic.generate("plane", tmp_path / "synthetic", participants=1, progress=False)
 
 
 def test_a_run_killed_while_writing_the_marker_resumes_and_regenerates(tmp_path, reference):
     """The kill leaves write_atomic's temporary marker (part of the kit's text) and nothing else:
     both a resume and --regenerate clean it and go on; a temporary of other bytes stays refused."""
-    text = cohorts.MARKER_TEXT.encode()
+    text = synthetic.MARKER_TEXT.encode()
     for regenerate in (False, True):
         root = tmp_path / f"killed-{regenerate}" / "synthetic"
         folder = root / "plane" / "S01"
         folder.mkdir(parents=True)
         (folder / f".{logs.SYNTHETIC_MARKER}.0123456789ab.tmp").write_bytes(text[:17])
-        assert cohorts.generate("plane", root, participants=1, regenerate=regenerate, progress=False) == ["S01"]
+        assert synthetic.generate("plane", root, participants=1, regenerate=regenerate, progress=False) == ["S01"]
         assert _tree_bytes(root) == _tree_bytes(reference)
         assert not [p for p in folder.iterdir() if p.name.endswith(".tmp")]
     folder = tmp_path / "other" / "synthetic" / "plane" / "S01"
     folder.mkdir(parents=True)
     (folder / f".{logs.SYNTHETIC_MARKER}.0123456789ab.tmp").write_bytes(b"not the kit's marker")
     with pytest.raises(logs.LogError, match="exists without the kit's SYNTHETIC.txt"):
-        cohorts.generate("plane", folder.parents[1], participants=1, progress=False)
+        synthetic.generate("plane", folder.parents[1], participants=1, progress=False)
     assert (folder / f".{logs.SYNTHETIC_MARKER}.0123456789ab.tmp").exists()
 
 

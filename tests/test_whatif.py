@@ -4,8 +4,9 @@ import pandas as pd
 import pytest
 
 from lsa.sim.cohort import simulate_plane_study
+from lsa.sim.sweep import tuned_lambda
 from lsa.stats import analysis
-from lsa.study.whatif import KNOBS, WhatIfApp, study_results, tuned_lambda
+from lsa.study.whatif import KNOBS, WhatIfApp, study_results
 
 
 @pytest.fixture(scope="module")

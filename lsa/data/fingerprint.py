@@ -1,5 +1,5 @@
 """One rule for "the same trial counted twice", shared by the loaders (``lsa.data.logs``),
-``lsa.collect`` and the CR5 importer (``lsa.stats.paperdata``).
+``lsa.collect`` and the CR5 importer (``lsa.data.paperdata``).
 
 A trial's content is what happened in it: its frames and the participant's answers
 (``ANSWER_FIELDS``). Left out is what a renamed or re-exported copy changes without

@@ -76,7 +76,7 @@ RECORD_NAME = re.compile(r"trial-([0-9]{3,})\.json", re.ASCII)
 FRAMES_NAME = re.compile(r"trial-([0-9]{3,})-frames\.csv", re.ASCII)
 SESSION_FILE = "session.json"
 LOCK_FILE = ".lsa-writer.lock"
-SYNTHETIC_MARKER = "SYNTHETIC.txt"  # written by lsa.study.cohorts in each simulated participant's folder
+SYNTHETIC_MARKER = "SYNTHETIC.txt"  # written by lsa.study.synthetic in each simulated participant's folder
 # Files a log tree may hold besides participant folders (never read as data).
 DOCUMENT_FILES = ("README.md", "datapackage.json")
 

@@ -128,6 +128,24 @@ def cohort_measures(point: dict, seed: int, *, participants: int, per_condition:
     return table[[*fixed, "seed", "lam", "n_participants", *measures, "data"]]
 
 
+def tuned_lambda(table: pd.DataFrame, clarity: str = "prediction_accuracy", within: float = 0.05):
+    """The smallest λ of a ``sweep`` table whose mean ``clarity`` (over seeds) is within
+    ``within`` of the sweep's best: past it, more legibility buys little clarity but still
+    costs time. Returns that λ and the per-λ means over seeds.
+
+    Examples
+    --------
+    >>> t = pd.DataFrame({"lam": [0.0, 1.0, 2.0], "seed": 1.0, "prediction_accuracy": [0.2, 0.88, 0.9]})
+    >>> tuned_lambda(t)[0]
+    1.0
+    """
+    if clarity not in table:
+        raise ValueError(f"the sweep table has no {clarity!r} column")
+    means = table.groupby("lam").mean(numeric_only=True).drop(columns="seed", errors="ignore")
+    good = means.index[means[clarity] >= means[clarity].max() - within]
+    return float(good.min()), means
+
+
 def configure(settings: Mapping, preset: StudyPreset = PAPER_2D,
               params: ParticipantParams | None = None) -> tuple[StudyPreset, ParticipantParams]:
     """Apply named settings: preset fields to ``preset``, ``ParticipantParams`` fields to

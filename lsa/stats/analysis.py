@@ -32,8 +32,7 @@ import pandas as pd
 import pingouin as pg
 import scipy.stats
 
-from lsa.data import collect, logs
-from lsa.stats import paperdata
+from lsa.data import collect, logs, paperdata
 
 P_METHOD_EXACT = "exact"
 P_METHOD_PERMUTATION = "exact permutation (ties or zeros, n <= 13)"

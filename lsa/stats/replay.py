@@ -71,7 +71,7 @@ def replay(trials: pd.DataFrame, frames: pd.DataFrame, preset: StudyPreset) -> p
     Parameters
     ----------
     trials, frames : DataFrame
-        The kit's tables of a CR5 study (``lsa.stats.paperdata.read_cr5_study``).
+        The kit's tables of a CR5 study (``lsa.data.paperdata.read_cr5_study``).
     preset : StudyPreset
         The equations and options to replay with.
 

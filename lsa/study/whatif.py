@@ -246,24 +246,6 @@ class WhatIfApp:
         return app
 
 
-def tuned_lambda(table: pd.DataFrame, clarity: str = "prediction_accuracy", within: float = 0.05):
-    """The smallest λ of a ``lsa.sim.sweep`` table whose mean ``clarity`` (over seeds) is within
-    ``within`` of the sweep's best: past it, more legibility buys little clarity but still
-    costs time. Returns that λ and the per-λ means over seeds.
-
-    Examples
-    --------
-    >>> t = pd.DataFrame({"lam": [0.0, 1.0, 2.0], "seed": 1.0, "prediction_accuracy": [0.2, 0.88, 0.9]})
-    >>> tuned_lambda(t)[0]
-    1.0
-    """
-    if clarity not in table:
-        raise ValueError(f"the sweep table has no {clarity!r} column")
-    means = table.groupby("lam").mean(numeric_only=True).drop(columns="seed", errors="ignore")
-    good = means.index[means[clarity] >= means[clarity].max() - within]
-    return float(good.min()), means
-
-
 def sweep_figure(table: pd.DataFrame, chosen: float):
     """Clarity, effort and duration against λ (mean ± SD over the sweep's seeds), ``chosen`` marked."""
     import matplotlib.pyplot as plt

@@ -1,7 +1,7 @@
 """``make fetch-paper-data``: download the authors' CR5 logs at the pinned commit.
 
-Each file is checked against ``lsa/stats/cr5_manifest.json`` before it is written
-(JSON files after removing the participant's name, see ``lsa.stats.paperdata``), so
+Each file is checked against ``lsa/data/cr5_manifest.json`` before it is written
+(JSON files after removing the participant's name, see ``lsa.data.paperdata``), so
 a changed or truncated download never lands in ``data/external``. Files
 already present with the right checksum are kept.
 
@@ -15,7 +15,7 @@ import urllib.request
 from pathlib import Path
 
 from lsa.data.logs import LogError, write_atomic
-from lsa.stats.paperdata import COMMIT, REPO, SUBDIR, deidentify, manifest, sha256
+from lsa.data.paperdata import COMMIT, REPO, SUBDIR, deidentify, manifest, sha256
 
 DEFAULT_BASE_URL = f"https://raw.githubusercontent.com/{REPO}/{COMMIT}/{SUBDIR}"
 
