@@ -22,7 +22,7 @@ from lsa.core.presets import AUTHORS_2D, AUTHORS_CR5, PAPER_2D, PAPER_CR5, Study
 from lsa.data import __version__ as __version__
 
 # Names whose modules pull in heavy packages, loaded on first access (PEP 562).
-_LAZY = {"check_participant_id": "lsa.data.logs", "CR5_URDF": "lsa.sim.worlds.cr5"}
+_LAZY = {"check_participant_id": "lsa.data.schema", "CR5_URDF": "lsa.sim.worlds.cr5"}
 
 
 def __getattr__(name: str):

@@ -17,7 +17,7 @@ from conftest import cr5_data_dir
 from lsa import analysis as analysis_cmd
 from lsa import cli, study
 from lsa import collect as collect_cmd
-from lsa.data import collect, export, logs
+from lsa.data import collect, export, logs, schema
 
 IDS = ("P01", "P02", "P03")
 
@@ -145,7 +145,7 @@ def copy_as(folder, dest, pid, edit_records: bool):
     if edit_records:
         for rec in dest.glob("trial-*[0-9].json"):
             data = {**json.loads(rec.read_text()), "participant": pid}
-            data["record_sha256"] = logs.record_checksum(data)  # a careful forger recomputes it
+            data["record_sha256"] = schema.record_checksum(data)  # a careful forger recomputes it
             rec.write_text(json.dumps(data, indent=1))
     return dest.parent.parent
 
@@ -167,7 +167,7 @@ def refusals(machines, tmp):
     renumbered = copy_as(f["P03"], tmp / "r", "P03", False)
     rec = renumbered / "plane" / "P03" / "trial-002.json"
     data = {**json.loads(rec.read_text()), "trial": 5}
-    rec.write_text(json.dumps({**data, "record_sha256": logs.record_checksum(data)}, indent=1))
+    rec.write_text(json.dumps({**data, "record_sha256": schema.record_checksum(data)}, indent=1))
     yield "name and content disagree", [renumbered], "the file name disagrees with its content (trial 5)"
     yield "no manifest", [_without_manifest(z["P01"], tmp / "m.zip")], "no lsa-export.json"
     yield "a path out of the dataset", [_escaping_zip(tmp / "x.zip")], "participant ID '../../escape' must"
@@ -352,7 +352,7 @@ def forged(src, dst):
     name = next(n for n in members if n.endswith("trial-006.json"))
     record = json.loads(members[name])
     record["intuitiveness"] = 10 if record["intuitiveness"] != 10 else 1
-    record["record_sha256"] = logs.record_checksum(record)
+    record["record_sha256"] = schema.record_checksum(record)
     members[name] = json.dumps(record, indent=1).encode()
     manifest["files"] = {n: export.sha256(d) for n, d in members.items()}
     with zipfile.ZipFile(dst, "w") as zout:

@@ -14,7 +14,7 @@ from test_collect import record_session  # sessions that differ as people's do
 from lsa import analysis as analysis_cmd
 from lsa import cli, study
 from lsa import collect as collect_cmd
-from lsa.data import logs
+from lsa.data import logs, schema
 from lsa.data.fingerprint import trial_fingerprint
 
 
@@ -51,8 +51,8 @@ def renamed_copy(folder, root, pid, edit):
         frames_path = path.with_name(path.name.replace(".json", "-frames.csv"))
         rec, frames = edit({**json.loads(path.read_text()), "participant": pid}, frames_path.read_bytes())
         frames_path.write_bytes(frames)
-        rec["frames_sha256"] = logs.sha256(frames)
-        rec["record_sha256"] = logs.record_checksum(rec)
+        rec["frames_sha256"] = schema.sha256(frames)
+        rec["record_sha256"] = schema.record_checksum(rec)
         path.write_text(json.dumps(rec, indent=1))
     return root
 

@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 
 import lsa
-from lsa.data import logs
+from lsa.data import logs, schema
 
 SESSION = {"seed": 1, "per_condition": 1, "synthetic": True, "trials": 2}
 
@@ -164,12 +164,12 @@ def test_files_follow_the_umask(tmp_path):
 
 def test_ids_a_name_cannot_pass():
     for good in ("P07", "S12", "P20260223_193332", "AB1_2_3"):
-        assert logs.check_participant_id(good) == good
+        assert schema.check_participant_id(good) == good
     assert lsa.check_participant_id("P01") == "P01"
     for bad in ("Alice Smith", "alice", "", "P01/../x", "Alice1", "JohnDoe_1990", "Maria_2026", "P01\n",
                 "P１２", "p01", "ABCD1", "P", "P01_", "P-01", "P" + "1" * 13, None, 12):
         with pytest.raises(ValueError, match="never a name"):
-            logs.check_participant_id(bad)
+            schema.check_participant_id(bad)
 
 
 def test_study_and_participant_cannot_escape_the_root(tmp_path):
@@ -205,7 +205,7 @@ def _corrupt(folder, name, edit, checksum=True):
     rec = json.loads(path.read_text())
     edit(rec)
     if checksum and "record_sha256" in rec:
-        rec["record_sha256"] = logs.record_checksum(rec)
+        rec["record_sha256"] = schema.record_checksum(rec)
     path.write_text(json.dumps(rec))
 
 
@@ -326,10 +326,10 @@ def test_frames_take_study_and_participant_from_their_record_and_refuse_truncati
 
 
 def test_published_schemas_are_current(tmp_path):
-    published = logs.publish_dir() / "schema"
-    for name, schema in logs.SCHEMA_FILES.items():
-        assert json.loads((published / name).read_text()) == schema, \
-            f"data/schema/{name} is stale: run python -c 'from lsa.data import logs; logs.write_schemas()'"
+    published = schema.publish_dir() / "schema"
+    for name, written in schema.SCHEMA_FILES.items():
+        assert json.loads((published / name).read_text()) == written, \
+            f"data/schema/{name} is stale: run python -c 'from lsa.data import schema; schema.write_schemas()'"
     # other tools validate a record file with the published schema alone
     import jsonschema
     folder = _participant(tmp_path)
@@ -368,7 +368,7 @@ def test_a_data_package_in_the_root_is_a_roster_the_tree_must_match(tmp_path):
 
 def test_the_published_data_package_describes_the_example_and_validates():
     frictionless = pytest.importorskip("frictionless")
-    data = logs.publish_dir()
+    data = schema.publish_dir()
     published = json.loads((data / "datapackage.json").read_text())
     assert published == logs.datapackage(data / "example-synthetic", basepath=data, schemas="schema")
     assert frictionless.Package(str(data / "datapackage.json")).validate().valid

@@ -63,20 +63,17 @@ from lsa.data.logs import (
     FRAMES_NAME,
     RECORD_NAME,
     SESSION_FILE,
-    STUDIES,
     SYNTHETIC_MARKER,
-    LogError,
     TrialFile,
-    check_participant_id,
     datapackage,
     parse_json,
     participant_folders,
     read_json,
     read_participant,
     refuse_duplicates,
-    sha256,
     write_atomic,
 )
+from lsa.data.schema import STUDIES, LogError, check_participant_id, sha256
 
 DESCRIPTOR = "datapackage.json"
 MAX_INPUT_BYTES = 512 << 20  # all sources of one collect, unpacked: a paper-protocol session is ~2 MB

@@ -28,11 +28,9 @@ from lsa.data.logs import (
     RECORD_NAME,
     SESSION_FILE,
     SYNTHETIC_MARKER,
-    LogError,
-    check_participant_id,
     read_participant,
-    sha256,
 )
+from lsa.data.schema import LogError, check_participant_id, sha256
 
 MANIFEST = "lsa-export.json"
 FORMAT = "lsa-session-export/1"

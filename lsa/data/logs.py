@@ -1,10 +1,10 @@
-"""The kit's one trial-log schema: writer (locked, validated, atomic, never overwrites) and loader.
+"""The kit's trial logs on disk: writer (locked, validated, atomic, never overwrites) and loaders.
 
 Layout: ``<root>/<study>/<participant>/trial-NNN.json`` (the per-trial record)
 beside ``trial-NNN-frames.csv`` (one row per control step) and ``session.json``
 (seed and protocol size). Both are plain JSON/CSV that pandas reads without the
 kit; ``data/README.md`` is the data dictionary and ``data/schema/`` holds the
-JSON Schemas of the record and session files (``write_schemas`` regenerates them)
+JSON Schemas of the record and session files (``lsa.data.schema``: the fields, the ID rule and the schemas)
 and ``data/datapackage.json`` a Frictionless description (``datapackage``).
 Participants are identified by ID only: no names are ever logged.
 
@@ -25,10 +25,8 @@ lsa.collect`` reuses them); ``load_trials`` and ``load_frames`` apply them to a 
 from __future__ import annotations
 
 import csv
-import hashlib
 import io
 import json
-import math
 import os
 import re
 import secrets
@@ -36,42 +34,28 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-import jsonschema
 import numpy as np
 import pandas as pd
 from filelock import FileLock, Timeout
 
 from lsa.data.fingerprint import trial_fingerprint
+from lsa.data.schema import (
+    SESSION_SCHEMA,
+    STUDIES,
+    TRIAL_FIELDS,
+    TRIAL_FILE_SCHEMA,
+    TRIAL_SCHEMA,
+    LogError,
+    check_participant_id,
+    check_study,
+    dumps,
+    is_participant_id,
+    record_checksum,
+    sha256,
+    validate,
+)
 
-STUDIES = ("plane", "cr5")  # the kit's study designs (lsa.study.session): the only study folders
-
-# Per-trial record: field -> (dtype, meaning). Missing values are JSON null.
-TRIAL_FIELDS: dict[str, tuple[str, str]] = {
-    "study": ("string", "study name, e.g. plane, cr5"),
-    "participant": ("string", "participant ID (no names)"),
-    "phase": ("Int64", "study phase (plane: 1 transparency, 2 ratings; cr5: 1)"),
-    "trial": ("Int64", "trial index within the participant, from 1"),
-    "lam": ("float64", "legibility weight λ of the trial's condition"),
-    "true_goal": ("Int64", "goal the participant was asked to reach"),
-    "reached_goal": ("Int64", "goal region entered, null on timeout"),
-    "duration": ("float64", "trial duration, s"),
-    "control_effort": ("float64", "Eq. 14: mean ‖a_H‖ over frames, length_unit/s"),
-    "understood": ("boolean", "midpoint answer: did the robot understand? (plane phase 1)"),
-    "inferred_goal_answer": ("Int64", "midpoint answer: which goal did the robot infer?"),
-    "robot_goal_at_pause": ("Int64", "θ* the robot held at the midpoint pause (scores the answer)"),
-    "intuitiveness": ("Int64", "1-10 rating"),
-    "collaboration": ("Int64", "1-10 rating"),
-    "length_unit": ("string", "unit of positions in the frames: px, m, mm"),
-    "seed": ("Int64", "seed of the trial's randomness, null for human trials"),
-    "synthetic": ("boolean", "true when a simulated participant produced the trial"),
-    "source": ("string", "what produced the log: kit version, or the importer"),
-}
-
-# A short capital prefix and digits, optionally in underscore-joined groups: P07, S12,
-# P20260223_193332. ASCII only and matched in full, so no name, newline or full-width digit passes.
-PARTICIPANT_PATTERN = r"[A-Z]{1,3}[0-9]{1,12}(?:_[0-9]{1,12}){0,3}"
-_PARTICIPANT = re.compile(PARTICIPANT_PATTERN, re.ASCII)
-
+# The layout of a log tree: file names and the files beside participant folders.
 RECORD_NAME = re.compile(r"trial-([0-9]{3,})\.json", re.ASCII)
 FRAMES_NAME = re.compile(r"trial-([0-9]{3,})-frames\.csv", re.ASCII)
 SESSION_FILE = "session.json"
@@ -79,104 +63,6 @@ LOCK_FILE = ".lsa-writer.lock"
 SYNTHETIC_MARKER = "SYNTHETIC.txt"  # written by lsa.study.synthetic in each simulated participant's folder
 # Files a log tree may hold besides participant folders (never read as data).
 DOCUMENT_FILES = ("README.md", "datapackage.json")
-
-_RANGE = {"phase": {"enum": [1, 2]}, "trial": {"minimum": 1}, "lam": {"minimum": 0},
-          "true_goal": {"minimum": 0}, "reached_goal": {"minimum": 0}, "duration": {"minimum": 0},
-          "control_effort": {"minimum": 0}, "inferred_goal_answer": {"minimum": 0},
-          "robot_goal_at_pause": {"minimum": 0}, "intuitiveness": {"minimum": 1, "maximum": 10},
-          "collaboration": {"minimum": 1, "maximum": 10}, "length_unit": {"enum": ["px", "m", "mm"]},
-          "seed": {"minimum": 0}, "study": {"enum": list(STUDIES)},
-          "participant": {"pattern": f"^{PARTICIPANT_PATTERN}$"}}
-_NULLABLE = {"reached_goal", "understood", "inferred_goal_answer", "robot_goal_at_pause",
-             "intuitiveness", "collaboration", "seed"}
-_JSON_TYPE = {"string": "string", "Int64": "integer", "float64": "number", "boolean": "boolean"}
-
-
-def _value_schema(name: str) -> dict:
-    dtype, meaning = TRIAL_FIELDS[name]
-    kind = _JSON_TYPE[dtype]
-    return {"description": meaning, "type": [kind, "null"] if name in _NULLABLE else kind, **_RANGE.get(name, {})}
-
-
-_DRAFT = "https://json-schema.org/draft/2020-12/schema"
-TRIAL_SCHEMA = {  # one row of the trial table (a record without its file envelope)
-    "$schema": _DRAFT, "title": "lsa trial record", "type": "object",
-    "properties": {name: _value_schema(name) for name in TRIAL_FIELDS},
-    "required": list(TRIAL_FIELDS), "additionalProperties": False,
-}
-TRIAL_FILE_SCHEMA = {  # trial-NNN.json as written: the record plus the checksum of its frames
-    **TRIAL_SCHEMA, "title": "lsa trial record file (trial-NNN.json)",
-    "properties": {**TRIAL_SCHEMA["properties"], "frames_sha256": {
-        "description": "sha256 of trial-NNN-frames.csv: binds the record to its own frames",
-        "type": "string", "pattern": "^[0-9a-f]{64}$"},
-        "record_sha256": {
-            "description": "sha256 of the other fields as canonical JSON (keys sorted, separators ',' ':'): "
-                           "a damaged value cannot pass as data; anyone can recompute it, so it does not stop a "
-                           "deliberate edit (an export signed with the class key does)",
-            "type": "string", "pattern": "^[0-9a-f]{64}$"}},
-    "required": [*TRIAL_FIELDS, "frames_sha256", "record_sha256"],
-}
-SESSION_SCHEMA = {
-    "$schema": _DRAFT, "title": "lsa session file (session.json)", "type": "object",
-    "properties": {
-        "seed": {"type": "integer", "minimum": 0, "description": "seed of the trial order and goals"},
-        "per_condition": {"type": "integer", "minimum": 1, "description": "phase-1 trials per condition"},
-        "synthetic": {"type": "boolean", "description": "true when a simulated participant runs the session"},
-        "trials": {"type": "integer", "minimum": 1, "description": "trials in the protocol (a complete session)"},
-    },
-    "required": ["seed", "per_condition", "synthetic", "trials"], "additionalProperties": False,
-}
-
-
-class LogError(ValueError):
-    """A log file is missing, malformed, duplicated, or would be overwritten."""
-
-
-def check_participant_id(pid) -> str:
-    """Return ``pid`` if it is a participant ID, else raise ValueError naming it.
-
-    The one ID rule of the kit (the writer, the CR5 importer and ``lsa.collect`` call
-    it): a short capital ASCII prefix (1-3 letters) and digits, optionally in groups
-    joined by underscores, matched in full: ``P07``, ``S12`` (synthetic),
-    ``P20260223_193332`` (the published CR5 IDs). ``Alice1``, ``JohnDoe_1990``,
-    ``'P01\\n'`` and full-width digits do not pass.
-
-    Examples
-    --------
-    >>> check_participant_id("P20260223_193332")
-    'P20260223_193332'
-    """
-    if not isinstance(pid, str) or not _PARTICIPANT.fullmatch(pid):
-        raise ValueError(f"participant ID {pid!r} must be a capital prefix and digits like P07 or "
-                         "P20260223_193332, never a name")
-    return pid
-
-
-def check_study(study) -> str:
-    """Return ``study`` if it is one of the kit's studies (``STUDIES``), else raise ValueError."""
-    if study not in STUDIES:
-        raise ValueError(f"study {study!r} is not one of the kit's studies {list(STUDIES)}")
-    return study
-
-
-_VALIDATORS: dict[str, jsonschema.Draft202012Validator] = {}
-
-
-def validate(value: dict, schema: dict, origin) -> dict:
-    """Check ``value`` against a JSON Schema; LogError names ``origin``, the field and the value."""
-    for name, v in value.items() if isinstance(value, dict) else ():
-        if isinstance(v, float) and not math.isfinite(v):
-            raise LogError(f"{origin}: field {name!r} is {v!r}; values must be finite")
-    validator = _VALIDATORS.setdefault(schema["title"], jsonschema.Draft202012Validator(schema))
-    error = jsonschema.exceptions.best_match(validator.iter_errors(value))
-    if error is not None:
-        where = f"field {error.path[0]!r}" if error.path else "record"
-        raise LogError(f"{origin}: {where}: {error.message}")
-    return value
-
-
-def sha256(data: bytes) -> str:
-    return hashlib.sha256(data).hexdigest()
 
 
 # Bounds checked before any JSON is parsed: the kit's files are small and shallow (a published
@@ -219,16 +105,6 @@ def read_json(path: Path):
     with open(path, "rb") as fh:
         data = fh.read(MAX_JSON_BYTES + 1)  # bounded: a FIFO or /dev/zero reports no size
     return parse_json(data, path)
-
-
-def _dumps(value: dict) -> str:
-    return json.dumps(value, indent=1, allow_nan=False)
-
-
-def record_checksum(record: dict) -> str:
-    """sha256 of a record file's fields but ``record_sha256``, as canonical JSON."""
-    fields = {k: v for k, v in record.items() if k != "record_sha256"}
-    return sha256(json.dumps(fields, sort_keys=True, separators=(",", ":"), allow_nan=False).encode())
 
 
 def frame_columns(dim: int, n_goals: int) -> list[str]:
@@ -373,7 +249,7 @@ class TrialLogger:
         if frames_path.exists():  # an interrupted trial's frames: kept aside, never deleted
             os.rename(frames_path, frames_path.with_name(f".{frames_path.name}.interrupted-{secrets.token_hex(4)}"))
         write_atomic(frames_path, lambda fh: fh.write(frames_bytes), binary=True)
-        write_atomic(record_path, lambda fh: fh.write(_dumps(record)))
+        write_atomic(record_path, lambda fh: fh.write(dumps(record)))
         self._next = n + 1
         return record_path
 
@@ -400,7 +276,7 @@ def write_session(folder, settings: dict) -> None:
     """Write a new ``session.json`` (validated; an existing one is never replaced)."""
     path = Path(folder) / SESSION_FILE
     validate(settings, SESSION_SCHEMA, path)
-    write_atomic(path, lambda fh: fh.write(_dumps(settings)))
+    write_atomic(path, lambda fh: fh.write(dumps(settings)))
 
 
 @dataclass(frozen=True)
@@ -582,7 +458,7 @@ def participant_folders(root, include: Iterable = ()) -> list[Path]:
     names = [p.name for p in root.iterdir()]
     if any(RECORD_NAME.fullmatch(n) or n == SESSION_FILE for n in names):
         found = [root]
-    elif root.name in STUDIES or (not set(names) & set(STUDIES) and any(_PARTICIPANT.fullmatch(n) for n in names)):
+    elif root.name in STUDIES or (not set(names) & set(STUDIES) and any(is_participant_id(n) for n in names)):
         found = _children(root, check_participant_id_of, include)
     else:
         found = [q for s in _children(root, _check_study_folder, include)
@@ -712,24 +588,6 @@ def load_frames(root, include: Iterable = ()) -> pd.DataFrame:
     """All per-frame tables below ``root``, with study, participant and trial columns
     taken from each frame file's own record (never from folder names)."""
     return pd.concat([read_frames(f) for f in read_tree(root, include)], ignore_index=True)
-
-
-def publish_dir() -> Path:
-    return Path(__file__).resolve().parents[2] / "data"
-
-
-SCHEMA_FILES = {"trial.schema.json": TRIAL_FILE_SCHEMA, "session.schema.json": SESSION_SCHEMA}
-
-
-def write_schemas(folder=None) -> list[Path]:
-    """Write the published JSON Schemas (``data/schema/`` by default); the tests check they are current."""
-    folder = Path(folder) if folder is not None else publish_dir() / "schema"
-    folder.mkdir(parents=True, exist_ok=True)
-    out = []
-    for name, schema in SCHEMA_FILES.items():
-        (folder / name).write_text(_dumps(schema) + "\n", encoding="utf-8")
-        out.append(folder / name)
-    return out
 
 
 _FRAME_TYPES = {"theta_star": "integer", "sim_mode": "string"}

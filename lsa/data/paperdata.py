@@ -27,17 +27,8 @@ from lsa.core.measures import control_effort
 from lsa.core.presets import length_factor
 from lsa.data import paths
 from lsa.data.fingerprint import trial_fingerprint
-from lsa.data.logs import (
-    TRIAL_FIELDS,
-    TRIAL_SCHEMA,
-    LogError,
-    check_participant_id,
-    coerce_trials,
-    parse_json,
-    read_json,
-    refuse_same_content,
-    validate,
-)
+from lsa.data.logs import coerce_trials, parse_json, read_json, refuse_same_content
+from lsa.data.schema import TRIAL_FIELDS, TRIAL_SCHEMA, LogError, check_participant_id, validate
 
 REPO = "Jinwei-Liu/legible_shared_autonomy_CR5"
 COMMIT = "f759c4ad01c7e4ddcb986bff8a0fbdea49023751"

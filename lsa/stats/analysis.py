@@ -1,7 +1,7 @@
 """The paper's statistics from logged trials (§IV-B, §V-B), pingouin style.
 
 Every function takes a long trial table (one row per trial, columns as in
-``lsa.data.logs.TRIAL_FIELDS``) and returns a DataFrame. Aggregation follows the
+``lsa.data.schema.TRIAL_FIELDS``) and returns a DataFrame. Aggregation follows the
 paper: trial-level measures are averaged per participant and condition
 (binary answers become per-participant rates), then tested with participants
 as repeated-measures units.
