@@ -59,11 +59,14 @@ def _one_line(message, category, filename, lineno, file=None, line=None) -> None
 
 
 def run(main: Callable[[Sequence[str] | None], int], argv: Sequence[str] | None = None) -> int:
-    """Run a command's ``main``; the kit's errors and bad files become one line on stderr,
-    and its warnings (a modified data copy, say) one line each."""
+    """Run a command's ``main``; the kit's errors, bad files and bad ``LSA_*`` settings become one line
+    on stderr, and its warnings (a modified data copy, say) one line each."""
+    from lsa.data import settings
+
     with warnings.catch_warnings():
         warnings.showwarning = _one_line
         try:
+            settings.check_environment()  # before any work: a bad value stops the command, whichever reads it
             return main(argv)
         except (ValueError, OSError) as exc:  # the logs' LogError is a ValueError
             print(f"error: {' '.join(str(exc).split())}", file=sys.stderr)

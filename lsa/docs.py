@@ -1,4 +1,4 @@
-"""lsa docs [--check]: the README's generated tables, read from the code: every copy of each equation, and each module's role and notebooks.
+"""lsa docs [--check]: the README's generated tables, read from the code: every copy of each equation, each module's role and notebooks, and the settings.
 
 The equation map starts from the core (``lsa.core.equations``: a docstring opening "Eq. N:"
 defines equation N) and adds every copy of it found by one docstring line,
@@ -196,7 +196,14 @@ def modules_markdown() -> str:
     return "\n".join(lines)
 
 
-BLOCKS = {"equations": equations_markdown, "modules": modules_markdown}
+def settings_markdown() -> str:
+    """Every ``LSA_*`` environment variable, from ``lsa.data.settings`` (the one place that reads them)."""
+    from lsa.data.settings import table
+
+    return "\n".join(table())
+
+
+BLOCKS = {"equations": equations_markdown, "modules": modules_markdown, "settings": settings_markdown}
 
 
 def block(text: str, name: str) -> re.Match | None:
@@ -211,7 +218,7 @@ def stale(text: str) -> list[str]:
 def main(argv=None) -> int:
     from lsa import cli
 
-    parser = cli.parser("lsa.docs", "rewrite the README's generated tables (equations, modules) from the code")
+    parser = cli.parser("lsa.docs", "rewrite the README's generated tables (equations, modules, settings) from the code")
     parser.add_argument("--check", action="store_true", help="only say whether they are current (exit 1 if not)")
     parser.add_argument("--readme", type=Path, default=README)
     args = parser.parse_args(argv)

@@ -19,11 +19,10 @@ import hashlib
 import hmac
 import io
 import json
-import os
 import zipfile
 from pathlib import Path
 
-from lsa.data import __version__
+from lsa.data import __version__, settings
 from lsa.data.logs import (
     RECORD_NAME,
     SESSION_FILE,
@@ -41,7 +40,7 @@ SIGNATURE = "hmac_sha256"
 
 def class_key() -> bytes | None:
     """The class key from ``LSA_CLASS_KEY``, or None when it is not set."""
-    key = os.environ.get(CLASS_KEY, "")
+    key = settings.get(CLASS_KEY)
     return key.encode() if key else None
 
 

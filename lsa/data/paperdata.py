@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import warnings
 from pathlib import Path
 
@@ -25,7 +24,7 @@ import pandas as pd
 
 from lsa.core.measures import control_effort
 from lsa.core.presets import length_factor
-from lsa.data import paths
+from lsa.data import paths, settings
 from lsa.data.fingerprint import trial_fingerprint
 from lsa.data.logs import coerce_trials, parse_json, read_json, refuse_same_content
 from lsa.data.schema import TRIAL_FIELDS, TRIAL_SCHEMA, LogError, check_participant_id, validate
@@ -56,8 +55,7 @@ def manifest() -> dict[str, str]:
 
 def default_data_dir() -> Path | None:
     """Where the published logs are: $LSA_CR5_DATA, else data/external/cr5-study."""
-    env = os.environ.get("LSA_CR5_DATA")
-    path = Path(env) if env else paths.ROOT / "data" / "external" / "cr5-study"
+    path = settings.get("LSA_CR5_DATA") or paths.ROOT / "data" / "external" / "cr5-study"
     return path if path.is_dir() else None
 
 

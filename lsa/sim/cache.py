@@ -30,6 +30,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+from lsa.data import settings
+
 SETTING = "LSA_NUMBA_CACHE"
 COMPLETE = "complete"  # written by build() once the engines are in the folder
 SIM = Path(__file__).parent
@@ -77,8 +79,8 @@ def _inside_project(path: Path) -> bool:
 
 def shared_root() -> Path:
     """The shared folder: ``$LSA_NUMBA_CACHE``, else under the environment (the project's under CI)."""
-    if os.environ.get(SETTING):
-        return Path(os.environ[SETTING]).expanduser()
+    if (chosen := settings.get(SETTING)) is not None:
+        return chosen
     root = Path(sys.prefix) / "var" / "cache" / "lsa-numba"
     if _ci() and PROJECT is not None and not _inside_project(root):
         root = PROJECT / "build" / "lsa-numba"
@@ -133,7 +135,7 @@ def resolve() -> tuple[Path, Path, str | None]:
     k = f"engines-{key()}"
     root = shared_root()
     shared = root / k
-    explicit = bool(os.environ.get(SETTING))
+    explicit = settings.get(SETTING) is not None
     if not (explicit and not root.is_dir()) and _writable(shared):  # the admin's own folder, or a single user's
         return shared, shared, None
     for private in (private_root() / k, Path(tempfile.gettempdir()) / f"lsa-numba-{os.getuid()}" / k):

@@ -22,7 +22,6 @@ and says so in one line under it.
 from __future__ import annotations
 
 import html
-import os
 import xml.etree.ElementTree as ET
 from functools import cache
 from pathlib import Path
@@ -32,6 +31,7 @@ import ipywidgets as w
 import numpy as np
 import traitlets
 
+from lsa.data import settings
 from lsa.sim.worlds import arm, cr5
 from lsa.study.loop import FrameClock
 from lsa.study.views import ArmView, Carrier
@@ -133,7 +133,7 @@ class Arm3DView(ArmView):
         self.stage = w.Box([self.image])
         self.widget = self.keys.overlay(self.stage)
         self.mode, self.scene = "picture", None
-        if (mode or os.environ.get("LSA_ARM_VIEW", "3d")) == "picture":  # nor is the scene's module sent
+        if (mode or settings.get("LSA_ARM_VIEW")) == "picture":  # nor is the scene's module sent
             self._notify("LSA_ARM_VIEW=picture")
             return
         height_px = int(width_px * size[1] / size[0])

@@ -14,23 +14,22 @@ from __future__ import annotations
 
 import asyncio
 import contextvars
-import os
 import tempfile
 from pathlib import Path
 
-from lsa.data import paths
+from lsa.data import paths, settings
 
 
 def headless() -> bool:
     """True under nbconvert/nbval/make (``LSA_HEADLESS=1``): no frontend to drive widgets."""
-    return os.environ.get("LSA_HEADLESS", "") == "1"
+    return settings.get("LSA_HEADLESS")
 
 
 def log_root() -> Path:
     """Where live sessions log: ``$LSA_LOG_ROOT`` if set, a fresh temporary folder when
     headless, else ``data/raw``."""
-    if os.environ.get("LSA_LOG_ROOT"):
-        return Path(os.environ["LSA_LOG_ROOT"])
+    if (root := settings.get("LSA_LOG_ROOT")) is not None:
+        return root
     if headless():
         return Path(tempfile.mkdtemp(prefix="lsa-headless-logs-"))
     return paths.ROOT / "data" / "raw"

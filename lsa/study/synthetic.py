@@ -25,7 +25,7 @@ from pathlib import Path
 from tqdm.auto import tqdm
 
 from lsa import study
-from lsa.data import __version__, paths
+from lsa.data import __version__, paths, settings
 from lsa.data.logs import (
     FRAMES_NAME,
     LOCK_FILE,
@@ -210,9 +210,9 @@ def study_data(name: str) -> Path:
     """The kit-format logs a notebook analyses for study ``name``: the folder in
     ``LSA_<NAME>_LOGS`` when set (a class's own sessions, say), else the synthetic cohort,
     simulated first if missing. In fast mode the cohort is small and goes under ``LSA_OUT``."""
-    env = os.environ.get(f"LSA_{name.upper()}_LOGS")
-    if env:
-        return Path(env)
+    given = settings.get(f"LSA_{name.upper()}_LOGS")
+    if given is not None:
+        return given
     if paths.fast():
         root = paths.out_root() / "data" / "raw" / "synthetic"
         generate(name, root, participants=FAST_SIZES[name], progress=False)

@@ -16,7 +16,6 @@ fails: every exercise in a notebook is itself tested by ``make test``.
 from __future__ import annotations
 
 import inspect
-import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
@@ -27,6 +26,7 @@ import numpy as np
 from lsa.core.authority import Authority
 from lsa.core.model import UserModel, action_grid, update_belief_kernel
 from lsa.core.presets import PAPER_2D
+from lsa.data import settings
 
 P = PAPER_2D
 LAMBDA_SWING_PX = 50.0  # the swing the λ exercise asks about
@@ -288,7 +288,7 @@ def check(name: str, answer) -> bool:
     Headless, an unfinished answer is replaced by the reference solution, which must pass."""
     exercise = _get(name)
     if _unfinished(exercise, answer):
-        if os.environ.get("LSA_HEADLESS", "") == "1":
+        if settings.get("LSA_HEADLESS"):
             hint = exercise.test(exercise.reference_answer())
             if hint is not None:
                 raise AssertionError(f"exercise {name}: the reference solution fails its own check: {hint}")
