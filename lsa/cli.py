@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import warnings
 from collections.abc import Callable, Sequence
@@ -19,13 +18,14 @@ class _OneLine(argparse.ArgumentParser):
         self.exit(BAD_INPUT, f"error: {' '.join(message.split())} (see {self.prog} --help)\n")
 
 
-# How the running command was called: `lsa data` when ``lsa`` dispatched it (lsa.__main__ sets it), else
-# the module's own `python -m lsa.cohorts`, so that usage lines and errors name what the user typed.
+# How the running command was called (lsa.__main__ sets it): `lsa data`, or the old name `python -m lsa.cohorts`,
+# so that usage lines and errors name what the user typed.
 invoked_as: str | None = None
 
 
-def parser(prog: str, description: str) -> argparse.ArgumentParser:
-    return _OneLine(prog=invoked_as or f"python -m {prog}", description=description)
+def parser(command: str, description: str) -> argparse.ArgumentParser:
+    """The argument parser of subcommand ``command`` (``lsa COMMAND``)."""
+    return _OneLine(prog=invoked_as or f"lsa {command}", description=description)
 
 
 def write_table(table, out) -> int:
@@ -35,23 +35,6 @@ def write_table(table, out) -> int:
     table.to_csv(out, index=False, float_format="%.6g")
     print(f"wrote {len(table)} rows to {out}")
     return 0
-
-
-def read_notebook(path):
-    """A notebook file as nbformat 4 (not yet validated), or LogError naming it: its JSON
-    bounded in size and depth as the kit's logs are, then a shape nbformat can load at all."""
-    import nbformat
-
-    from lsa.data.logs import LogError, read_json
-
-    value = read_json(path)
-    try:
-        if not isinstance(value, dict):
-            raise TypeError(f"a JSON {type(value).__name__}, not an object")
-        return nbformat.reads(json.dumps(value), as_version=4, capture_validation_error={})
-    except (ValueError, KeyError, TypeError, AttributeError, IndexError, nbformat.ValidationError) as exc:
-        why = (str(exc).strip().splitlines() or [""])[0]  # nbformat's messages run to many lines
-        raise LogError(f"{path}: not a notebook nbformat can read ({type(exc).__name__}: {why})") from None
 
 
 def _one_line(message, category, filename, lineno, file=None, line=None) -> None:

@@ -1,23 +1,5 @@
-"""lsa fetch --dest DIR: the pinned, checksummed download of the authors' CR5 logs."""
+"""``python -m lsa.fetch``: the old name of ``lsa fetch`` (``lsa.commands.fetch``), kept for users' scripts."""
+from lsa.__main__ import alias
+from lsa.commands.fetch import main  # noqa: F401  (``from lsa.fetch import main`` still works)
 
-from __future__ import annotations
-
-import sys
-
-from lsa import cli
-from lsa.data.fetch import DEFAULT_BASE_URL, fetch
-from lsa.data.paperdata import manifest
-
-
-def main(argv=None) -> int:
-    parser = cli.parser("lsa.fetch", __doc__.split(": ")[1])
-    parser.add_argument("--dest", default="data/external/cr5-study")
-    parser.add_argument("--base-url", default=DEFAULT_BASE_URL, help="where the files are (default: pinned commit)")
-    args = parser.parse_args(argv)
-    written = fetch(args.dest, args.base_url)
-    print(f"{len(manifest())} files verified in {args.dest} ({len(written)} downloaded)")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(cli.run(main))
+alias(__name__, __spec__)

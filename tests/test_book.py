@@ -24,7 +24,9 @@ import pytest  # noqa: E402
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_output  # noqa: E402
 
 import lsa  # noqa: E402
-from lsa import book, cli, notebooks  # noqa: E402
+from lsa import cli  # noqa: E402
+from lsa.commands import book as book_command  # noqa: E402
+from lsa.study import book, notebooks  # noqa: E402
 
 WIDGET = "application/vnd.jupyter.widget-view+json"
 
@@ -87,7 +89,7 @@ def test_book_pages_carry_figures_tables_app_pictures_and_links(tmp_path, capsys
     nbformat.write(executed("05 · The 2D study's statistics", "Every test of §IV-B."), src / "05-plane-analysis.ipynb")
     nbformat.write(executed("02 · Adaptive authority", "Eq. 11 sets the share."), src / "02-authority.ipynb")
     out = tmp_path / "book"
-    assert cli.run(book.main, ["--notebooks", str(src), "--out", str(out)]) == 0
+    assert cli.run(book_command.main, ["--notebooks", str(src), "--out", str(out)]) == 0
     index = (out / "index.html").read_text()
     assert index.index("02-authority.html") < index.index("05-plane-analysis.html")
     assert "05 · The 2D study&#x27;s statistics" in index and "Every test of §IV-B." in index
@@ -110,10 +112,10 @@ def test_book_pages_carry_figures_tables_app_pictures_and_links(tmp_path, capsys
         assert re.search(r"<script[^>]+src=.tex-svg-full.js.", p.read_text()), p.name
     assert (out / "tex-svg-full.js").read_bytes() == (book.ASSETS / "tex-svg-full.js").read_bytes()
     first = {p.name: p.read_bytes() for p in out.iterdir()}
-    assert cli.run(book.main, ["--notebooks", str(src), "--out", str(out)]) == 0
+    assert cli.run(book_command.main, ["--notebooks", str(src), "--out", str(out)]) == 0
     assert {p.name: p.read_bytes() for p in out.iterdir()} == first  # same notebooks, same bytes
     capsys.readouterr()
-    assert cli.run(book.main, ["--notebooks", str(tmp_path / "none"), "--out", str(out)]) == cli.BAD_INPUT
+    assert cli.run(book_command.main, ["--notebooks", str(tmp_path / "none"), "--out", str(out)]) == cli.BAD_INPUT
     assert "run `make reproduce` first" in capsys.readouterr().err
 
 
@@ -124,12 +126,12 @@ def test_an_invalid_notebook_is_one_line_and_status_2(tmp_path, capsys):
     del nb.cells[2].outputs[0]["execution_count"]  # as the committed notebook 09 was
     (src / "09-paper-and-code.ipynb").write_text(json.dumps(nb))
     (src / "10-broken.ipynb").write_text("{not json")
-    assert cli.run(book.main, ["--notebooks", str(src), "--out", str(tmp_path / "book")]) == cli.BAD_INPUT
+    assert cli.run(book_command.main, ["--notebooks", str(src), "--out", str(tmp_path / "book")]) == cli.BAD_INPUT
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "09-paper-and-code.ipynb: not a valid notebook" in err
     assert "'execution_count' is a required property" in err and not (tmp_path / "book").exists()
     (src / "09-paper-and-code.ipynb").unlink()
-    assert cli.run(book.main, ["--notebooks", str(src), "--out", str(tmp_path / "book")]) == cli.BAD_INPUT
+    assert cli.run(book_command.main, ["--notebooks", str(src), "--out", str(tmp_path / "book")]) == cli.BAD_INPUT
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("error: ") and "10-broken.ipynb: not " in err
 

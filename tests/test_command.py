@@ -30,7 +30,7 @@ def test_lsa_help_lists_every_subcommand_with_one_line_each():
 
 def test_lsa_help_imports_no_subcommand():
     probe = ("import sys\nfrom lsa.__main__ import main\nmain(['--help'])\n"
-             "print(sorted(m for m in sys.modules if m in {'lsa.cli', 'lsa.analysis', 'pandas', 'jsonschema'}))")
+             "print(sorted(m for m in sys.modules if m in {'lsa.cli', 'lsa.commands.analysis', 'pandas', 'jsonschema'}))")
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
     assert out.stdout.splitlines()[-1] == "[]"
 
@@ -98,7 +98,7 @@ def test_no_subcommand_prints_the_list_and_exit_2():
 
 
 def test_the_participant_app_without_voila_names_make_setup(tmp_path, monkeypatch, capsys):
-    from lsa import serve
+    from lsa.commands import study as serve
 
     monkeypatch.setattr(serve.sys, "executable", str(tmp_path / "bin" / "python"))  # no voila beside it
     monkeypatch.setattr(cli, "invoked_as", None)

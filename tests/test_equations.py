@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from lsa import docs
+from lsa.commands import docs
 from lsa.core import equations
 
 README = Path(__file__).resolve().parents[1] / "README.md"

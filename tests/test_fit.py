@@ -156,7 +156,7 @@ def test_a_fit_on_its_search_edge_says_so():
 
 
 def test_the_command_refuses_a_folder_without_logs_in_one_line(tmp_path, capsys):
-    assert fit_command.main.__module__ == "lsa.fit"
+    assert fit_command.main.__module__ == "lsa.commands.fit"
     from lsa import cli
     assert cli.run(fit_command.main, ["cr5", "--data", str(tmp_path), "--out", str(tmp_path / "x.csv")]) == 2
     err = capsys.readouterr().err.strip().splitlines()

@@ -208,7 +208,8 @@ def test_bad_input_is_one_line_and_exit_status_2(bad, command, argv, what):
 
 def test_the_fuzz_feeds_every_command_line_entry_point():
     """Every module with a ``python -m`` entry point is in COMMANDS, and each gets cases."""
-    entry = {p.stem for p in (ROOT / "lsa").glob("*.py") if 'if __name__ == "__main__":' in p.read_text()}
+    entry = {p.stem for p in (ROOT / "lsa").glob("*.py")
+             if 'if __name__ == "__main__":' in p.read_text() or "alias(__name__, __spec__)" in p.read_text()}
     assert entry == set(COMMANDS)
     assert {c for c, _, _ in CASES} == set(COMMANDS)
 

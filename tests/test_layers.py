@@ -85,6 +85,37 @@ def test_the_walker_sees_an_upward_import(tmp_path, monkeypatch):
     assert _upward_imports() == ["lsa/core/bad.py:2 (core) imports lsa.study"]
 
 
+# At the top of lsa: the package, the `lsa` command, what its subcommands share, and old names. Every other
+# module there is an old `python -m lsa.<name>` line kept for users' scripts: an alias of a subcommand
+# (lsa.commands), with no code of its own (issue 23: the logic lives in the layers, the command lines in commands).
+TOP = {"__init__", "__main__", "cli", "teach", "validate"}  # validate: its move to lsa.commands is pending
+
+
+def _code_of_aliases(package: Path) -> list[str]:
+    found = []
+    for path in sorted(package.glob("*.py")):
+        if path.stem in TOP:
+            continue
+        for node in ast.parse(path.read_text()).body:
+            imports = isinstance(node, ast.ImportFrom) and (node.module == "lsa.__main__"
+                                                            or (node.module or "").startswith("lsa.commands."))
+            docstring = isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant)
+            runs = isinstance(node, ast.Expr) and ast.unparse(node) == "alias(__name__, __spec__)"
+            if not (imports or docstring or runs):
+                found.append(f"{path.name}:{node.lineno} {type(node).__name__}")
+    return found
+
+
+def test_the_old_top_level_modules_are_aliases_without_code():
+    assert _code_of_aliases(PACKAGE) == []
+
+
+def test_the_alias_check_sees_code(tmp_path):
+    """The check itself can fail: a top-level module with a function of its own is caught."""
+    (tmp_path / "fetch.py").write_text('"""old name"""\nfrom lsa.commands.fetch import main\n\n\ndef helper():\n    pass\n')
+    assert _code_of_aliases(tmp_path) == ["fetch.py:5 FunctionDef"]
+
+
 @pytest.mark.parametrize("name", lsa.__all__)
 def test_public_names_stay_importable_from_lsa(name):
     assert getattr(lsa, name) is not None

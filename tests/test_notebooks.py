@@ -4,7 +4,8 @@ import nbformat
 import pytest
 from nbformat.v4 import new_code_cell, new_notebook, new_output
 
-from lsa import notebooks
+from lsa.commands import notebooks as notebooks_command
+from lsa.study import notebooks
 
 PATHS = sorted(notebooks.NOTEBOOKS.glob("*.ipynb"))
 
@@ -44,7 +45,7 @@ def test_check_reports_an_invalid_notebook(tmp_path, capsys):
     del nb.cells[0].outputs[0]["execution_count"]  # as the old `make notebooks` wrote notebook 09
     path = tmp_path / "bad.ipynb"
     nbformat.write(nb, path)
-    assert notebooks.main(["check", str(path)]) == 1
+    assert notebooks_command.main(["check", str(path)]) == 1
     assert "not a valid notebook: 'execution_count' is a required property" in capsys.readouterr().out
 
 

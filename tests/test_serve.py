@@ -1,6 +1,7 @@
 """``make study`` (python -m lsa.serve): what it serves, and bad input as one line with exit status 2."""
 
-from lsa import cli, serve
+from lsa import cli
+from lsa.commands import study as serve
 
 
 def test_the_command_serves_the_participant_app_with_its_settings(tmp_path):
