@@ -75,6 +75,7 @@ def running_lab():
     """JupyterLab on 127.0.0.1 with a token, serving a copy of the notebooks."""
     work = Path(tempfile.mkdtemp(prefix="lsa-browser-"))
     shutil.copytree(ROOT / "notebooks", work / "notebooks")
+    shutil.copy(WHAT_IF_APPS, work / "notebooks")
     settings = work / "settings" / "@jupyterlab" / "apputils-extension"
     settings.mkdir(parents=True)
     (settings / "notification.jupyterlab-settings").write_text(
@@ -438,10 +439,23 @@ def _drag(page, lab, study: str, slider: str) -> tuple[str, str, float, str]:
     return before, readout.inner_text(), latency, app.locator(".lsa-whatif-status").inner_text()
 
 
+# Notebook 07's two what-if apps alone: the browser drags their sliders, and nbval runs notebook 07 whole.
+WHAT_IF_APPS = ROOT / "tests" / "notebooks" / "what-if-apps.ipynb"
+
+
+def test_the_what_if_apps_notebook_builds_them_as_notebook_07_does():
+    import nbformat
+
+    def code(path):
+        return [c.source for c in nbformat.read(path, as_version=4).cells if c.cell_type == "code"]
+
+    apps = [c for c in code(WHAT_IF_APPS) if "WhatIfApp(" in c]
+    assert len(apps) == 2 and all(c in code(ROOT / "notebooks" / "07-what-if.ipynb") for c in apps)
+
+
 def test_what_if_redraws_after_slider_release(browser, lab):
-    page = _open(browser, lab, "07-what-if.ipynb")
-    # ceilings against a hang only: on a loaded 2-core machine the cells before the apps (the engine's checks,
-    # the small cohorts when make test has not simulated them yet) took over 3 minutes
+    page = _open(browser, lab, WHAT_IF_APPS.name)
+    # ceilings against a hang only: on a loaded 2-core machine a first cohort with an empty cache took minutes
     page.locator(".lsa-whatif-plane img.lsa-whatif-figure").wait_for(state="visible", timeout=600_000)
     # the cells after the apps must finish: a busy kernel cannot answer the slider
     page.wait_for_function(
