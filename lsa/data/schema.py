@@ -16,8 +16,6 @@ import math
 import re
 from pathlib import Path
 
-import jsonschema
-
 STUDIES = ("plane", "cr5")  # the kit's study designs (lsa.study.session): the only study folders
 
 # Per-trial record: field -> (dtype, meaning). Missing values are JSON null.
@@ -133,7 +131,7 @@ def check_study(study) -> str:
     return study
 
 
-_VALIDATORS: dict[str, jsonschema.Draft202012Validator] = {}
+_VALIDATORS: dict = {}  # title -> jsonschema.Draft202012Validator, made on first use
 
 
 def validate(value: dict, schema: dict, origin) -> dict:
@@ -141,6 +139,8 @@ def validate(value: dict, schema: dict, origin) -> dict:
     for name, v in value.items() if isinstance(value, dict) else ():
         if isinstance(v, float) and not math.isfinite(v):
             raise LogError(f"{origin}: field {name!r} is {v!r}; values must be finite")
+    import jsonschema  # here, not at the top: its import takes seconds, and readers that check nothing skip it
+
     validator = _VALIDATORS.setdefault(schema["title"], jsonschema.Draft202012Validator(schema))
     error = jsonschema.exceptions.best_match(validator.iter_errors(value))
     if error is not None:
