@@ -52,3 +52,15 @@ def test_the_figure_has_one_row_per_number():
     assert [t.get_text() for t in fig.axes[0].get_yticklabels()] == [
         "cr5 control_effort λ=0", "cr5 duration:change_pct λ=0->1", "plane understanding_rate λ=5"]
     assert "SYNTHETIC" in fig.axes[0].get_title()
+
+
+def test_an_experiment_changes_every_drawn_participant_and_nothing_else():
+    from dataclasses import replace
+
+    from lsa.sim import calibrate
+
+    model = calibrate.Population()
+    changed = validation._changed(model, {"onoff": "threshold"})
+    before, after = model.people("cr5", 3), changed.people("cr5", 3)
+    assert {b.onoff for b in before} == {"hazard"} and {b.onoff for b in after} == {"threshold"}
+    assert [replace(b, onoff="hazard") for b in after] == before  # the same people, drawn by the same seed

@@ -182,6 +182,7 @@ class Population:
     clock: tuple | None = None
     name: str = "population of the CR5 participants (lsa.sim.population, hazard-axis)"
     table: pd.DataFrame | None = field(default=None, compare=False, repr=False)  # the real frames' stick_table
+    change: tuple = ()  # (field, value) pairs set on every drawn participant's BehaviourParams (an experiment's)
 
     def with_table(self, trials: pd.DataFrame, frames: pd.DataFrame) -> Population:
         """This model with the real frames' ``behaviour.stick_table`` made once, so ``fit`` slices it per fold."""
@@ -189,7 +190,8 @@ class Population:
 
     def people(self, study: str, seed: int, theta: dict | None = None) -> list[BehaviourParams]:
         """The cohort's participants' own parameters (``COHORT_SIZES[study]`` of them)."""
-        drawn = population.draw_participants(self.population, COHORT_SIZES[study], seed)
+        drawn = [replace(b, **dict(self.change))
+                 for b in population.draw_participants(self.population, COHORT_SIZES[study], seed)]
         if study != "plane":
             return drawn
         sd = self.population.base.direction_sd if theta is None else float(theta["direction_sd"])

@@ -116,8 +116,8 @@ def interval_figure(table: pd.DataFrame, title: str):
 
 @dataclass(frozen=True)
 class Experiment:
-    """A suspected cause of a miss, removed by ``change`` (``ParticipantParams`` fields) on the validation's own
-    participant model; the number is measured again on whole cohorts of the paper's size."""
+    """A suspected cause of a miss, removed by ``change`` (fields of every participant's parameters) on the
+    validation's own participant model; the number is measured again on whole cohorts of the paper's size."""
 
     cause: str
     removed_by: str
@@ -127,20 +127,34 @@ class Experiment:
     change: dict
 
 
+# The population's release hazard was fitted on the CR5 frames, where people rest the stick whether they are sure or
+# not: r₁, its slope in the person's belief o(θ_u) − ½, is 0.054 (``POOLED_CR5.release_hazard``). If that is why its
+# cohorts hardly respond to λ, the belief-driven threshold rule (the pooled fit's probit, centre 0.29, width 0.78)
+# must move the CR5 effort change toward the paper's. (A 2D number would need the 2D calibration's posterior: the CR5
+# cohorts need none of it.)
+_BELIEF_BLIND = ("the population lets go at a rate that hardly depends on its belief (release hazard slope 0.054 "
+                 "per unit of o − ½), so legible motion cannot make it let go sooner")
+_THRESHOLD = "letting go on belief instead (onoff 'threshold', the pooled fit's centre 0.29 and width 0.78)"
 EXPERIMENTS = (
-    Experiment("the simulated participant lets go once its observer is sure of its goal, and legibility makes it "
-               "sure early, so at λ = 1 the stick rests for good", "letting go only at 0.99 certainty, the same for "
-               "everyone (release_confidence 0.99, threshold_spread 0)", "cr5", "control_effort:change_pct", "0->1",
-               {"release_confidence": 0.99, "threshold_spread": 0.0}),
+    Experiment(_BELIEF_BLIND, _THRESHOLD, "cr5", "control_effort:change_pct", "0->1", {"onoff": "threshold"}),
 )
 
 
-def _numbers(study: str, params, cohorts: int, seed: int) -> pd.DataFrame:
+def _changed(model, change: dict):
+    """``model`` with ``change`` set on every participant's parameters (``calibrate.Population`` or ``Single``)."""
+    from lsa.sim import calibrate
+
+    if isinstance(model, calibrate.Population):
+        return replace(model, change=tuple(change.items()))
+    return replace(model, params=replace(model.params, **change))
+
+
+def _numbers(study: str, model, cohorts: int, seed: int) -> pd.DataFrame:
     from lsa.sim import calibrate
 
     rows = []
     for j in range(cohorts):
-        trials, _ = calibrate.engine_cohort(study, params, seed * 10_000 + 9_000 + j)
+        trials, _ = model.cohort(study, seed * 10_000 + 9_000 + j)
         numbers = calibrate.cr5_numbers(trials) if study == "cr5" else calibrate.plane_numbers(trials)
         rows += [{"cohort": j, "measure": m, "lam": lam, "value": v} for (m, lam), v in numbers.items()]
     return pd.DataFrame(rows)
@@ -165,14 +179,15 @@ def verdict(paper: float, before: tuple, after: tuple) -> str:
     return "refuted"
 
 
-def run_experiments(table: pd.DataFrame, params=None, cohorts: int = 20, seed: int = 2026,
+def run_experiments(table: pd.DataFrame, model=None, cohorts: int = 20, seed: int = 2026,
                     experiments=EXPERIMENTS) -> pd.DataFrame:
-    """Each experiment: the number's median and 90 % interval over ``cohorts`` SYNTHETIC cohorts with the
-    validation's participant (``params``: default ``calibrate.Single``'s) and with the cause removed, and the
-    verdict. Experiments on numbers the table does not hold are skipped."""
+    """Each experiment: the number's median and 90 % interval over ``cohorts`` SYNTHETIC cohorts of the validation's
+    participant model (``model``: default ``calibrate.Population()``, as ``lsa validate``; at its own values, not
+    the 2D calibration's posterior) and of the same model with the cause removed, and the verdict. Experiments
+    on numbers the table does not hold are skipped."""
     from lsa.sim import calibrate
 
-    params = params or calibrate.Single().params
+    model = model or calibrate.Population()
     paper = table.set_index(["study", "measure", "lam"]).paper
     rows = []
     for e in experiments:
@@ -180,8 +195,8 @@ def run_experiments(table: pd.DataFrame, params=None, cohorts: int = 20, seed: i
             continue
         p = float(paper[(e.study, e.measure, e.lam)])
         got = []
-        for ps in (params, replace(params, **e.change)):
-            d = _numbers(e.study, ps, cohorts, seed)
+        for m in (model, _changed(model, e.change)):
+            d = _numbers(e.study, m, cohorts, seed)
             got.append(_interval(d[(d.measure == e.measure) & (d.lam == e.lam)].value))
         rows.append({"number": f"{e.study} {e.measure} λ={e.lam}", "paper": p, "cause": e.cause,
                      "removed by": e.removed_by, "before": "{:.3g} ({:.3g} to {:.3g})".format(*got[0]),
