@@ -138,3 +138,15 @@ def test_the_trial_viewer_reruns_and_redraws_on_every_change():
     assert "λ unused" in viewer.status.value and "SYNTHETIC" in viewer.status.value
     same = openq.representative_trial(scenarios.confident_wrong(0.4, 0.9, 2), "hindsight", viewer.lam.value)
     assert viewer.last["duration"] == same["duration"]
+
+
+def test_a_cell_of_the_validated_population_runs_on_the_engine_as_on_the_kit(monkeypatch):
+    people = suite.PopulationParticipant()
+    assert people(501).behaviour != people(502).behaviour  # each participant its own draw, by its seed
+    assert people(501).behaviour == people(501).behaviour
+    cell = dict(participants=2, trials=1, seed=5, participant=people)
+    scenario = scenarios.representative(3)[1]
+    kit = suite.run_cell(scenario, "paper", 1.0, **cell, engine=False)
+    monkeypatch.setattr(suite, "run_trial", None)  # so the cell below can only run on the engine
+    fast = suite.run_cell(scenario, "paper", 1.0, **cell)  # the engine, picked for BehaviourParticipant
+    pd.testing.assert_frame_equal(fast, kit, check_exact=False, rtol=1e-9, atol=1e-9)

@@ -36,6 +36,7 @@ from __future__ import annotations
 import math
 from collections import deque
 from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
 from types import SimpleNamespace
 
 import numpy as np
@@ -45,7 +46,8 @@ from lsa.core.measures import control_effort
 from lsa.core.model import norm, update_belief_kernel
 from lsa.data.logs import frame_columns
 from lsa.data.protocol import Participant
-from lsa.sim import baselines, scenarios
+from lsa.sim import baselines, population, scenarios
+from lsa.sim.behaviour import BehaviourParticipant
 from lsa.sim.engine import SUMMARY, Engine, check_preset, ideal_observer
 from lsa.sim.participants import SimulatedParticipant
 from lsa.sim.scenarios import Scenario
@@ -64,6 +66,19 @@ OVERRIDE_MEASURES = ("switch_confident", "t_switch", "t_override", "effort_overr
 def default_participant(seed: int) -> Participant:
     """The kit's simulated participant with its default parameters."""
     return SimulatedParticipant(seed=seed)
+
+
+@dataclass(frozen=True)
+class PopulationParticipant:
+    """``participant(seed)`` for the suite: a ``BehaviourParticipant`` whose own parameters are drawn by its seed
+    from ``population`` (default ``lsa.sim.population.load()``, fitted on the 15 real CR5 participants' frames), so
+    a cell's participants spread the way those people do. They drive as the population was fitted (its variant:
+    per-axis driving on the CR5 geometry); perception and answers are ``HAND_SET``'s."""
+
+    population: population.Population = field(default_factory=population.load)
+
+    def __call__(self, seed: int) -> BehaviourParticipant:
+        return BehaviourParticipant(seed, population.draw_participants(self.population, 1, seed)[0])
 
 
 class _View:
@@ -209,7 +224,8 @@ def run_cell(scenario: Scenario, method: str, lam: float, *, participants: int, 
     people = [participant(seed * 1000 + 500 + p) for p in range(int(participants))]
     specs = [(p, k, trial_goal(scenario, seed, p, k)) for p in range(len(people)) for k in range(1, int(trials) + 1)]
     if engine is None:
-        engine = all(type(q) is SimulatedParticipant for q in people) and _engine_follows(scenario.preset)
+        engine = all(type(q) in (SimulatedParticipant, BehaviourParticipant) for q in people) and \
+            _engine_follows(scenario.preset)
     if engine:
         fast = Engine(scenario.preset, observer_sure=OBSERVER_SURE, max_changes=OSCILLATION_CHANGES)
         summary = fast.trials([(method, lam, people[p], k, g) for p, k, g in specs], switch=scenario.switch,
