@@ -7,7 +7,7 @@ README prints the same table). The command line is ``lsa`` (``lsa --help``).
 The core (``lsa.core``) is pure numpy, the specification; ``lsa.data``,
 ``lsa.stats``, ``lsa.sim`` and ``lsa.study`` sit around it in that order, each
 importing only the layers below it. ``import lsa`` loads the core alone (numpy):
-``check_participant_id`` (jsonschema, pandas) and ``CR5_URDF`` (pybullet) load on first use.
+``check_participant_id`` (the log schema module) and ``CR5_URDF`` (pybullet) load on first use.
 """
 
 # First: sets numba's cache folder (outside the source tree) before anything below imports numba.

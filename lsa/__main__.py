@@ -19,7 +19,7 @@ COMMANDS = {
     "analysis": ("lsa.commands.analysis", "every reported test of a study from a folder of logs"),
     "replay": ("lsa.commands.replay", "logged CR5 frames through a preset, one row per trial"),
     "fit": ("lsa.commands.fit", "maximum-likelihood β_r of Eq. 4 from logged CR5 frames"),
-    "validate": ("lsa.validate", "every number of §IV-B and §V-B predicted by SYNTHETIC cohorts, with intervals"),
+    "validate": ("lsa.commands.validate", "every number of §IV-B and §V-B predicted by SYNTHETIC cohorts, with intervals"),
     "collect": ("lsa.commands.collect", "validate and merge a class's exported sessions into one dataset"),
     "fetch": ("lsa.commands.fetch", "the pinned, checksummed download of the authors' CR5 logs (make fetch-paper-data)"),
     "sweep": ("lsa.commands.sweep", "synthetic 2D cohorts over a parameter grid, on every core or a Dask cluster"),

@@ -88,7 +88,7 @@ def test_the_walker_sees_an_upward_import(tmp_path, monkeypatch):
 # At the top of lsa: the package, the `lsa` command, what its subcommands share, and old names. Every other
 # module there is an old `python -m lsa.<name>` line kept for users' scripts: an alias of a subcommand
 # (lsa.commands), with no code of its own (issue 23: the logic lives in the layers, the command lines in commands).
-TOP = {"__init__", "__main__", "cli", "teach", "validate"}  # validate: its move to lsa.commands is pending
+TOP = {"__init__", "__main__", "cli", "teach"}
 
 
 def _code_of_aliases(package: Path) -> list[str]:
@@ -158,7 +158,7 @@ def test_import_lsa_loads_only_the_core():
 
 
 def test_the_lazy_names_of_lsa_load_on_first_use_and_a_wrong_name_is_an_attribute_error():
-    probe = ("import sys, lsa\nprint(lsa.check_participant_id('P01'), lsa.CR5_URDF.name, 'jsonschema' in sys.modules)\n"
+    probe = ("import sys, lsa\nprint(lsa.check_participant_id('P01'), lsa.CR5_URDF.name, 'lsa.data.schema' in sys.modules)\n"
              "from lsa import check_participant_id, CR5_URDF\n"
              "try:\n    lsa.no_such_name\nexcept AttributeError as e:\n    print(e)\n")
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)

@@ -1,4 +1,4 @@
-"""python -m lsa.validate (issue 25 items 4-5): the table's shape and roles, `inside` never without a converged
+"""lsa validate (issue 25 items 4-5): the table's shape and roles, `inside` never without a converged
 calibration, bad input in one line, and the same seed giving the same bytes. Every cohort here is SYNTHETIC;
 the --quick runs are smoke tests of the pipeline, not a validation (their calibration does not converge)."""
 
@@ -10,7 +10,8 @@ import pandas as pd
 import pytest
 from conftest import cr5_data_dir
 
-from lsa import cli, validate
+from lsa import cli
+from lsa.commands import validate
 from lsa.sim import calibrate
 from lsa.stats import reported
 

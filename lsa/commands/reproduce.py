@@ -10,7 +10,8 @@ from __future__ import annotations
 import argparse
 import os
 
-from lsa import cli, validate
+from lsa import cli
+from lsa.commands import validate
 from lsa.data import paperdata
 from lsa.study import reproduce, validation
 
