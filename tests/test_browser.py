@@ -150,9 +150,12 @@ def _velocity(page, seconds: float) -> list[float]:
 
 
 def _hold(page, key: str, seconds: float) -> list[float]:
-    """Hold ``key`` down and measure the velocity it produces."""
+    """Hold ``key`` down and measure the velocity it produces once held: the first half second is not measured, so
+    a key that reaches the kernel late on a loaded machine, or a status line read before it did, does not count the
+    motion before it (the CR5 up arrow once read -4.5 mm/s that way, beside a whole make test)."""
     page.keyboard.down(key)
     try:
+        time.sleep(0.5)
         return _velocity(page, seconds)
     finally:
         page.keyboard.up(key)

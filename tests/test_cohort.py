@@ -104,7 +104,7 @@ def test_bad_arguments_are_named():
 
 
 def test_make_data_prints_the_check_and_fails_on_a_cohort_that_drifted(tmp_path, monkeypatch, capsys):
-    import lsa.cohorts as command
+    from lsa.commands import data as command
     from lsa.sim import cohort
 
     root = tmp_path / "synthetic"
