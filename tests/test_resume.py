@@ -51,6 +51,22 @@ def test_a_cohort_killed_mid_run_resumes_to_the_same_bytes(tmp_path, reference):
     assert _tree_bytes(killed) == _tree_bytes(reference)
 
 
+def test_a_second_run_of_the_same_cohort_waits_for_the_first(tmp_path, reference):
+    """Two notebooks under nbval ask for the same cohort at once (CI met this): the second waits while the first
+    writes, then finds the participant complete, instead of stopping at the participant's lock."""
+    root = tmp_path / "shared" / "synthetic"
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    first = subprocess.Popen([sys.executable, "-m", "lsa.cohorts", "plane", "--root", str(root),
+                              "--participants", "1"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 300
+    while not (root / "plane" / "S01" / "trial-002.json").exists():
+        assert first.poll() is None and time.monotonic() < deadline, "the first run ended before trial 2"
+        time.sleep(0.005)
+    assert synthetic.generate("plane", root, participants=1, progress=False) == []  # the first run simulated it
+    assert first.wait() == 0
+    assert _tree_bytes(root) == _tree_bytes(reference)
+
+
 def _marked(folder, marker=synthetic.MARKER_TEXT):
     folder.mkdir(parents=True)
     (folder / logs.SYNTHETIC_MARKER).write_text(marker)

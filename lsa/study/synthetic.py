@@ -22,6 +22,7 @@ import re
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
+from filelock import FileLock
 from tqdm.auto import tqdm
 
 from lsa import study
@@ -156,6 +157,15 @@ def generate(name: str, root=SYNTHETIC_ROOT, participants: int | None = None, se
     if "synthetic" not in root.parts:
         raise ValueError(f"synthetic cohorts go under a path containing 'synthetic' as a folder name, got {root}")
     design = designs()[name]  # an unknown study stops here, before any process starts
+    root.mkdir(parents=True, exist_ok=True)
+    # Notebooks run side by side (nbval under xdist) may ask for the same cohort at once: the second waits for the
+    # first, then finds every participant complete, instead of meeting a participant's lock mid-write.
+    with FileLock(root / f".{name}.generating.lock"):
+        return _generate(design, root, participants, seed, regenerate, params, progress, workers)
+
+
+def _generate(design, root, participants, seed, regenerate, params, progress, workers) -> list[str]:
+    name = design.name
     n = COHORT_SIZES[name] if participants is None else participants
     bar = tqdm(total=n, desc=f"synthetic {name} cohort", unit="participant", disable=not progress)
     jobs = [(name, root, k, pid, seed, regenerate, params) for k, pid in enumerate(participant_ids(n))
