@@ -192,22 +192,30 @@ def clutter(n: int, seed: int = 0, dim: int = 2) -> Scenario:
     radii from the others (rejection sampling), so no two goal regions overlap."""
     base = _base(dim)
     lo, hi = _far_region(base)
+    gap = 2 * base.goal_radius
+    too_many = ValueError(f"cannot place {n} goals {gap:g} apart in the far part of {base.name}")
+    # discs of radius gap/2 about the goals are disjoint and lie in the region grown by gap/2: past that area no
+    # sampling can succeed, so say so at once instead of after every draw
+    if n * np.pi * (gap / 2) ** 2 > np.prod(hi - lo + gap):
+        raise too_many
     rng = np.random.default_rng([int(seed), int(n), dim])
-    pts: list[np.ndarray] = []
+    pts = np.empty((n, lo.size))
+    placed = 0
     for _ in range(100_000):
         p = rng.uniform(lo, hi)
-        if all(np.linalg.norm(p - q) >= 2 * base.goal_radius for q in pts):
-            pts.append(p)
-            if len(pts) == n:
+        if placed == 0 or np.min(np.linalg.norm(pts[:placed] - p, axis=1)) >= gap:
+            pts[placed] = p
+            placed += 1
+            if placed == n:
                 break
     else:
-        raise ValueError(f"cannot place {n} goals {2 * base.goal_radius:g} apart in the far part of {base.name}")
+        raise too_many
     area = float(np.prod(hi - lo))
     unit = 100.0 if dim == 2 else 0.1
     name = f"clutter-{n}-s{seed}-{dim}d"
     why = f"scenario: {n} goals uniformly at random (seed {seed}) over the far part, >= 2 goal radii apart"
     about = f"a cluttered table: {n} goals, {n / area * unit**2:.2f} per ({unit:g})² of table"
-    return Scenario(name, "clutter", _with_goals(base, name, _in_plane(np.array(pts), base), why), about,
+    return Scenario(name, "clutter", _with_goals(base, name, _in_plane(pts, base), why), about,
                     tuple(range(n)))
 
 
