@@ -45,7 +45,7 @@ redrawn only when the pattern changes.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 import pandas as pd
@@ -167,11 +167,45 @@ def stick_table(frames: pd.DataFrame, trials: pd.DataFrame, preset: StudyPreset 
     return out
 
 
+@dataclass(frozen=True)
+class StickColumns:
+    """A ``stick_table``'s columns as arrays (``off``, ``side``, ``dir``, ``mag``: (N, D), one column per axis).
+    A fit evaluates the likelihood thousands of times, and pandas' column lookups cost more than its arithmetic:
+    the table is read into arrays once."""
+
+    first: np.ndarray
+    pattern: np.ndarray
+    prev: np.ndarray
+    o_own: np.ndarray
+    remaining: np.ndarray
+    off: np.ndarray
+    side: np.ndarray
+    dir: np.ndarray
+    mag: np.ndarray
+
+    @classmethod
+    def of(cls, x: pd.DataFrame | StickColumns) -> StickColumns:
+        if isinstance(x, cls):
+            return x
+        axes = [c for c in "xyz" if f"off_{c}" in x]
+        # a table without a block (the recovery tests' synthetic one has no ``dir``) gets it with no columns
+        per_axis = {name: x[[f"{name}_{c}" for c in axes if f"{name}_{c}" in x]].to_numpy()
+                    for name in ("off", "side", "dir", "mag")}
+        return cls(x["first"].to_numpy(), x.pattern.to_numpy(), x.prev.to_numpy(), x.o_own.to_numpy(),
+                   x.remaining.to_numpy(), **per_axis)
+
+    def __len__(self) -> int:
+        return len(self.pattern)
+
+    def rows(self, keep: np.ndarray) -> StickColumns:
+        return StickColumns(*(getattr(self, f.name)[keep] for f in fields(self)))
+
+
 # -- the parts' probabilities ---------------------------------------------------------------------------------
-def _rest_probability(p: BehaviourParams, x: pd.DataFrame) -> np.ndarray:
+def _rest_probability(p: BehaviourParams, x: StickColumns) -> np.ndarray:
     """P(stick at rest) per frame (a trial's first frame is on: the logs start with the first input)."""
-    rest = rest_probability(p, x.o_own.to_numpy(), x.remaining.to_numpy(), x.prev.to_numpy() != 0)
-    return np.where(x["first"].to_numpy(), 0.0, rest)
+    rest = rest_probability(p, x.o_own, x.remaining, x.prev != 0)
+    return np.where(x.first, 0.0, rest)
 
 
 def rest_probability(p: BehaviourParams, o_own, remaining, was_on) -> np.ndarray:
@@ -186,15 +220,9 @@ def rest_probability(p: BehaviourParams, o_own, remaining, was_on) -> np.ndarray
     return np.where(was_on, off_from_on, 1.0 - on_from_off)
 
 
-def _axes_of(x: pd.DataFrame) -> list[str]:
-    return [c for c in "xyz" if f"off_{c}" in x]
-
-
-def _axis_pattern(p: BehaviourParams, x: pd.DataFrame) -> np.ndarray:
+def _axis_pattern(p: BehaviourParams, x: StickColumns) -> np.ndarray:
     """P(pattern | on) per frame under per-axis driving, (N, 27), before the lapse."""
-    axes = _axes_of(x)
-    return axis_pattern_probabilities(p, x[[f"off_{c}" for c in axes]].to_numpy(),
-                                      x[[f"side_{c}" for c in axes]].to_numpy(), x.prev.to_numpy())
+    return axis_pattern_probabilities(p, x.off, x.side, x.prev)
 
 
 def axis_pattern_probabilities(p: BehaviourParams, offset: np.ndarray, side: np.ndarray,
@@ -235,10 +263,9 @@ def _perpendiculars(d: np.ndarray) -> np.ndarray:
     return np.stack([e1, np.cross(d, e1)], axis=1)
 
 
-def _aim_pattern(p: BehaviourParams, x: pd.DataFrame, preset: StudyPreset) -> np.ndarray:
+def _aim_pattern(p: BehaviourParams, x: StickColumns, preset: StudyPreset) -> np.ndarray:
     """P(pattern | on) per frame under today's aiming, (N, 27), by Monte Carlo with fixed draws."""
-    axes = _axes_of(x)
-    d = x[[f"dir_{c}" for c in axes]].to_numpy()
+    d = x.dir
     dim = d.shape[1]
     z = np.random.default_rng(AIM_SEED).standard_normal((AIM_DRAWS, dim))
     perp = _perpendiculars(d)  # (N, D−1, D)
@@ -258,8 +285,10 @@ def _aim_pattern(p: BehaviourParams, x: pd.DataFrame, preset: StudyPreset) -> np
     return np.where(total > 0, probs / np.where(total > 0, total, 1.0), 0.0)
 
 
-def frame_probabilities(p: BehaviourParams, x: pd.DataFrame, preset: StudyPreset = AUTHORS_CR5) -> np.ndarray:
+def frame_probabilities(p: BehaviourParams, x: pd.DataFrame | StickColumns,
+                        preset: StudyPreset = AUTHORS_CR5) -> np.ndarray:
     """P(pattern) of each frame of ``x`` (``stick_table``) under ``p``, (N, 27); each row sums to 1."""
+    x = StickColumns.of(x)
     rest = _rest_probability(p, x)
     moving = _axis_pattern(p, x) if p.pattern == "axis" else _aim_pattern(p, x, preset)
     out = (1 - rest)[:, None] * with_lapse(moving)
@@ -267,27 +296,28 @@ def frame_probabilities(p: BehaviourParams, x: pd.DataFrame, preset: StudyPreset
     return out
 
 
-def frame_loglik(p: BehaviourParams, x: pd.DataFrame, preset: StudyPreset = AUTHORS_CR5) -> np.ndarray:
+def frame_loglik(p: BehaviourParams, x: pd.DataFrame | StickColumns, preset: StudyPreset = AUTHORS_CR5) -> np.ndarray:
     """log P(observed pattern) per frame."""
+    x = StickColumns.of(x)
     probs = frame_probabilities(p, x, preset)
-    return np.log(probs[np.arange(len(x)), x.pattern.to_numpy()])
+    return np.log(probs[np.arange(len(x)), x.pattern])
 
 
 # -- fitting --------------------------------------------------------------------------------------------------
-def _onoff_loglik(p, x):
+def _onoff_loglik(p, x: StickColumns):
     """log P(rest or not) per frame, in log space (0 on a trial's first frame, which is always on)."""
-    idle = x.pattern.to_numpy() == 0
+    idle = x.pattern == 0
     if p.onoff == "threshold":
-        z = (x.o_own.to_numpy() - p.release_centre) / p.release_width
+        z = (x.o_own - p.release_centre) / p.release_width
         ll = np.where(idle, scipy.stats.norm.logcdf(z), scipy.stats.norm.logsf(z))
     else:
-        covariates = np.column_stack([np.ones(len(x)), x.o_own.to_numpy() - 0.5, x.remaining.to_numpy()])
-        was_on = x.prev.to_numpy() != 0
+        covariates = np.column_stack([np.ones(len(x)), x.o_own - 0.5, x.remaining])
+        was_on = x.prev != 0
         eta = np.where(was_on, covariates @ np.asarray(p.release_hazard, float),
                        covariates @ np.asarray(p.press_hazard, float))  # logit of leaving the current state
         leaves = idle == was_on
         ll = -np.logaddexp(0.0, np.where(leaves, -eta, eta))
-    return np.where(x["first"].to_numpy(), 0.0, ll)
+    return np.where(x.first, 0.0, ll)
 
 
 def _minimise(loss, start):
@@ -307,6 +337,7 @@ def fit(x: pd.DataFrame, variant: str = "hazard-axis", preset: StudyPreset = AUT
     read by moments, as in ``lsa.sim.fitted.fit_behaviour``; they do not enter the likelihood.
     """
     onoff, pattern = VARIANTS[variant]
+    x = StickColumns.of(x)
     base = replace(BehaviourParams(), onoff=onoff, pattern=pattern)
     base = _magnitudes(base, x, preset)
     names = fitted_names(variant)
@@ -330,8 +361,7 @@ def fit(x: pd.DataFrame, variant: str = "hazard-axis", preset: StudyPreset = AUT
     vector = start.copy()
     loss, k0 = part(onoff_names, lambda q: _onoff_loglik(q, x))
     vector[k0] = _minimise(loss, start[k0])
-    on = x.pattern.to_numpy() != 0
-    xo = x[on]
+    xo = x.rows(x.pattern != 0)
     if pattern == "axis":
         loss, k1 = part(pattern_names, lambda q: _pattern_loglik(q, xo, preset))
         vector[k1] = _minimise(loss, start[k1])
@@ -343,7 +373,7 @@ def fit(x: pd.DataFrame, variant: str = "hazard-axis", preset: StudyPreset = AUT
 def _pattern_loglik(p, xo, preset):
     probs = frame_probabilities(replace(p, onoff="threshold", release_centre=np.inf, release_width=1.0), xo,
                                 preset)
-    return np.log(probs[np.arange(len(xo)), xo.pattern.to_numpy()])
+    return np.log(probs[np.arange(len(xo)), xo.pattern])
 
 
 def _aim_grid(base, xo, preset, prior):
@@ -355,14 +385,14 @@ def _aim_grid(base, xo, preset, prior):
     return grid[int(np.argmax(scores))]
 
 
-def _magnitudes(p: BehaviourParams, x: pd.DataFrame, preset: StudyPreset) -> BehaviourParams:
-    axes = _axes_of(x)
-    mags = x[[f"mag_{c}" for c in axes]].to_numpy()
-    on = x.pattern.to_numpy() != 0
+def _magnitudes(p: BehaviourParams, x: StickColumns, preset: StudyPreset) -> BehaviourParams:
+    mags = x.mag
+    dim = mags.shape[1]
+    on = x.pattern != 0
     speed = np.linalg.norm(mags[on], axis=1)
     full = []
     for k in range(3):
-        active = mags[on, k] > 0 if k < len(axes) else np.zeros(0, bool)
+        active = mags[on, k] > 0 if k < dim else np.zeros(0, bool)
         full.append(float(np.mean(mags[on, k][active] >= 1 - 1e-3)) if active.sum() >= 5 else 0.5)
     return replace(p, stick_magnitude=float(min(np.median(speed), 1.0)) if len(speed) else p.stick_magnitude,
                    magnitude_sd=float(np.std(np.minimum(speed, 1.0))) if len(speed) else p.magnitude_sd,
@@ -454,8 +484,9 @@ def compare_variants(x: pd.DataFrame, folds: int = 5, seed: int = FOLD_SEED,
         fits = fit_all(x[~held], preset)
         for name, p in fits.items():
             for part, keep in (("train", ~held), ("heldout", held)):
-                ll = frame_loglik(p, x[keep], preset)
-                rest = _onoff_loglik(p, x[keep])
+                part_x = StickColumns.of(x[keep])
+                ll = frame_loglik(p, part_x, preset)
+                rest = _onoff_loglik(p, part_x)
                 rows.append({"variant": name, "fold": k, "part": part, "frames": len(ll), "loglik": ll.sum(),
                              "onoff": rest.sum(), "pattern": ll.sum() - rest.sum()})
     t = pd.DataFrame(rows)
