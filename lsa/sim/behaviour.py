@@ -336,8 +336,16 @@ def fit(x: pd.DataFrame, variant: str = "hazard-axis", preset: StudyPreset = AUT
     The magnitudes (``aim``: m and m_sd of the pushing speed; ``axis``: the share of full deflections) are
     read by moments, as in ``lsa.sim.fitted.fit_behaviour``; they do not enter the likelihood.
     """
+    from threadpoolctl import threadpool_limits
+
+    # the likelihood's matrix products are (N, 3) @ (3,): OpenBLAS's extra threads only spin on them (a quarter
+    # of lsa validate's CPU), and each output element is the same dot product whatever the thread count
+    with threadpool_limits(limits=1, user_api="blas"):
+        return _fit(StickColumns.of(x), variant, preset, prior)
+
+
+def _fit(x: StickColumns, variant: str, preset: StudyPreset, prior) -> BehaviourParams:
     onoff, pattern = VARIANTS[variant]
-    x = StickColumns.of(x)
     base = replace(BehaviourParams(), onoff=onoff, pattern=pattern)
     base = _magnitudes(base, x, preset)
     names = fitted_names(variant)
