@@ -3,10 +3,10 @@
 1. N = 1024 independent 2D trials, 2 goals: ``BatchSharedAutonomy.step`` (all cores, tabulated
    log Z) against the plain numpy step of ``bench_step.py`` looped over the trials, and
    against the kit's own ``SharedAutonomy.step`` looped likewise. Aim: 1 000 000 trial-steps/s.
-2. Whole synthetic studies on the engine (``lsa.sim.cohort``): the 2D study (20 simulated
+2. Whole synthetic studies on the engine (``lsa.sim.studies``): the 2D study (20 simulated
    participants × 18 trials) against ``make data``'s per-step path (StudySession +
    SimulatedParticipant) in the kinematic world, which gives the same trials
-   (``tests/test_cohort.py``); and the CR5 study (15 × 10) against ``make data``'s own path in
+   (``tests/test_studies.py``); and the CR5 study (15 × 10) against ``make data``'s own path in
    pybullet's ArmWorld. The per-step paths run one participant, scaled. Aim for the CR5
    cohort on the engine: under 5 s.
 
@@ -25,7 +25,7 @@ import lsa
 from lsa import study
 from lsa.data.protocol import COHORT_SIZES
 from lsa.sim.batch import BatchSharedAutonomy
-from lsa.sim.cohort import simulate_study
+from lsa.sim.studies import simulate_study
 from lsa.sim.participants import SimulatedParticipant
 from lsa.sim.worlds import KinematicWorld
 

@@ -58,7 +58,7 @@ BROWSER_LAB, BROWSER_VOILA = "browser-lab", "browser-voila"
 LONGEST = {BROWSER_LAB: 400, BROWSER_VOILA: 220, "lsa/sim/sweep.py": 140, "tests/test_sweep.py": 125,
            "tests/test_properties.py": 100, "tests/test_open_questions.py": 95, "tests/test_cache.py": 95,
            "tests/test_book.py": 85, "tests/test_resume.py": 60, "tests/test_paperdata.py": 55,
-           "tests/test_cohort.py": 55, "tests/test_participants.py": 50, "tests/test_replay.py": 45,
+           "tests/test_studies.py": 55, "tests/test_participants.py": 50, "tests/test_replay.py": 45,
            "tests/test_fit.py": 40, "tests/test_collect.py": 40}
 
 

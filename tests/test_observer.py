@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import lsa
-from lsa.sim.cohort import simulate_plane_study
+from lsa.sim.studies import simulate_plane_study
 from lsa.sim.participants import SimulatedParticipant
 
 LAG = SimulatedParticipant(0).delay_frames(lsa.PAPER_2D) - 1  # frames between a motion and its reading

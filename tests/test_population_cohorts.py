@@ -9,7 +9,7 @@ import pytest
 
 from lsa.sim import behaviour, calibrate, population
 from lsa.sim.behaviour import POOLED_CR5, BehaviourParticipant
-from lsa.sim.cohort import simulate_study
+from lsa.sim.studies import simulate_study
 from lsa.sim.fitted import FITTED_CR5
 from lsa.sim.participants import HAND_SET
 

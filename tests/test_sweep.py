@@ -5,7 +5,7 @@ import pandas as pd
 import pytest
 
 from lsa.core.presets import PAPER_2D
-from lsa.sim.cohort import simulate_plane_study
+from lsa.sim.studies import simulate_plane_study
 from lsa.sim.sweep import PHASE1_MEASURES, cohort_measures, sweep
 
 GRID = {"lam": [0.0, 10.0], "beta_min": [0.2, 0.4], "observer_beta_r": [1.5]}

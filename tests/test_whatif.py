@@ -3,7 +3,7 @@
 import pandas as pd
 import pytest
 
-from lsa.sim.cohort import simulate_plane_study
+from lsa.sim.studies import simulate_plane_study
 from lsa.sim.sweep import tuned_lambda
 from lsa.stats import analysis
 from lsa.study.whatif import KNOBS, WhatIfApp, study_results
@@ -71,7 +71,7 @@ def test_tuned_lambda_is_the_smallest_within_tolerance_of_the_best():
 
 
 def test_the_cr5_app_re_simulates_the_cr5_study_with_its_two_conditions():
-    from lsa.sim.cohort import simulate_cr5_study
+    from lsa.sim.studies import simulate_cr5_study
 
     app = WhatIfApp("cr5", participants=3)
     assert [k for k in app.sliders if k.startswith("lam_")] == ["lam_0", "lam_1"]

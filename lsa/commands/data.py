@@ -1,7 +1,7 @@
 """lsa data {all,plane,cr5}: simulate the SYNTHETIC cohorts (`make data`).
 
 Each cohort is logged from the study worlds (pymunk's PlaneWorld, pybullet's ArmWorld), then
-checked against the same cohort on the compiled engine (``lsa.sim.cohort.agreement``) on its
+checked against the same cohort on the compiled engine (``lsa.sim.studies.agreement``) on its
 free-space frames; a cohort that drifts from its twin beyond ``TOLERANCES`` fails the command.
 """
 
@@ -11,7 +11,7 @@ from pathlib import Path
 
 from lsa import cli
 from lsa.data import logs
-from lsa.sim.cohort import TOLERANCES, agreement
+from lsa.sim.studies import TOLERANCES, agreement
 from lsa.study.synthetic import DIGESTS, SYNTHETIC_ROOT, check_digests, designs, generate
 
 DEFAULT_SEED = 2026

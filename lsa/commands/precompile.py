@@ -17,7 +17,7 @@ from lsa.sim import cache
 
 def build() -> float:
     """Compile the engines into this process's cache folder and mark it complete; the seconds taken."""
-    from lsa.sim.cohort import simulate_study
+    from lsa.sim.studies import simulate_study
 
     start = time.perf_counter()
     for study in ("plane", "cr5"):

@@ -3,7 +3,7 @@
 What it runs: a state of D = 2 or 3 coordinates, G >= 2 goals, the paper's method and the other assistance
 methods of ``lsa.sim.baselines`` (method codes below), the simulated participant of ``lsa.sim.participants``
 or a behaviour variant of ``lsa.sim.behaviour`` (each trial its own parameters) in ``KinematicWorld``, the confident-wrong switch and the display of a scenario, and the suite's measures.
-Whole studies (``lsa.sim.cohort``), the open-questions suite (``lsa.sim.suite``) and the sweeps run here;
+Whole studies (``lsa.sim.studies``), the open-questions suite (``lsa.sim.suite``) and the sweeps run here;
 ``lsa.sim.batch.BatchSharedAutonomy`` is ``SharedAutonomy``'s interface over ``Engine.step``.
 
 It is built from the stages of ``lsa.sim.kernels``, each named after the function it mirrors:

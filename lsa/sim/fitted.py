@@ -284,7 +284,7 @@ def comparison(params: ParticipantParams, *, cr5_participants: int = 15, plane_p
     """
     from lsa.core.presets import PAPER_2D, PAPER_CR5
     from lsa.data.protocol import cr5_protocol
-    from lsa.sim.cohort import simulate_plane_study
+    from lsa.sim.studies import simulate_plane_study
     from lsa.stats import analysis, reported
 
     rows = []

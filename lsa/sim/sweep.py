@@ -1,6 +1,6 @@
 """Parameter sweeps over synthetic 2D cohorts: all local cores, or a Dask cluster.
 
-Each grid point × seed is one synthetic study (``lsa.sim.cohort.simulate_plane_study``)
+Each grid point × seed is one synthetic study (``lsa.sim.studies.simulate_plane_study``)
 summarised into the study's measures per λ condition. Locally the cohorts run in
 worker processes on every core; given a Dask scheduler address the same call
 submits them to that cluster (``dask.distributed``; its workers need this kit
@@ -108,7 +108,7 @@ def run_tasks(function, tasks: list[tuple[tuple, dict]], *, address: str | None 
 def cohort_measures(point: dict, seed: int, *, participants: int, per_condition: int, phases: tuple,
                     preset: StudyPreset) -> pd.DataFrame:
     """One grid point and seed: simulate the cohort (on one thread) and summarise it per λ."""
-    from lsa.sim.cohort import simulate_plane_study
+    from lsa.sim.studies import simulate_plane_study
     from lsa.stats import analysis
 
     cohort_preset, params = configure(point, preset)

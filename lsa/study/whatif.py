@@ -1,7 +1,7 @@
 """Notebook 07's live what-if studies: sliders re-run a whole SYNTHETIC study, 2D or CR5.
 
 Each slider release re-simulates every trial of the cohort on the compiled engine
-(``lsa.sim.cohort``: the 2D study's 20 simulated participants × 15 Phase-1 trials, or the
+(``lsa.sim.studies``: the 2D study's 20 simulated participants × 15 Phase-1 trials, or the
 CR5 study's 15 × 10), reruns the paper's tests (§IV-B Friedman across three λ, §V-B
 Wilcoxon across two) and redraws the results panels. Nothing here is the paper's data;
 every figure says so.
@@ -23,7 +23,7 @@ from matplotlib.figure import Figure
 
 from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
 from lsa.data.protocol import COHORT_SIZES
-from lsa.sim.cohort import simulate_study
+from lsa.sim.studies import simulate_study
 from lsa.sim.participants import ParticipantParams
 from lsa.sim.sweep import configure
 from lsa.stats import analysis, figures
@@ -34,7 +34,7 @@ FONT = 12  # pt at the figure's 96 dpi: 16 px, legible on a laptop and from the 
 
 @dataclass(frozen=True)
 class Study:
-    """What a what-if app simulates and shows of one study: its protocol (``lsa.sim.cohort``), preset,
+    """What a what-if app simulates and shows of one study: its protocol (``lsa.sim.studies``), preset,
     the four measures it panels (Phase 1 where the protocol has phases) and the range of its λ sliders."""
 
     name: str  # "plane" or "cr5"

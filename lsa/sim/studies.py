@@ -5,7 +5,7 @@ participant k gets session seed ``seed·1000 + k`` and participant seed
 ``seed·1000 + 500 + k``. Only the world differs: the engine's is ``KinematicWorld``'s box
 clip, where ``make data`` runs pymunk's ``PlaneWorld`` (whose walls stop the agent by
 contact) and pybullet's ``ArmWorld`` (whose tool tracks the commanded path within a
-millimetre). In free space the 2D worlds agree to rounding (``tests/test_cohort.py``);
+millimetre). In free space the 2D worlds agree to rounding (``tests/test_studies.py``);
 ``agreement`` measures how far a logged cohort is from its engine twin.
 
 Used by the what-if apps (notebook 07), ``lsa.sim.sweep``, the fitted participants and
@@ -80,7 +80,7 @@ def simulate_study(study: str, preset: StudyPreset | None = None, *, participant
 
     Examples
     --------
-    >>> from lsa.sim.cohort import simulate_study
+    >>> from lsa.sim.studies import simulate_study
     >>> run = simulate_study("cr5", participants=2)
     >>> run.trials.groupby("lam").size().to_dict()
     {0.0: 10, 1.0: 10}

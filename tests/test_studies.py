@@ -1,4 +1,4 @@
-"""Whole synthetic studies on the engine (lsa.sim.cohort) against the per-step kit, trial by trial and frame by frame."""
+"""Whole synthetic studies on the engine (lsa.sim.studies) against the per-step kit, trial by trial and frame by frame."""
 
 import numpy as np
 import pandas as pd
@@ -7,7 +7,7 @@ import pytest
 import lsa
 from lsa import study
 from lsa.data import logs
-from lsa.sim.cohort import agreement, simulate_cr5_study, simulate_plane_study, simulate_study
+from lsa.sim.studies import agreement, simulate_cr5_study, simulate_plane_study, simulate_study
 from lsa.sim.participants import SimulatedParticipant
 from lsa.sim.worlds import KinematicWorld
 from lsa.stats import analysis
@@ -105,12 +105,12 @@ def test_bad_arguments_are_named():
 
 def test_make_data_prints_the_check_and_fails_on_a_cohort_that_drifted(tmp_path, monkeypatch, capsys):
     from lsa.commands import data as command
-    from lsa.sim import cohort
+    from lsa.sim import studies
 
     root = tmp_path / "synthetic"
     assert command.main(["plane", "--root", str(root), "--participants", "1"]) == 0
     assert "plane: engine vs logged cohort, 18 trials: same goal in 18" in capsys.readouterr().out
-    drifted = cohort.Agreement("plane", "px", 18, 17, 17, 100, np.zeros(18), 0.0)  # one trial ended elsewhere
+    drifted = studies.Agreement("plane", "px", 18, 17, 17, 100, np.zeros(18), 0.0)  # one trial ended elsewhere
     monkeypatch.setattr(command, "agreement", lambda *args, **kwargs: drifted)
     with pytest.raises(SystemExit, match="plane: the logged cohort and the engine disagree beyond the tolerance"):
         command.main(["plane", "--root", str(root), "--participants", "1"])
