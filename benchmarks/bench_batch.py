@@ -25,8 +25,8 @@ import lsa
 from lsa import study
 from lsa.data.protocol import COHORT_SIZES
 from lsa.sim.batch import BatchSharedAutonomy
-from lsa.sim.studies import simulate_study
 from lsa.sim.participants import SimulatedParticipant
+from lsa.sim.studies import simulate_study
 from lsa.sim.worlds import KinematicWorld
 
 P = lsa.PAPER_2D

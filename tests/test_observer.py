@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 import lsa
-from lsa.sim.studies import simulate_plane_study
 from lsa.sim.participants import SimulatedParticipant
+from lsa.sim.studies import simulate_plane_study
 
 LAG = SimulatedParticipant(0).delay_frames(lsa.PAPER_2D) - 1  # frames between a motion and its reading
 

@@ -9,9 +9,9 @@ import pytest
 
 from lsa.sim import behaviour, calibrate, population
 from lsa.sim.behaviour import POOLED_CR5, BehaviourParticipant
-from lsa.sim.studies import simulate_study
 from lsa.sim.fitted import FITTED_CR5
 from lsa.sim.participants import HAND_SET
+from lsa.sim.studies import simulate_study
 
 OWN = [POOLED_CR5, replace(POOLED_CR5, release_hazard=(-1.5, 0.0, 0.0), axis_keep=0.5),
        replace(POOLED_CR5, press_hazard=(-1.0, 0.0, 0.0), axis_full=(0.95, 0.95, 0.5))]

@@ -7,8 +7,8 @@ import pytest
 import lsa
 from lsa import study
 from lsa.data import logs
-from lsa.sim.studies import agreement, simulate_cr5_study, simulate_plane_study, simulate_study
 from lsa.sim.participants import SimulatedParticipant
+from lsa.sim.studies import agreement, simulate_cr5_study, simulate_plane_study, simulate_study
 from lsa.sim.worlds import KinematicWorld
 from lsa.stats import analysis
 

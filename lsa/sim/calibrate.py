@@ -34,8 +34,8 @@ from lsa.core.presets import AUTHORS_CR5, PAPER_2D, PAPER_CR5
 from lsa.data.protocol import COHORT_SIZES
 from lsa.sim import behaviour, fitted, population
 from lsa.sim.behaviour import BehaviourParams
-from lsa.sim.studies import simulate_study
 from lsa.sim.participants import HAND_SET, ParticipantParams
+from lsa.sim.studies import simulate_study
 from lsa.stats import analysis, ratings, reported
 
 # The parameters the CR5 frames cannot tell: name -> (prior low, prior high, why it is calibrated on the 2D study).

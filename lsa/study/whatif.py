@@ -23,8 +23,8 @@ from matplotlib.figure import Figure
 
 from lsa.core.presets import PAPER_2D, PAPER_CR5, StudyPreset
 from lsa.data.protocol import COHORT_SIZES
-from lsa.sim.studies import simulate_study
 from lsa.sim.participants import ParticipantParams
+from lsa.sim.studies import simulate_study
 from lsa.sim.sweep import configure
 from lsa.stats import analysis, figures
 from lsa.study import validation
