@@ -155,10 +155,19 @@ def resolve() -> tuple[Path, Path, str | None]:
     return private, root / k, f"lsa: the shared engine cache {shared} {why}; the engines compile into {private} on first use (about a minute, once)"
 
 
+# The engine's parallel regions are short (one chunk of trials), and GNU OpenMP, numba's threading layer here, keeps
+# its idle threads spinning after each one: measured, a 2D cohort took 0.80 s of CPU with them spinning and 0.62 s
+# with them asleep, in 0.44 and 0.40 s. On a shared class server that spinning is CPU taken from other students.
+# A value the user set is kept; it must be set before OpenMP starts, which numba does at its first parallel run.
+WAIT_POLICY = ("OMP_WAIT_POLICY", "PASSIVE")
+
+
 def configure() -> Path:
-    """Set ``NUMBA_CACHE_DIR`` for this process (and its children); called by ``import lsa``."""
+    """Set ``NUMBA_CACHE_DIR`` for this process (and its children), and ``OMP_WAIT_POLICY`` unless set (see
+    ``WAIT_POLICY``); called by ``import lsa``."""
     folder, shared, note = resolve()
     os.environ["NUMBA_CACHE_DIR"] = str(folder)
+    os.environ.setdefault(*WAIT_POLICY)
     _state.update(dir=folder, shared=shared, note=note)
     if "numba" in sys.modules:  # imported before lsa: numba re-reads its settings only when it compiles
         sys.modules["numba"].core.config.reload_config()
