@@ -8,7 +8,7 @@ reads them, or in fast mode runs the ``--quick`` budget itself (a smoke test who
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -130,22 +130,34 @@ class Experiment:
 # The population's release hazard was fitted on the CR5 frames, where people rest the stick whether they are sure or
 # not: r₁, its slope in the person's belief o(θ_u) − ½, is 0.054 (``POOLED_CR5.release_hazard``). If that is why its
 # cohorts hardly respond to λ, the belief-driven threshold rule (the pooled fit's probit, centre 0.29, width 0.78)
-# must move the CR5 effort change toward the paper's. (A 2D number would need the 2D calibration's posterior: the CR5
-# cohorts need none of it.)
+# must move the effort change toward the paper's, in either study. The plane's cohorts run at the model's own values
+# (HAND_SET perception, the pooled aiming spread), not at the 2D calibration's posterior, which has not converged.
 _BELIEF_BLIND = ("the population lets go at a rate that hardly depends on its belief (release hazard slope 0.054 "
                  "per unit of o − ½), so legible motion cannot make it let go sooner")
 _THRESHOLD = "letting go on belief instead (onoff 'threshold', the pooled fit's centre 0.29 and width 0.78)"
+# On the plane the population sees with HAND_SET's observer β of 1.5 (the 2D calibration's range reaches 2^4.5). If a
+# dull reading of the agent's motion is why legible motion hardly lowers its effort, the sharpest reading must.
+_DULL = "the participants read the agent's motion dully (observer β = 1.5), so legible motion tells them little"
+_SHARP = "reading it as sharply as the 2D calibration allows (observer β = 2^4.5 ≈ 22.6)"
 EXPERIMENTS = (
     Experiment(_BELIEF_BLIND, _THRESHOLD, "cr5", "control_effort:change_pct", "0->1", {"onoff": "threshold"}),
+    Experiment(_BELIEF_BLIND, _THRESHOLD, "plane", "control_effort:change_pct", "0->5,10", {"onoff": "threshold"}),
+    Experiment(_DULL, _SHARP, "plane", "control_effort:change_pct", "0->5,10", {"observer_beta_r": 2.0 ** 4.5}),
+    Experiment(f"both: {_BELIEF_BLIND}; and {_DULL}", f"both: {_THRESHOLD}; and {_SHARP}", "plane",
+               "control_effort:change_pct", "0->5,10", {"onoff": "threshold", "observer_beta_r": 2.0 ** 4.5}),
 )
 
 
 def _changed(model, change: dict):
-    """``model`` with ``change`` set on every participant's parameters (``calibrate.Population`` or ``Single``)."""
+    """``model`` with ``change`` set on every participant's parameters (``calibrate.Population`` or ``Single``); on
+    the population, a field its people's ``BehaviourParams`` lack is one of how everyone sees (``perception``)."""
     from lsa.sim import calibrate
+    from lsa.sim.behaviour import BehaviourParams
 
     if isinstance(model, calibrate.Population):
-        return replace(model, change=tuple(change.items()))
+        own = {f.name for f in fields(BehaviourParams)}
+        return replace(model, change=tuple((k, v) for k, v in change.items() if k in own),
+                       perception=replace(model.perception, **{k: v for k, v in change.items() if k not in own}))
     return replace(model, params=replace(model.params, **change))
 
 
