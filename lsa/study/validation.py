@@ -201,14 +201,15 @@ def run_experiments(table: pd.DataFrame, model=None, cohorts: int = 20, seed: in
 
     model = model or calibrate.Population()
     paper = table.set_index(["study", "measure", "lam"]).paper
-    rows = []
+    rows, before = [], {}  # the model's own cohorts, measured once per study for all its experiments
     for e in experiments:
         if (e.study, e.measure, e.lam) not in paper.index:
             continue
         p = float(paper[(e.study, e.measure, e.lam)])
+        if e.study not in before:
+            before[e.study] = _numbers(e.study, model, cohorts, seed)
         got = []
-        for m in (model, _changed(model, e.change)):
-            d = _numbers(e.study, m, cohorts, seed)
+        for d in (before[e.study], _numbers(e.study, _changed(model, e.change), cohorts, seed)):
             got.append(_interval(d[(d.measure == e.measure) & (d.lam == e.lam)].value))
         rows.append({"number": f"{e.study} {e.measure} λ={e.lam}", "paper": p, "cause": e.cause,
                      "removed by": e.removed_by, "before": "{:.3g} ({:.3g} to {:.3g})".format(*got[0]),
