@@ -51,12 +51,12 @@ test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval (the
 	{ LSA_FAST=1 LSA_HEADLESS=1 LSA_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(XDIST) --nbval-lax \
 	    --nbval-current-env notebooks > $$out/nbval.log 2>&1 & notebooks=$$!; } && \
 	{ LSA_TEST_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(TEST_XDIST) --doctest-modules \
-	    --ignore=tests/test_hub.py lsa tests; tests=$$?; } ; \
+	    --ignore=tests/e2e/test_hub.py lsa tests; tests=$$?; } ; \
 	wait $$notebooks; nbval=$$?; echo "== notebooks under nbval (run beside the tests) =="; cat $$out/nbval.log; \
 	test $$tests -eq 0 && test $$nbval -eq 0
 
 test-fast: $(STAMP) ## the fast tests alone, without the end-to-end ones (servers, browsers, kernels, clusters): -m "not e2e"
-	$(PY) -m pytest -q -p no:cacheprovider $(TEST_XDIST) --doctest-modules -m "not e2e" --ignore=tests/test_hub.py lsa tests
+	$(PY) -m pytest -q -p no:cacheprovider $(TEST_XDIST) --doctest-modules -m "not e2e" --ignore=tests/e2e/test_hub.py lsa tests
 
 notebooks: $(STAMP) ## re-execute notebooks (fast mode) and store the key-number outputs nbval checks
 	$(LSA) notebooks refresh
@@ -122,7 +122,7 @@ hub: $(STAMP) $(HUB_PROXY) ## run the class server: JupyterHub, one server and k
 	$(VENV)/bin/jupyterhub -f deploy/jupyterhub_config.py
 
 test-hub: $(STAMP) $(HUB_PROXY) ## the class server's test: JupyterHub, two students in headless Chromium, both logs collected
-	$(PY) -m pytest -q -p no:cacheprovider tests/test_hub.py
+	$(PY) -m pytest -q -p no:cacheprovider tests/e2e/test_hub.py
 
 clean: ## remove derived files (never data/raw: logged trials are kept)
 	rm -rf build *.egg-info .pytest_cache .ruff_cache data/processed

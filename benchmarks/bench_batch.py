@@ -6,7 +6,7 @@
 2. Whole synthetic studies on the engine (``lsa.sim.studies``): the 2D study (20 simulated
    participants × 18 trials) against ``make data``'s per-step path (StudySession +
    SimulatedParticipant) in the kinematic world, which gives the same trials
-   (``tests/test_studies.py``); and the CR5 study (15 × 10) against ``make data``'s own path in
+   (``tests/sim/test_studies.py``); and the CR5 study (15 × 10) against ``make data``'s own path in
    pybullet's ArmWorld. The per-step paths run one participant, scaled. Aim for the CR5
    cohort on the engine: under 5 s.
 

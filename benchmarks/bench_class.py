@@ -1,7 +1,7 @@
 """A class on one server: N headless students, each in their own kernel, play a live 2D and a live CR5 trial
 and move a what-if slider, all at once, as a lesson starts.
 
-Each student is a real kernel (jupyter_client, as tests/test_live_kernel.py) with no frontend: the live apps
+Each student is a real kernel (jupyter_client, as tests/study/test_live_kernel.py) with no frontend: the live apps
 run their asyncio loop exactly as in JupyterLab, steered by a scripted stick. Reported per student, for each
 part of the lesson:
 

@@ -1,6 +1,6 @@
 """What a student waits for in the notebooks: the what-if apps' redraw after a slider release, and the live loop's rate.
 
-The browser tests check that these things happen (tests/test_browser.py); how fast they happen depends on the
+The browser tests check that these things happen (tests/e2e/test_browser.py); how fast they happen depends on the
 machine, so the aims live here, each printed beside the time measured and the machine line (CPU, load,
 a plain reference measured in the same run).
 

@@ -1,5 +1,5 @@
 """nbval in `make test`: a notebook whose input is absent is skipped with the reason and
-the command that gets it (``lsa.study.reproduce.NEEDS``), as tests/test_paperdata.py does. Under
+the command that gets it (``lsa.study.reproduce.NEEDS``), as tests/data/test_paperdata.py does. Under
 CI the input must be there, so nothing is skipped and a missing input fails."""
 
 import os

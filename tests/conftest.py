@@ -30,23 +30,27 @@ def paper_system():
 
 
 # End-to-end tests: real servers, browsers, kernels, clusters, `make`, processes killed mid-run. They carry the `e2e`
-# marker, so that `pytest -m "not e2e"` (make test-fast) runs the fast tests alone. A file, or one test of a file.
+# marker, so that `pytest -m "not e2e"` (make test-fast) runs the fast tests alone. A file, or one test of a file
+# (a file is filed under the layer it tests; tests/e2e holds those that drive the whole kit: browser, hub, make).
 E2E = (
-    "tests/test_browser.py",  # Chromium against JupyterLab and Voilà
-    "tests/test_browser_layout.py",
-    "tests/test_hub.py",  # JupyterHub with two students
-    "tests/test_make.py",  # make itself
-    "tests/test_live_kernel.py",  # a real Jupyter kernel
-    "tests/test_serve.py::test_stopping_the_command_stops_voila_and_frees_its_port",  # Voilà started and stopped
-    "tests/test_lab.py::test_make_lab_starts_here_without_the_news_popup",
-    "tests/test_book.py::test_the_book_shows_figures_and_formulas_offline",  # Chromium reads the built book
-    "tests/test_resume.py::test_a_cohort_killed_mid_run_resumes_to_the_same_bytes",  # kill -9 of a cohort process
-    "tests/test_resume.py::test_a_run_killed_while_writing_the_marker_resumes_and_regenerates",
-    "tests/test_sweep.py::test_the_same_sweep_on_a_dask_cluster_gives_the_same_table",  # a local Dask cluster
-    "tests/test_open_questions.py::test_the_suite_is_the_same_on_the_kit_the_engine_and_a_dask_cluster",
-    "tests/test_cache.py::test_a_missing_shared_cache_compiles_privately_with_one_line",  # compiles in fresh processes
-    "tests/test_cache.py::test_a_read_only_empty_shared_cache_compiles_privately_with_one_line",
-    "tests/test_cache.py::test_a_built_read_only_shared_cache_is_read_not_compiled",
+    "tests/e2e/test_browser.py",  # Chromium against JupyterLab and Voilà
+    "tests/e2e/test_browser_layout.py",
+    "tests/e2e/test_hub.py",  # JupyterHub with two students
+    "tests/e2e/test_make.py",  # make itself
+    "tests/study/test_live_kernel.py",  # a real Jupyter kernel
+    # Voilà started and stopped
+    "tests/commands/test_serve.py::test_stopping_the_command_stops_voila_and_frees_its_port",
+    "tests/e2e/test_lab.py::test_make_lab_starts_here_without_the_news_popup",
+    "tests/study/test_book.py::test_the_book_shows_figures_and_formulas_offline",  # Chromium reads the built book
+    # kill -9 of a cohort process
+    "tests/commands/test_resume.py::test_a_cohort_killed_mid_run_resumes_to_the_same_bytes",
+    "tests/commands/test_resume.py::test_a_run_killed_while_writing_the_marker_resumes_and_regenerates",
+    "tests/sim/test_sweep.py::test_the_same_sweep_on_a_dask_cluster_gives_the_same_table",  # a local Dask cluster
+    "tests/sim/test_open_questions.py::test_the_suite_is_the_same_on_the_kit_the_engine_and_a_dask_cluster",
+    # compiles in fresh processes
+    "tests/sim/test_cache.py::test_a_missing_shared_cache_compiles_privately_with_one_line",
+    "tests/sim/test_cache.py::test_a_read_only_empty_shared_cache_compiles_privately_with_one_line",
+    "tests/sim/test_cache.py::test_a_built_read_only_shared_cache_is_read_not_compiled",
     "lsa/sim/sweep.py::lsa.sim.sweep",  # the doctest spawns worker processes
 )
 
@@ -55,11 +59,13 @@ E2E = (
 # longest first, so that no long file starts last and leaves one core idle; the seconds are a rough measurement
 # (loaded machine) that only orders the start, and a unit not listed starts after these, in collection order.
 BROWSER_LAB, BROWSER_VOILA = "browser-lab", "browser-voila"
-LONGEST = {BROWSER_LAB: 400, BROWSER_VOILA: 220, "lsa/sim/sweep.py": 140, "tests/test_sweep.py": 125,
-           "tests/test_properties.py": 100, "tests/test_open_questions.py": 95, "tests/test_cache.py": 95,
-           "tests/test_book.py": 85, "tests/test_resume.py": 60, "tests/test_paperdata.py": 55,
-           "tests/test_studies.py": 55, "tests/test_participants.py": 50, "tests/test_replay.py": 45,
-           "tests/test_fit.py": 40, "tests/test_collect.py": 40}
+BROWSER_FILES = ("tests/e2e/test_browser.py", "tests/e2e/test_browser_layout.py")
+LONGEST = {BROWSER_LAB: 400, BROWSER_VOILA: 220, "lsa/sim/sweep.py": 140, "tests/sim/test_sweep.py": 125,
+           "tests/core/test_properties.py": 100, "tests/sim/test_open_questions.py": 95,
+           "tests/sim/test_cache.py": 95, "tests/study/test_book.py": 85, "tests/commands/test_resume.py": 60,
+           "tests/data/test_paperdata.py": 55, "tests/sim/test_studies.py": 55,
+           "tests/sim/test_participants.py": 50, "tests/stats/test_replay.py": 45, "tests/stats/test_fit.py": 40,
+           "tests/data/test_collect.py": 40}
 
 
 def pytest_configure(config):
@@ -69,7 +75,7 @@ def pytest_configure(config):
 
 def _unit(item) -> str:
     path = item.nodeid.split("::")[0]
-    if path in ("tests/test_browser.py", "tests/test_browser_layout.py"):
+    if path in BROWSER_FILES:
         return BROWSER_LAB if "lab" in item.fixturenames else BROWSER_VOILA
     return path
 

@@ -6,7 +6,7 @@ defines equation N) and adds every copy of it found by one docstring line,
 exercises' reference solutions (``lsa.study.teach``) and the fit (``lsa.stats``). Every
 compiled function names what it mirrors. The sources are read, not imported, so nothing
 compiles. ``lsa docs`` rewrites the README's generated blocks; ``--check`` only says
-whether they are current (``tests/test_equations.py`` holds the README to them).
+whether they are current (``tests/commands/test_equations.py`` holds the README to them).
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """The specification: the paper's equations in pure numpy, 2D and 3D alike.
 
-Nothing here imports outside numpy and the core itself (``tests/test_layers.py``).
+Nothing here imports outside numpy and the core itself (``tests/commands/test_layers.py``).
 
 One naming rule for every equation: ``name`` is the checked function a user calls
 (it validates shapes, ranges and finiteness and names any bad value), and

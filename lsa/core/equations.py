@@ -2,7 +2,7 @@
 
 Every function or method (not class) of the core whose docstring opens with "Eq. N:" defines
 equation N. ``equation_table()`` lists them; the README's table is checked
-against it (``tests/test_equations.py``), so the two cannot drift.
+against it (``tests/commands/test_equations.py``), so the two cannot drift.
 """
 
 from __future__ import annotations

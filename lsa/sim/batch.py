@@ -2,7 +2,7 @@
 
 ``BatchSharedAutonomy`` keeps the beliefs of N independent trials and steps them all with
 ``lsa.sim.engine.Engine.step`` (the paper's method; 2D or 3D), returning what ``StepRecord`` holds per trial.
-``tests/test_batch.py`` holds it to the specification, each step to 1e-12 on random inputs. The normaliser's
+``tests/sim/test_batch.py`` holds it to the specification, each step to 1e-12 on random inputs. The normaliser's
 tables (``LogZTable``, ``LogZTable3D``) are ``lsa.stats.logz``'s, named here too for notebook 07.
 """
 

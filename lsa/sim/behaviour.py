@@ -33,7 +33,7 @@ in every variant, so that no frame has probability zero.
 fits one variant; ``BehaviourParticipant`` simulates one (``make_participant`` picks the class for a params).
 
 The compiled twin (``lsa.sim.kernels.behaviour_stick_kernel`` in ``lsa.sim.engine``, every variant; held to this
-class frame by frame by ``tests/test_engine_behaviour.py``) keeps, per participant and trial: the state (the
+class frame by frame by ``tests/sim/test_engine_behaviour.py``) keeps, per participant and trial: the state (the
 observer's belief and delay queue and the command meant, as today's participant; the current pattern, 0 = at
 rest; the three axis magnitudes; a first-frame flag), the draws (``behaviour_draws``: 5 uniforms per frame from
 the stream (seed, trial, ``BEHAVIOUR_STREAM``): rest, pattern, one magnitude per axis; ``aim`` keeps
@@ -130,7 +130,7 @@ class BehaviourParams:
 
 
 # -- the observations ---------------------------------------------------------------------------------------
-POOLED_CR5 = BehaviourParams()  # the pooled fit by name; tests/test_behaviour.py refits and compares
+POOLED_CR5 = BehaviourParams()  # the pooled fit by name; tests/sim/test_behaviour.py refits and compares
 
 
 def stick_table(frames: pd.DataFrame, trials: pd.DataFrame, preset: StudyPreset = AUTHORS_CR5,

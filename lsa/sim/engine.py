@@ -10,7 +10,7 @@ It is built from the stages of ``lsa.sim.kernels``, each named after the functio
 ``step_kernel`` is ``SharedAutonomy.step`` (Eq. 1) made of Eq. 4's normaliser (``lsa.stats.logz``), Eq. 8's
 choice (``act_kernel``: the cone, Eq. 7 and Eq. 9 per candidate), Eqs. 11-13, the method's fusion (Eq. 10 or
 a baseline's) and Eq. 2; ``trial_kernel`` is ``lsa.sim.suite.run_trial`` made of the participant's perceive,
-decide and stick (aim), or a behaviour variant's stick (``behaviour_stick_kernel``), the stick's dead zone, the world's step and the measures. ``tests/test_engine.py``
+decide and stick (aim), or a behaviour variant's stick (``behaviour_stick_kernel``), the stick's dead zone, the world's step and the measures. ``tests/sim/test_engine.py``
 holds each step to the specification to 1e-12 and each trial, frame by frame, to ``run_trial``.
 
 The normaliser. 2D: ``lsa.stats.logz.LogZTable`` (log Z over distance, error measured and bounded at 1e-9

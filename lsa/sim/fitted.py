@@ -53,7 +53,7 @@ from lsa.sim.worlds import KinematicWorld
 FITTED_FIELDS = ("stick_magnitude", "magnitude_sd", "direction_sd", "noise_time", "release_confidence",
                  "threshold_spread")
 # ``fit_and_check`` on the published logs (split seed 0: the 10 fitting participants), to 4 digits, so that
-# cohorts can be built without the logs; tests/test_fitted.py refits and compares.
+# cohorts can be built without the logs; tests/sim/test_fitted.py refits and compares.
 FITTED_CR5 = replace(HAND_SET, stick_magnitude=1.0, magnitude_sd=0.1414, direction_sd=1.104, noise_time=1.976,
                      release_confidence=0.3132, threshold_spread=0.8352)
 

@@ -3,7 +3,7 @@
 A stage does one function's arithmetic on one trial, unchecked and allocation-free (the caller's scratch):
 the core's equations (``lsa.core``), the methods of ``lsa.sim.baselines``, the simulated participant
 (``lsa.sim.participants``), the stick, the kinematic world and the suite's measures. Its docstring's first
-line says ``Mirrors <the Python twin>``, with the equation when there is one; ``tests/test_kernels.py``
+line says ``Mirrors <the Python twin>``, with the equation when there is one; ``tests/sim/test_kernels.py``
 checks that every twin named exists. Eq. 4's normaliser is ``lsa.stats.logz`` (the fit reads it too).
 The stages are inlined where they are called (``inline="always"``), so the step compiles as one function
 and runs as fast as the written-out steps it replaced (measured, benchmarks/README.md); results are the

@@ -5,7 +5,7 @@ participant k gets session seed ``seed·1000 + k`` and participant seed
 ``seed·1000 + 500 + k``. Only the world differs: the engine's is ``KinematicWorld``'s box
 clip, where ``make data`` runs pymunk's ``PlaneWorld`` (whose walls stop the agent by
 contact) and pybullet's ``ArmWorld`` (whose tool tracks the commanded path within a
-millimetre). In free space the 2D worlds agree to rounding (``tests/test_studies.py``);
+millimetre). In free space the 2D worlds agree to rounding (``tests/sim/test_studies.py``);
 ``agreement`` measures how far a logged cohort is from its engine twin.
 
 Used by the what-if apps (notebook 07), ``lsa.sim.sweep``, the fitted participants and
@@ -189,7 +189,7 @@ OUTCOMES = ("reached_goal", "understood", "inferred_goal_answer", "robot_goal_at
 # How close a logged cohort must stay to its engine twin (``make data`` checks it), and why that close.
 TOLERANCES = {
     "plane": (1e-9, "pymunk moves the agent exactly as the kinematic world does away from the walls"),
-    "cr5": (5e-3, "pybullet's tool tracks the commanded path within 0.6 mm a period (tests/test_arm.py), and the "
+    "cr5": (5e-3, "pybullet's tool tracks the commanded path within 0.6 mm a period (tests/sim/test_arm.py), and the "
                   "participant reacts to the motion it sees, so lags of a period or two compound; 5 mm is a quarter "
                   "of the goal radius"),
 }

@@ -199,7 +199,7 @@ def override_measures(table, scenario, goal, switch_frame, confident, measures, 
 
 
 def engine_trial(scenario: Scenario, method: str, lam: float, person: Participant, *, trial: int, goal: int) -> dict:
-    """``run_trial`` with frames, on the compiled engine (the same numbers: ``tests/test_engine.py``)."""
+    """``run_trial`` with frames, on the compiled engine (the same numbers: ``tests/sim/test_engine.py``)."""
     fast = Engine(scenario.preset, observer_sure=OBSERVER_SURE, max_changes=OSCILLATION_CHANGES)
     summary, store = fast.trials([(method, lam, person, trial, goal)], switch=scenario.switch, frames=True,
                                  parallel=False)

@@ -111,7 +111,7 @@ _C = tuple(1.0 / math.factorial(i) for i in range(14))
 def exp_kernel(y, shift, mantissa, bits):
     """exp(y − shift) for y <= shift as mantissa·2^k: ``mantissa`` gets exp(r) and ``bits`` the float64 bits
     of 2^k, so ``mantissa * bits.view(np.float64)`` is the exponential within 2.3e-16 relative
-    (``tests/test_kernels.py``) down to EXP_FLOOR (less is taken as EXP_FLOOR). Mirrors ``numpy.exp``;
+    (``tests/sim/test_kernels.py``) down to EXP_FLOOR (less is taken as EXP_FLOOR). Mirrors ``numpy.exp``;
     vectorised over y."""
     for j in range(y.shape[0]):
         v = max(y[j] - shift, EXP_FLOOR)

@@ -189,7 +189,7 @@ def _generate(design, root, participants, seed, regenerate, params, progress, wo
 
 
 # sha256 of every simulated participant's files at the default seed and parameters; make data and
-# tests/test_cohorts_bytes.py hold new runs to them (same seed, same bytes). S01-S04 (plane) and S01-S03 (CR5)
+# tests/study/test_cohorts_bytes.py hold new runs to them (same seed, same bytes). S01-S04 (plane) and S01-S03 (CR5)
 # were written one at a time by the kit before make data ran on both cores (d27d7f7), the rest by the first
 # two-worker make data, which reproduced those first ones byte for byte.
 DIGESTS = Path(__file__).with_name("synthetic_digests.json")

@@ -4,7 +4,7 @@ and keys, resume codes, and bad input answered on the page.
 Layouts are judged from the DOM: during play the whole view, and at a question every question and its button, lie
 inside the visible area, and no label or button text is cut off or runs past the window's edge. Screenshots of
 each state at 1280 × 720 and 1920 × 1080 go to the artifacts folder (``$LSA_BROWSER_SHOTS`` to keep them). The
-servers and the skip rule are tests/test_browser.py's; the browser and the shared JupyterLab are tests/conftest.py's.
+servers and the skip rule are tests/e2e/test_browser.py's; the browser and the shared JupyterLab are tests/conftest.py's.
 """
 
 from __future__ import annotations

@@ -32,7 +32,7 @@ from test_browser import (
     run_all,
 )
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 PROXY = ROOT / "deploy" / "node_modules" / ".bin" / "configurable-http-proxy"
 MISSING = REASON or ("" if PROXY.exists() else "JupyterHub's proxy is not installed (make hub-proxy)")
 if MISSING and os.environ.get("CI") == "true":

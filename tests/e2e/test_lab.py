@@ -19,7 +19,7 @@ from pathlib import Path
 import pytest
 from serving import free_port, serving
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 MESSAGE = "make lab: running as root"
 
 

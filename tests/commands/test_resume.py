@@ -16,7 +16,7 @@ from lsa import cohorts as cohorts_cli
 from lsa.data import logs
 from lsa.study import synthetic
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _tree_bytes(root):

@@ -1,6 +1,6 @@
 """The CR5 scene drawn in the browser (lsa.study.arm3d) from the kernel's side, and the frame clock that keeps
 simulated time: what is sent, when pictures are dropped, and when the view falls back to the camera picture.
-The browser's side is tests/test_browser.py::test_cr5_trial_in_the_browser_drawn_scene."""
+The browser's side is tests/e2e/test_browser.py::test_cr5_trial_in_the_browser_drawn_scene."""
 
 from __future__ import annotations
 

@@ -29,7 +29,7 @@ from lsa import cli
 from lsa.data import export, logs, paperdata
 from lsa.study.synthetic import MARKER_TEXT
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 DEEP = b"[" * 200000  # the case: json's recursive decoder gives up near depth 1000
 SESSION = {"seed": 1, "per_condition": 1, "synthetic": False, "trials": 1}
 COMMANDS = ("analysis", "collect", "replay", "fit", "fetch", "cohorts", "serve", "book", "reproduce", "notebooks",

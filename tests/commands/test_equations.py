@@ -8,7 +8,7 @@ import pytest
 from lsa.commands import docs
 from lsa.core import equations
 
-README = Path(__file__).resolve().parents[1] / "README.md"
+README = Path(__file__).resolve().parents[2] / "README.md"
 
 
 def test_every_equation_of_the_paper_has_a_home():
