@@ -64,3 +64,14 @@ def test_an_experiment_changes_every_drawn_participant_and_nothing_else():
     before, after = model.people("cr5", 3), changed.people("cr5", 3)
     assert {b.onoff for b in before} == {"hazard"} and {b.onoff for b in after} == {"threshold"}
     assert [replace(b, onoff="hazard") for b in after] == before  # the same people, drawn by the same seed
+
+
+def test_each_experiment_measures_its_number_before_and_after_removing_the_cause():
+    paper = pd.DataFrame([("plane", "control_effort:change_pct", "0->5,10", -47.0)],
+                         columns=["study", "measure", "lam", "paper"])
+    done = validation.run_experiments(paper, cohorts=2)  # SYNTHETIC cohorts; the CR5 experiment's number is absent
+    plane = [e for e in validation.EXPERIMENTS if e.study == "plane"]
+    assert len(plane) >= 2 and done.number.tolist() == ["plane control_effort:change_pct λ=0->5,10"] * len(plane)
+    # the cause was removed from every participant (how it lets go, how it sees), so the cohorts differ
+    assert (done.before != done.after).all() and done.after.nunique() == len(plane)
+    assert validation.run_experiments(paper.assign(study="cr5"), cohorts=2).empty
