@@ -124,11 +124,17 @@ def run_all(page):
     return page
 
 
-def _live_view(browser, lab, notebook: str, timeout: float):
-    """Open ``notebook``, run it, and return the page and its live view once shown."""
+def _live_view(browser, lab, notebook: str, timeout: float = 600_000):
+    """Open ``notebook``, run it, and return the page and its live view once shown. The timeout is a ceiling against
+    a hang only: on a fresh clone, the first notebook JupyterLab opens beside make test's notebooks under nbval took
+    over 120 s to show its view (CI, 2 cores); a failure leaves a screenshot of the page."""
     page = _open(browser, lab, notebook)
     view = page.locator(".lsa-play-view").first
-    view.wait_for(state="visible", timeout=timeout)
+    try:
+        view.wait_for(state="visible", timeout=timeout)
+    except Exception:
+        page.screenshot(path=lab["artifacts"] / f"00-{notebook.split('-')[0]}-no-live-view.png", full_page=True)
+        raise
     view.scroll_into_view_if_needed()
     return page, view
 
@@ -245,7 +251,7 @@ def export_session(page, shots: Path, prefix: str = "") -> Path:
 
 
 def test_plane_study_in_the_browser(browser, lab):
-    page, view = _live_view(browser, lab, "03-plane-study.ipynb", timeout=120_000)
+    page, view = _live_view(browser, lab, "03-plane-study.ipynb")
     shots = lab["artifacts"]
     # item 4: with nothing logged yet, the last cell says so (no LogError, nobody else's trials)
     empty = page.get_by_text("No trials of yours yet")
@@ -345,7 +351,7 @@ def test_plane_study_in_the_browser(browser, lab):
 
 
 def test_cr5_study_in_the_browser(browser, lab):
-    page, view = _live_view(browser, lab, "04-cr5-study.ipynb", timeout=180_000)
+    page, view = _live_view(browser, lab, "04-cr5-study.ipynb")
     shots = lab["artifacts"]
     page.wait_for_function(
         "document.querySelector('.jp-Notebook-ExecutionIndicator')?.dataset.status === 'idle'", timeout=180_000)
