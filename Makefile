@@ -38,22 +38,19 @@ lint: $(STAMP) ## ruff over lsa, tests, benchmarks and notebooks
 	$(VENV)/bin/ruff check lsa tests benchmarks notebooks
 
 # The small synthetic cohorts the notebooks read are simulated once, first, into one output folder that the
-# browser tests' JupyterLab and nbval share. Then the tests and the notebooks run at the same time, each over both
-# cores: the browser tests mostly wait on real-time trials, and the notebooks use the CPU they leave (one after the
-# other, the two runs took 13 and 5 minutes). --dist loadfile keeps each notebook, and loadgroup each unit that
-# tests/conftest.py names (longest first, both JupyterLab files on one worker), on one worker. The notebooks'
-# report is printed after the tests'; make test fails if either run fails.
+# browser tests' JupyterLab and nbval share; then both pytest runs spread their files over both cores
+# (--dist loadfile keeps each file, and so each module-scoped server or notebook, on one worker; for the tests,
+# loadgroup does the same with the units tests/conftest.py names, longest first, and both JupyterLab files on one).
+# The notebooks run after the tests, not beside them: beside them make test took 13.5 instead of about 18 minutes,
+# but in two fresh-clone CI runs out of two JupyterLab then dropped a browser test's run-all command.
 XDIST := -n 2 --dist loadfile
 TEST_XDIST := -n 2 --dist loadgroup --no-loadscope-reorder
 test: $(STAMP) lint ## lint, unit and property tests, notebooks under nbval (the class server has its own: test-hub)
 	out=$$(mktemp -d) && \
 	LSA_FAST=1 LSA_OUT=$$out $(PY) -c 'from lsa.study.synthetic import study_data; study_data("plane"); study_data("cr5")' && \
-	{ LSA_FAST=1 LSA_HEADLESS=1 LSA_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(XDIST) --nbval-lax \
-	    --nbval-current-env notebooks > $$out/nbval.log 2>&1 & notebooks=$$!; } && \
-	{ LSA_TEST_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(TEST_XDIST) --doctest-modules \
-	    --ignore=tests/e2e/test_hub.py lsa tests; tests=$$?; } ; \
-	wait $$notebooks; nbval=$$?; echo "== notebooks under nbval (run beside the tests) =="; cat $$out/nbval.log; \
-	test $$tests -eq 0 && test $$nbval -eq 0
+	LSA_TEST_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(TEST_XDIST) --doctest-modules \
+	  --ignore=tests/e2e/test_hub.py lsa tests && \
+	LSA_FAST=1 LSA_HEADLESS=1 LSA_OUT=$$out $(PY) -m pytest -q -p no:cacheprovider $(XDIST) --nbval-lax --nbval-current-env notebooks
 
 test-fast: $(STAMP) ## the fast tests alone, without the end-to-end ones (servers, browsers, kernels, clusters): -m "not e2e"
 	$(PY) -m pytest -q -p no:cacheprovider $(TEST_XDIST) --doctest-modules -m "not e2e" --ignore=tests/e2e/test_hub.py lsa tests

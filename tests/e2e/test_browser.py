@@ -53,6 +53,7 @@ def chromium() -> str | None:
 
 CHROMIUM = chromium()
 try:
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
     from playwright.sync_api import sync_playwright
 except ImportError:  # pragma: no cover - the lock installs it
     sync_playwright = None
@@ -117,11 +118,23 @@ def run_all(page):
     page.wait_for_function(
         "document.querySelector('.jp-Notebook-ExecutionIndicator')?.dataset.status === 'idle'", timeout=120_000)
     time.sleep(3)  # let the notebook settle its kernel connection before taking commands
-    page.locator(".jp-Notebook").first.click()  # run-all acts on the focused notebook
-    page.keyboard.press("Escape")
-    # fire and forget: the command's promise settles only when every cell has run
-    page.evaluate("() => { window.jupyterapp.commands.execute('notebook:run-all-cells'); }")
-    return page
+    # A loaded machine can drop the command (two fresh-clone CI runs: the kernel then sat at 0 s of CPU while the
+    # test waited for its view). The frontend marks a queued cell [*] at once, however slow the kernel, so a command
+    # that leaves no cell marked within 30 s was lost and is sent again; one that was taken is never sent twice.
+    # (stored outputs keep their old numbers, so only the queued mark tells; the first cell imports lsa, which
+    # keeps the later cells marked for seconds)
+    started = "[...document.querySelectorAll('.jp-CodeCell .jp-InputPrompt')].some(p => p.textContent.includes('[*]'))"
+    for _ in range(3):
+        page.locator(".jp-Notebook").first.click()  # run-all acts on the focused notebook
+        page.keyboard.press("Escape")
+        # fire and forget: the command's promise settles only when every cell has run
+        page.evaluate("() => { window.jupyterapp.commands.execute('notebook:run-all-cells'); }")
+        try:
+            page.wait_for_function(started, timeout=30_000)
+            return page
+        except PlaywrightTimeout:
+            print("run-all left no cell queued; sending it again")
+    raise AssertionError("JupyterLab never queued the notebook's cells (run-all sent three times)")
 
 
 def _live_view(browser, lab, notebook: str, timeout: float = 600_000):
