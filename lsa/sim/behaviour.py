@@ -327,7 +327,7 @@ def _minimise(loss, start):
     return res.x
 
 
-def fit(x: pd.DataFrame, variant: str = "hazard-axis", preset: StudyPreset = AUTHORS_CR5,
+def fit(x: pd.DataFrame | StickColumns, variant: str = "hazard-axis", preset: StudyPreset = AUTHORS_CR5,
         prior: tuple[BehaviourParams, float] | None = None) -> BehaviourParams:
     """Maximum-likelihood ``BehaviourParams`` of ``variant`` on the frames ``x`` (``stick_table``).
 
@@ -466,7 +466,7 @@ def folds_by_participant(participants, folds: int = 5, seed: int = FOLD_SEED) ->
     return [sorted(order[i::folds]) for i in range(folds)]
 
 
-def fit_all(x: pd.DataFrame, preset: StudyPreset = AUTHORS_CR5) -> dict[str, BehaviourParams]:
+def fit_all(x: pd.DataFrame | StickColumns, preset: StudyPreset = AUTHORS_CR5) -> dict[str, BehaviourParams]:
     """Every variant fitted on ``x``. The parts are fitted apart (the likelihood factorises into the resting
     part and the pattern part), so two fits give all four variants."""
     a, b = fit(x, "threshold-aim", preset), fit(x, "hazard-axis", preset)
@@ -486,13 +486,13 @@ def compare_variants(x: pd.DataFrame, folds: int = 5, seed: int = FOLD_SEED,
     score the held-out participants' frames). One row per variant, best first: the number of fitted
     parameters, train and held-out log-likelihood per frame (all frames of the folds pooled), the held-out
     value's spread over folds, its resting and pattern parts, and the number of folds."""
-    rows = []
+    rows, columns = [], StickColumns.of(x)  # read into arrays once; each fold and part is a row subset
     for k, test in enumerate(folds_by_participant(x.participant.unique(), folds, seed)):
         held = x.participant.isin(test).to_numpy()
-        fits = fit_all(x[~held], preset)
+        fits = fit_all(columns.rows(~held), preset)
         for name, p in fits.items():
             for part, keep in (("train", ~held), ("heldout", held)):
-                part_x = StickColumns.of(x[keep])
+                part_x = columns.rows(keep)
                 ll = frame_loglik(p, part_x, preset)
                 rest = _onoff_loglik(p, part_x)
                 rows.append({"variant": name, "fold": k, "part": part, "frames": len(ll), "loglik": ll.sum(),
