@@ -282,7 +282,7 @@ class RatingPredictor:
 
     @classmethod
     def fit(cls, real_trials: pd.DataFrame, real_frames: pd.DataFrame) -> RatingPredictor:
-        table = ratings.trial_features(real_trials, real_frames)
+        table = rating_table(real_trials, real_frames)
         models = {r: ratings.fit_rating(table, r) for r in ratings.RATINGS}
         scores = []
         for r, model in models.items():
@@ -304,10 +304,31 @@ class RatingPredictor:
         return out
 
 
+def with_own_belief(trials: pd.DataFrame, frames: pd.DataFrame) -> pd.DataFrame:
+    """``frames`` with ``o_own``, the participant's belief in its own goal (``ratings``' ``belief_own``): on
+    simulated frames the participant's own observer (``sim_observer_k``); on the real CR5 frames (mm) the kit's
+    model observer (``HAND_SET``) replayed on what the robot did (``fitted.behaviour_frames``)."""
+    observer = sorted(c for c in frames.columns if c.startswith("sim_observer_"))
+    if observer:
+        goal = trials.set_index(["participant", "trial"]).true_goal
+        g = goal.loc[pd.MultiIndex.from_frame(frames[["participant", "trial"]])].to_numpy(int)
+        return frames.assign(o_own=frames[observer].to_numpy(float)[np.arange(len(frames)), g])
+    replayed = fitted.behaviour_frames(frames, trials, AUTHORS_CR5, HAND_SET)
+    same = ["participant", "trial"]
+    if not replayed[same].reset_index(drop=True).equals(frames[same].reset_index(drop=True)):
+        raise ValueError("the frames are not grouped by participant and trial: sort them first")
+    return frames.assign(o_own=replayed.o_own.to_numpy())
+
+
+def rating_table(trials: pd.DataFrame, frames: pd.DataFrame) -> pd.DataFrame:
+    """``ratings.trial_features`` of ``trials`` with every feature, ``belief_own`` included."""
+    return ratings.trial_features(trials, with_own_belief(trials, frames))
+
+
 def predict_ratings(trials: pd.DataFrame, frames: pd.DataFrame, predictor: RatingPredictor, rng) -> pd.DataFrame:
     """``trials`` (every one rated) with its ratings drawn by ``predictor`` from what each trial showed."""
     out = trials.copy()
-    for r, values in predictor.sample(ratings.trial_features(out, frames), rng).items():
+    for r, values in predictor.sample(rating_table(out, frames), rng).items():
         out[r] = values
     return out
 

@@ -137,11 +137,18 @@ _BELIEF_BLIND = ("the population lets go at a rate that hardly depends on its be
 _THRESHOLD = "letting go on belief instead (onoff 'threshold', the pooled fit's centre 0.29 and width 0.78)"
 # On the plane the population sees with HAND_SET's observer β of 1.5 (the 2D calibration's range reaches 2^4.5). If a
 # dull reading of the agent's motion is why legible motion hardly lowers its effort, the sharpest reading must.
+# The population spreads people's parameters (its covariance). If the spread between people is why the cohorts'
+# effort change is small (a few heavy pushers who never let go diluting everyone else's response), a cohort of
+# identical people at the population's mean must respond as the paper's people did.
+_SPREAD = ("people differ (the population's spread between participants), and those who hardly let go dilute the "
+           "response of the rest")
+_ALIKE = "everyone alike: each participant the population's mean (its covariance × 0)"
 _DULL = "the participants read the agent's motion dully (observer β = 1.5), so legible motion tells them little"
 _SHARP = "reading it as sharply as the 2D calibration allows (observer β = 2^4.5 ≈ 22.6)"
 EXPERIMENTS = (
     Experiment(_BELIEF_BLIND, _THRESHOLD, "cr5", "control_effort:change_pct", "0->1", {"onoff": "threshold"}),
     Experiment(_BELIEF_BLIND, _THRESHOLD, "plane", "control_effort:change_pct", "0->5,10", {"onoff": "threshold"}),
+    Experiment(_SPREAD, _ALIKE, "cr5", "control_effort:change_pct", "0->1", {"spread": 0.0}),
     Experiment(_DULL, _SHARP, "plane", "control_effort:change_pct", "0->5,10", {"observer_beta_r": 2.0 ** 4.5}),
     Experiment(f"both: {_BELIEF_BLIND}; and {_DULL}", f"both: {_THRESHOLD}; and {_SHARP}", "plane",
                "control_effort:change_pct", "0->5,10", {"onoff": "threshold", "observer_beta_r": 2.0 ** 4.5}),
@@ -150,11 +157,16 @@ EXPERIMENTS = (
 
 def _changed(model, change: dict):
     """``model`` with ``change`` set on every participant's parameters (``calibrate.Population`` or ``Single``); on
-    the population, a field its people's ``BehaviourParams`` lack is one of how everyone sees (``perception``)."""
+    the population, a field its people's ``BehaviourParams`` lack is one of how everyone sees (``perception``),
+    and ``spread`` scales the spread between people (the population's standard deviations)."""
     from lsa.sim import calibrate
     from lsa.sim.behaviour import BehaviourParams
 
     if isinstance(model, calibrate.Population):
+        change = dict(change)
+        if "spread" in change:
+            pop = model.population
+            model = replace(model, population=replace(pop, cov=pop.cov * float(change.pop("spread")) ** 2))
         own = {f.name for f in fields(BehaviourParams)}
         return replace(model, change=tuple((k, v) for k, v in change.items() if k in own),
                        perception=replace(model.perception, **{k: v for k, v in change.items() if k not in own}))
@@ -214,6 +226,69 @@ def run_experiments(table: pd.DataFrame, model=None, cohorts: int = 20, seed: in
         rows.append({"number": f"{e.study} {e.measure} λ={e.lam}", "paper": p, "cause": e.cause,
                      "removed by": e.removed_by, "before": "{:.3g} ({:.3g} to {:.3g})".format(*got[0]),
                      "after": "{:.3g} ({:.3g} to {:.3g})".format(*got[1]), "verdict": verdict(p, *got)})
+    return pd.DataFrame(rows)
+
+
+def ratings_carried(trials: pd.DataFrame, frames: pd.DataFrame) -> pd.DataFrame:
+    """Experiment on the CR5 ratings' λ change: remove the simulated trials, score the ratings model on the real
+    rated trials' own features (out of fold, ``ratings.lambda_change``) for each feature set. If the simulated
+    trials were why the change misses, the model would give the real change here. ``trials``, ``frames``: the
+    published logs in mm."""
+    from lsa.sim.calibrate import rating_table
+    from lsa.stats import ratings
+
+    table = rating_table(trials, frames)
+    parts = [ratings.lambda_change(table, f).assign(features=name, chosen=name == ratings.CHOSEN)
+             for name, f in ratings.FEATURE_SETS.items()]
+    return pd.concat(parts, ignore_index=True)
+
+
+def onoff_on_real_covariates(trials: pd.DataFrame, frames: pd.DataFrame, model=None, draws: int = 50,
+                             cohorts: int = 20, seed: int = 2026) -> pd.DataFrame:
+    """Experiment on the CR5 effort change: is it the on/off rule, or what the simulated robot shows? The
+    population's pooled on/off rule (``behaviour.rest_probability``) is run ``draws`` times over the real frames'
+    own covariates (the replayed belief o(θ_u), the distance left), starting each trial on as the logs do, and
+    its share of active frames per λ is set beside the real one and the closed-loop cohorts' (``cohorts`` whole
+    SYNTHETIC cohorts of ``model``, default ``calibrate.Population()``). Shares are the mean of participants'
+    means per λ, changes in per cent, as §V-B aggregates effort."""
+    from lsa.sim import behaviour, calibrate
+
+    model = model or calibrate.Population()
+    x = behaviour.stick_table(frames, trials)
+    x = x.join(trials.set_index(["participant", "trial"]).lam, on=["participant", "trial"])
+    real_on = x.pattern.to_numpy() != 0
+    start = np.flatnonzero(x["first"].to_numpy())
+    length = np.diff(np.append(start, len(x)))
+    rng = np.random.default_rng([seed, 8])
+    on = np.ones((draws, len(start)), bool)  # the logs begin at the first input
+    rule_on = np.zeros((draws, len(x)))
+    rule_on[:, start] = 1.0
+    for i in range(1, int(length.max())):  # every trial's frame i at once
+        live = length > i
+        row = start[live] + i
+        rest = behaviour.rest_probability(model.population.base, np.tile(x.o_own.to_numpy()[row], draws),
+                                          np.tile(x.remaining.to_numpy()[row], draws), on[:, live].ravel())
+        on[:, live] = rng.random((draws, live.sum())) >= rest.reshape(draws, -1)
+        rule_on[:, row] = on[:, live]
+    keep = ~x["first"].to_numpy()
+    shares = pd.DataFrame({"participant": x.participant, "lam": x.lam, "real": real_on,
+                           "rule on the real covariates": rule_on.mean(axis=0)})[keep]
+    means = shares.groupby(["participant", "lam"]).mean().groupby("lam").mean()
+    rows = [{"what": name, "active_lam_0": means[name].iloc[0], "active_lam_1": means[name].iloc[-1],
+             "change_pct": 100 * (means[name].iloc[-1] / means[name].iloc[0] - 1)} for name in means]
+    closed = []
+    for j in range(cohorts):
+        t, f = model.cohort("cr5", seed * 10_000 + 9_000 + j, frames=True)
+        active = np.abs(f[["a_h_x", "a_h_y", "a_h_z"]].to_numpy()).max(axis=1) > 0
+        per = pd.DataFrame({"participant": f.participant, "trial": f.trial, "active": active})
+        per = per.join(t.set_index(["participant", "trial"]).lam, on=["participant", "trial"])
+        m = per.groupby(["participant", "lam"]).active.mean().groupby("lam").mean()
+        closed.append((m.iloc[0], m.iloc[-1], 100 * (m.iloc[-1] / m.iloc[0] - 1)))
+    closed = np.array(closed)
+    lo, mid, hi = np.quantile(closed[:, 2], [0.05, 0.5, 0.95])
+    rows.append({"what": f"closed loop: {cohorts} SYNTHETIC cohorts (median; change 90 %: {lo:+.0f} to {hi:+.0f} %)",
+                 "active_lam_0": float(np.median(closed[:, 0])), "active_lam_1": float(np.median(closed[:, 1])),
+                 "change_pct": float(mid)})
     return pd.DataFrame(rows)
 
 
