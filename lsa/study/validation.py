@@ -292,6 +292,110 @@ def onoff_on_real_covariates(trials: pd.DataFrame, frames: pd.DataFrame, model=N
     return pd.DataFrame(rows)
 
 
+def pushes_on_real_states(trials: pd.DataFrame, frames: pd.DataFrame, model=None, draws: int = 20,
+                          seed: int = 2026) -> pd.DataFrame:
+    """Experiment on the CR5 closed loop: do the simulated pushes tell the robot the goal as the real ones did?
+    Along the real trials (their states, and when the stick was on), the population's pooled pattern rule
+    (``behaviour.axis_pattern_probabilities`` with the lapse) draws ``draws`` sign patterns per frame, and the
+    robot's Eq. 2 (``AUTHORS_CR5``'s model, the robot the participants used) reads them; the real sign patterns
+    are read the same way. Every active axis counts at full deflection on both sides, so only the directions
+    differ. Rows: the mean belief in the own goal per λ and fifth of the trial, from the real and the simulated
+    patterns. ``trials``, ``frames``: the published logs in mm."""
+    from lsa.core.assist import SharedAutonomy
+    from lsa.core.model import update_belief_kernel
+    from lsa.core.presets import AUTHORS_CR5
+    from lsa.sim import behaviour, calibrate
+
+    model = model or calibrate.Population()
+    p = model.population.base
+    robot = SharedAutonomy.from_preset(AUTHORS_CR5, lam=0.0)
+    x = behaviour.stick_table(frames, trials)
+    x = x.join(trials.set_index(["participant", "trial"]).lam, on=["participant", "trial"])
+    s = frames[["s_x", "s_y", "s_z"]].to_numpy(float)
+    goals, vmax = AUTHORS_CR5.goals_array(), AUTHORS_CR5.vmax
+    real = x.pattern.to_numpy()
+    off, side = x[["off_x", "off_y", "off_z"]].to_numpy(), x[["side_x", "side_y", "side_z"]].to_numpy()
+    start = np.flatnonzero(x["first"].to_numpy())
+    length = np.diff(np.append(start, len(x)))
+    rng = np.random.default_rng([seed, 9])
+    n = len(start)
+    sim = np.zeros((draws, n), np.int64)  # each draw's pattern on every trial's current frame
+    belief = {"real": np.full((1, n, len(goals)), 0.5), "simulated": np.full((draws, n, len(goals)), 0.5)}
+    own = trials.set_index(["participant", "trial"]).true_goal.loc[
+        pd.MultiIndex.from_frame(x.loc[start, ["participant", "trial"]])].to_numpy(int)
+    rows = {name: np.zeros((len(b), len(x))) for name, b in belief.items()}
+    for i in range(int(length.max())):
+        live = np.flatnonzero(length > i)
+        row = start[live] + i
+        on = real[row] != 0
+        prev = sim[:, live].ravel()
+        moving = behaviour.with_lapse(behaviour.axis_pattern_probabilities(
+            p, np.tile(off[row], (draws, 1)), np.tile(side[row], (draws, 1)), prev))
+        drawn = (np.cumsum(moving, axis=1) < rng.random((len(prev), 1))).sum(axis=1).clip(1, behaviour.N_PATTERNS - 1)
+        sim[:, live] = np.where(np.tile(on, draws), drawn, 0).reshape(draws, -1)
+        for name, codes in (("real", real[row][None]), ("simulated", sim[:, live])):
+            push = vmax * behaviour.PATTERN_SIGNS[codes].astype(float)  # (draws, live, 3)
+            log_lik = robot.model.log_prob(push.reshape(-1, 3), np.tile(s[row], (len(codes), 1)), goals)
+            b = belief[name][:, live].reshape(-1, len(goals))
+            updated = update_belief_kernel(b, log_lik, AUTHORS_CR5.belief_floor, AUTHORS_CR5.floor_kind)
+            b = np.where((codes.ravel() != 0)[:, None], updated, b)
+            belief[name][:, live] = b.reshape(len(codes), -1, len(goals))
+            rows[name][:, row] = belief[name][:, live, own[live]]
+    return pd.concat({name: by_fifth(x, values.mean(axis=0)) for name, values in rows.items()}, names=["pushes"])
+
+
+def on_the_robot_they_used(trials: pd.DataFrame, frames: pd.DataFrame, model=None, cohorts: int = 8,
+                           trials_each: int | None = None, seed: int = 2026) -> pd.DataFrame:
+    """Experiment on the CR5 effort change: the validation's cohorts run ``PAPER_CR5`` on the compiled engine,
+    while the participants used the authors' robot. The cause is removed by replaying the real protocol (each
+    participant's own λ and goals, the first ``trials_each`` trials if given) with the population's participants
+    against ``AUTHORS_CR5`` on the per-step kit, on the logs' clock (``replay_protocol``), ``cohorts`` times.
+    One row as ``run_experiments`` gives, against the real trials' own change."""
+    from lsa.sim import calibrate, fitted
+
+    model = model or calibrate.Population()
+    if model.clock is None:
+        model = replace(model, clock=fitted.log_clock(trials, frames))
+    protocol = trials[["participant", "trial", "lam", "true_goal"]].sort_values(["participant", "trial"])
+    if trials_each is not None:
+        protocol = protocol.groupby("participant").head(int(trials_each))
+
+    def change(t):
+        w = t.groupby(["participant", "lam"]).control_effort.mean().unstack("lam")
+        return 100 * (w[w.columns[-1]].mean() / w[w.columns[0]].mean() - 1)
+
+    measure = "control_effort:change_pct"
+    engine = _numbers("cr5", model, cohorts, seed)
+    before = _interval(engine[engine.measure == measure].value)
+    after = _interval([change(model.replay_protocol(protocol, seed * 100 + k)[0]) for k in range(cohorts)])
+    paper = float(change(trials))
+    return pd.DataFrame([{"number": f"cr5 {measure} λ=0->1", "paper": paper,
+                          "cause": "the cohorts run the paper's robot (PAPER_CR5, the compiled engine), not the one "
+                                   "the participants used",
+                          "removed by": "the participants' own protocols replayed on AUTHORS_CR5 (the per-step kit, "
+                                        "the logs' clock)" + ("" if trials_each is None else
+                                                              f", {trials_each} trials each"),
+                          "before": "{:.3g} ({:.3g} to {:.3g})".format(*before),
+                          "after": "{:.3g} ({:.3g} to {:.3g})".format(*after), "verdict": verdict(paper, before, after)}])
+
+
+def by_fifth(keys: pd.DataFrame, values) -> pd.DataFrame:
+    """Mean of per-frame ``values`` per λ (rows) and fifth of the trial (columns 1-5); ``keys``: the frames'
+    ``participant, trial, lam`` in trial order."""
+    trial = keys.groupby(["participant", "trial"], sort=False)
+    fifth = np.minimum((trial.cumcount() / trial.participant.transform("size")).to_numpy() * 5, 4).astype(int) + 1
+    return pd.DataFrame({"lam": keys.lam.to_numpy(), "fifth": fifth, "value": np.asarray(values, float)}) \
+        .groupby(["lam", "fifth"]).value.mean().unstack("fifth")
+
+
+def robot_belief(trials: pd.DataFrame, frames: pd.DataFrame) -> pd.DataFrame:
+    """``by_fifth`` of the robot's belief in the participant's own goal (the frames' ``belief_k``)."""
+    keys = frames[["participant", "trial"]].join(trials.set_index(["participant", "trial"])[["lam", "true_goal"]],
+                                                 on=["participant", "trial"])
+    beliefs = frames[sorted(c for c in frames.columns if c.startswith("belief_"))].to_numpy(float)
+    return by_fifth(keys, beliefs[np.arange(len(frames)), keys.true_goal.to_numpy(int)])
+
+
 # -- the what-if app's band --------------------------------------------------------------------------------------
 
 def bands(study: str) -> tuple[dict, str] | None:

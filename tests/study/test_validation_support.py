@@ -75,3 +75,22 @@ def test_each_experiment_measures_its_number_before_and_after_removing_the_cause
     # the cause was removed from every participant (how it lets go, how it sees), so the cohorts differ
     assert (done.before != done.after).all() and done.after.nunique() == len(plane)
     assert validation.run_experiments(paper.assign(study="cr5"), cohorts=2).empty
+
+
+def test_everyone_alike_draws_every_participant_at_the_population_mean():
+    from lsa.sim import calibrate
+
+    model = calibrate.Population()
+    alike = validation._changed(model, {"spread": 0.0})
+    mean = model.population.params(model.population.mean)
+    assert alike.people("cr5", 3) == [mean] * len(alike.people("cr5", 3))
+    assert len(set(map(repr, model.people("cr5", 3)))) > 1  # the population itself spreads
+
+
+def test_by_fifth_averages_each_fifth_of_every_trial_per_lambda():
+    keys = pd.DataFrame({"participant": ["A"] * 10 + ["B"] * 5, "trial": [1] * 10 + [1] * 5,
+                         "lam": [0.0] * 10 + [1.0] * 5})
+    values = list(range(10)) + [10, 20, 30, 40, 50]
+    out = validation.by_fifth(keys, values)
+    assert out.loc[0.0].tolist() == [0.5, 2.5, 4.5, 6.5, 8.5]  # two frames per fifth
+    assert out.loc[1.0].tolist() == [10, 20, 30, 40, 50]
