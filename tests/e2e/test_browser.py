@@ -168,13 +168,16 @@ def _velocity(page, seconds: float) -> list[float]:
     return [(b - a) / (t1 - t0) for a, b in zip(s0, s1, strict=True)]
 
 
-def _hold(page, key: str, seconds: float) -> list[float]:
-    """Hold ``key`` down and measure the velocity it produces once held: the first half second is not measured, so
-    a key that reaches the kernel late on a loaded machine, or a status line read before it did, does not count the
-    motion before it (the CR5 up arrow once read -4.5 mm/s that way, beside a whole make test)."""
+def _hold(page, key: str, seconds: float, css=".lsa-play-status") -> list[float]:
+    """Hold ``key`` down and measure the velocity it produces once held. The measurement waits for the kernel to
+    show that the key took effect, not for a fixed time: first the previous key's release ("stick released"), then
+    this key ("you steer"). On a loaded machine a key event can reach the kernel seconds late: a CR5 up arrow read
+    -8.0 mm/s in a fresh-clone make test after a fixed half-second wait, the robot's own motion."""
+    status = page.locator(css)
+    status.filter(has_text="stick released").wait_for(timeout=20_000)
     page.keyboard.down(key)
     try:
-        time.sleep(0.5)
+        status.filter(has_text="you steer").wait_for(timeout=20_000)
         return _velocity(page, seconds)
     finally:
         page.keyboard.up(key)
