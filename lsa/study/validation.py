@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 
 from lsa.data import paths
+from lsa.data.protocol import COHORT_SIZES
 from lsa.stats import figures
 
 TABLE = "validation_synthetic.csv"
@@ -168,7 +169,8 @@ def _changed(model, change: dict):
             pop = model.population
             model = replace(model, population=replace(pop, cov=pop.cov * float(change.pop("spread")) ** 2))
         own = {f.name for f in fields(BehaviourParams)}
-        return replace(model, change=tuple((k, v) for k, v in change.items() if k in own),
+        kept = dict(model.change) | {k: v for k, v in change.items() if k in own}  # on top of earlier changes
+        return replace(model, change=tuple(kept.items()),
                        perception=replace(model.perception, **{k: v for k, v in change.items() if k not in own}))
     return replace(model, params=replace(model.params, **change))
 
@@ -243,53 +245,75 @@ def ratings_carried(trials: pd.DataFrame, frames: pd.DataFrame) -> pd.DataFrame:
     return pd.concat(parts, ignore_index=True)
 
 
+RELEASE_RULES = {"hazard": {}, "threshold": {"onoff": "threshold"}}  # the population's own, and the belief rule
+
+
 def onoff_on_real_covariates(trials: pd.DataFrame, frames: pd.DataFrame, model=None, draws: int = 50,
                              cohorts: int = 20, seed: int = 2026) -> pd.DataFrame:
-    """Experiment on the CR5 effort change: is it the on/off rule, or what the simulated robot shows? The
-    population's pooled on/off rule (``behaviour.rest_probability``) is run ``draws`` times over the real frames'
-    own covariates (the replayed belief o(θ_u), the distance left), starting each trial on as the logs do, and
-    its share of active frames per λ is set beside the real one and the closed-loop cohorts' (``cohorts`` whole
-    SYNTHETIC cohorts of ``model``, default ``calibrate.Population()``). Shares are the mean of participants'
-    means per λ, changes in per cent, as §V-B aggregates effort."""
+    """Experiment on the CR5 effort change: the release rule, or the loop? Each of ``RELEASE_RULES`` (the
+    population's own ``hazard``; ``threshold``, letting go on belief), at the pooled fit's parameters
+    (``model.population.base``), is run twice with the same parameters: ``draws`` times over the real frames' own
+    covariates (the replayed belief o(θ_u), the distance left; ``behaviour.rest_probability``), each trial
+    starting on as the logs do; and in the closed loop, ``cohorts`` whole SYNTHETIC cohorts with every participant
+    at those parameters. A last row is the validation's own participants (``model``, default
+    ``calibrate.Population()``) in the closed loop. The rows give the share of active frames per λ beside the real
+    share (the mean of participants' means per λ, as §V-B aggregates effort) and the change in per cent; a
+    closed-loop change is the median over cohorts, with its 90 % interval in ``change_lo``, ``change_hi``."""
     from lsa.sim import behaviour, calibrate
 
     model = model or calibrate.Population()
     x = behaviour.stick_table(frames, trials)
     x = x.join(trials.set_index(["participant", "trial"]).lam, on=["participant", "trial"])
-    real_on = x.pattern.to_numpy() != 0
+    shares = {"real": (x.pattern.to_numpy() != 0).astype(float)}
+    for name, change in RELEASE_RULES.items():
+        rule = replace(model.population.base, **change)
+        shares[f"{name}, on the real covariates"] = _rule_on_real_covariates(rule, x, draws, seed)
+    means = pd.DataFrame({"participant": x.participant, "lam": x.lam, **shares})[~x["first"].to_numpy()] \
+        .groupby(["participant", "lam"]).mean().groupby("lam").mean()
+    rows = [{"what": name, "active_lam_0": means[name].iloc[0], "active_lam_1": means[name].iloc[-1],
+             "change_pct": 100 * (means[name].iloc[-1] / means[name].iloc[0] - 1)} for name in means]
+    loops = {f"{name}, closed loop": lambda s, c=change: calibrate.engine_cohort(
+        "cr5", [replace(model.population.base, **c)] * COHORT_SIZES["cr5"], s, frames=True,
+        perception=model.perception) for name, change in RELEASE_RULES.items()}
+    loops["the validation's participants (population draws), closed loop"] = \
+        lambda s: model.cohort("cr5", s, frames=True)
+    for name, run in loops.items():
+        closed = np.array([_active_change(*run(seed * 10_000 + 9_000 + j)) for j in range(cohorts)])
+        lo, mid, hi = np.quantile(closed[:, 2], [0.05, 0.5, 0.95])
+        rows.append({"what": f"{name} ({cohorts} SYNTHETIC cohorts)", "active_lam_0": float(np.median(closed[:, 0])),
+                     "active_lam_1": float(np.median(closed[:, 1])), "change_pct": float(mid),
+                     "change_lo": float(lo), "change_hi": float(hi)})
+    return pd.DataFrame(rows)
+
+
+def _rule_on_real_covariates(rule, x: pd.DataFrame, draws: int, seed: int) -> np.ndarray:
+    """Per frame of the stick table ``x``, the share of ``draws`` runs of ``rule``'s on/off part in which the
+    stick is on, every trial starting on (the logs begin at the first input) and stepping through its real
+    covariates."""
+    from lsa.sim import behaviour
+
     start = np.flatnonzero(x["first"].to_numpy())
     length = np.diff(np.append(start, len(x)))
     rng = np.random.default_rng([seed, 8])
-    on = np.ones((draws, len(start)), bool)  # the logs begin at the first input
-    rule_on = np.zeros((draws, len(x)))
-    rule_on[:, start] = 1.0
+    on = np.ones((draws, len(start)), bool)
+    rule_on = np.ones((draws, len(x)))
     for i in range(1, int(length.max())):  # every trial's frame i at once
         live = length > i
         row = start[live] + i
-        rest = behaviour.rest_probability(model.population.base, np.tile(x.o_own.to_numpy()[row], draws),
+        rest = behaviour.rest_probability(rule, np.tile(x.o_own.to_numpy()[row], draws),
                                           np.tile(x.remaining.to_numpy()[row], draws), on[:, live].ravel())
         on[:, live] = rng.random((draws, live.sum())) >= rest.reshape(draws, -1)
         rule_on[:, row] = on[:, live]
-    keep = ~x["first"].to_numpy()
-    shares = pd.DataFrame({"participant": x.participant, "lam": x.lam, "real": real_on,
-                           "rule on the real covariates": rule_on.mean(axis=0)})[keep]
-    means = shares.groupby(["participant", "lam"]).mean().groupby("lam").mean()
-    rows = [{"what": name, "active_lam_0": means[name].iloc[0], "active_lam_1": means[name].iloc[-1],
-             "change_pct": 100 * (means[name].iloc[-1] / means[name].iloc[0] - 1)} for name in means]
-    closed = []
-    for j in range(cohorts):
-        t, f = model.cohort("cr5", seed * 10_000 + 9_000 + j, frames=True)
-        active = np.abs(f[["a_h_x", "a_h_y", "a_h_z"]].to_numpy()).max(axis=1) > 0
-        per = pd.DataFrame({"participant": f.participant, "trial": f.trial, "active": active})
-        per = per.join(t.set_index(["participant", "trial"]).lam, on=["participant", "trial"])
-        m = per.groupby(["participant", "lam"]).active.mean().groupby("lam").mean()
-        closed.append((m.iloc[0], m.iloc[-1], 100 * (m.iloc[-1] / m.iloc[0] - 1)))
-    closed = np.array(closed)
-    lo, mid, hi = np.quantile(closed[:, 2], [0.05, 0.5, 0.95])
-    rows.append({"what": f"closed loop: {cohorts} SYNTHETIC cohorts (median; change 90 %: {lo:+.0f} to {hi:+.0f} %)",
-                 "active_lam_0": float(np.median(closed[:, 0])), "active_lam_1": float(np.median(closed[:, 1])),
-                 "change_pct": float(mid)})
-    return pd.DataFrame(rows)
+    return rule_on.mean(axis=0)
+
+
+def _active_change(trials: pd.DataFrame, frames: pd.DataFrame) -> tuple[float, float, float]:
+    """A cohort's share of active frames at its first and last λ (mean of participants' means) and the change (%)."""
+    active = np.abs(frames[["a_h_x", "a_h_y", "a_h_z"]].to_numpy()).max(axis=1) > 0
+    per = pd.DataFrame({"participant": frames.participant, "trial": frames.trial, "active": active})
+    per = per.join(trials.set_index(["participant", "trial"]).lam, on=["participant", "trial"])
+    m = per.groupby(["participant", "lam"]).active.mean().groupby("lam").mean()
+    return m.iloc[0], m.iloc[-1], 100 * (m.iloc[-1] / m.iloc[0] - 1)
 
 
 def pushes_on_real_states(trials: pd.DataFrame, frames: pd.DataFrame, model=None, draws: int = 20,

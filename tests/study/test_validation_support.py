@@ -64,6 +64,8 @@ def test_an_experiment_changes_every_drawn_participant_and_nothing_else():
     before, after = model.people("cr5", 3), changed.people("cr5", 3)
     assert {b.onoff for b in before} == {"hazard"} and {b.onoff for b in after} == {"threshold"}
     assert [replace(b, onoff="hazard") for b in after] == before  # the same people, drawn by the same seed
+    again = validation._changed(changed, {"axis_keep": 0.5})  # a second change keeps the first
+    assert {(b.onoff, b.axis_keep) for b in again.people("cr5", 3)} == {("threshold", 0.5)}
 
 
 def test_each_experiment_measures_its_number_before_and_after_removing_the_cause():
