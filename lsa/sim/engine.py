@@ -108,7 +108,7 @@ from lsa.sim.kernels import (
     user_input_kernel,
     world_step_kernel,
 )
-from lsa.sim.participants import OBSERVER_FLOOR, SimulatedParticipant, stick_noise
+from lsa.sim.participants import OBSERVER_FLOOR, SimulatedParticipant, ou_gains, stick_noise
 from lsa.stats.logz import action_axes, log_z_kernel, log_z_work, make_normaliser
 
 PAPER, BLEND_FIXED, BLEND_LINEAR, HINDSIGHT = range(4)
@@ -519,8 +519,7 @@ class Engine:
         pp = first.params
         if any(q.params != pp for q in people):
             raise ValueError("the engine runs one ParticipantParams per batch")
-        keep = float(np.exp(-preset.dt / pp.noise_time))
-        person = Person(first.delay_frames(preset), keep, float(np.sqrt(1 - keep**2)), pp.direction_sd,
+        person = Person(first.delay_frames(preset), *ou_gains(preset.dt, pp.noise_time), pp.direction_sd,
                         pp.stick_magnitude, pp.magnitude_sd, preset.dead_zone, OBSERVER_FLOOR, pp.answer_confidence)
         observer = first.observer_model(preset)
         obs_norm = make_normaliser(observer, self.kind)
@@ -558,12 +557,12 @@ def behaviour_row(b: BehaviourParams | None, dt: float) -> np.ndarray:
     if b is None:
         row[B_ONOFF] = ONOFF_NONE
         return row
-    keep = float(np.exp(-dt / b.noise_time))  # as SimulatedParticipant._aim
     row[B_ONOFF] = ONOFF_THRESHOLD if b.onoff == "threshold" else ONOFF_HAZARD
     row[B_PATTERN] = PATTERN_AIM if b.pattern == "aim" else PATTERN_AXIS
     row[B_CENTRE], row[B_WIDTH] = b.release_centre, b.release_width
     row[B_RELEASE:B_RELEASE + 3], row[B_PRESS:B_PRESS + 3] = b.release_hazard, b.press_hazard
-    row[B_DIRECTION_SD], row[B_KEEP], row[B_SHOCK_GAIN] = b.direction_sd, keep, float(np.sqrt(1 - keep**2))
+    row[B_DIRECTION_SD] = b.direction_sd
+    row[B_KEEP], row[B_SHOCK_GAIN] = ou_gains(dt, b.noise_time)  # as SimulatedParticipant._aim
     row[B_MAGNITUDE], row[B_MAGNITUDE_SD] = b.stick_magnitude, b.magnitude_sd
     row[B_BIAS:B_BIAS + 3], row[B_GOAL:B_GOAL + 3], row[B_SIDE:B_SIDE + 3] = b.axis_bias, b.axis_goal, b.axis_side
     row[B_AXIS_KEEP], row[B_FULL:B_FULL + 3] = b.axis_keep, b.axis_full

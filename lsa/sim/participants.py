@@ -94,6 +94,13 @@ def stick_noise(seed: int, trial: int, preset) -> np.ndarray:
     return np.random.default_rng([int(seed), int(trial)]).standard_normal((frames, preset.dim))
 
 
+def ou_gains(dt: float, noise_time: float) -> tuple[float, float]:
+    """Per-step keep and shock gain of a stationary Ornstein-Uhlenbeck process of correlation time ``noise_time``
+    sampled every ``dt``: x' = keep·x + gain·shock keeps x's variance."""
+    keep = float(np.exp(-dt / noise_time))
+    return keep, float(np.sqrt(1 - keep**2))
+
+
 class SimulatedParticipant(Participant):
     """A seeded simulated participant (see the module doc). SYNTHETIC outputs only.
 
@@ -186,8 +193,8 @@ class SimulatedParticipant(Participant):
     def _aim(self, direction: np.ndarray, dt: float, shock: np.ndarray, noise_time: float | None = None) -> np.ndarray:
         """Aim off by a smoothly drifting error: an Ornstein-Uhlenbeck process on the
         D − 1 angles perpendicular to the intended direction (correlation time ``noise_time``, default the params')."""
-        keep = np.exp(-dt / (self.params.noise_time if noise_time is None else noise_time))
-        self.aim_error = keep * self.aim_error + np.sqrt(1 - keep**2) * shock
+        keep, gain = ou_gains(dt, self.params.noise_time if noise_time is None else noise_time)
+        self.aim_error = keep * self.aim_error + gain * shock
         return unit(direction + np.tan(self.aim_error) @ cone_frame(direction)[1:])
 
     def answer(self, trial: Trial) -> tuple[bool, int]:
