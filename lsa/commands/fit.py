@@ -21,9 +21,8 @@ def main(argv=None) -> int:
     if not names:
         parser.error("--presets: name at least one preset")
     presets = [replay.at_geometry(replay.preset_named(n)) for n in names]  # the geometry the logs were recorded in
-    tables = []
-    for preset in presets:
-        trials, frames = paperdata.read_cr5_study(args.data, length_unit=preset.length_unit)
-        tables.append(fit.fit_table(frames, trials, preset.goals_array(), [fit.form_of(preset)]))
+    trials, frames_mm = paperdata.read_cr5_study(args.data, length_unit="mm")  # once; each form gets its unit
+    tables = [fit.fit_table(paperdata.frames_in_unit(frames_mm, p.length_unit), trials, p.goals_array(),
+                            [fit.form_of(p)]) for p in presets]
     table = pd.concat(tables, ignore_index=True)
     return cli.write_table(table, args.out)

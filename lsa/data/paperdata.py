@@ -305,6 +305,18 @@ def _plain(record: dict) -> dict:
 
 
 VECTORS = ("position", "user_input", "robot_action", "combined_action")  # per frame, x y z in mm
+VECTOR_COLUMNS = {"position": "s", "user_input": "a_h", "robot_action": "a_r", "combined_action": "a"}
+
+
+def frames_in_unit(frames_mm: pd.DataFrame, length_unit: str) -> pd.DataFrame:
+    """``read_cr5_study(..., length_unit="mm")``'s frames with their positions and actions in ``length_unit``:
+    the same floats a read in that unit gives (both multiply the logged millimetres by one factor), without
+    reading the logs again."""
+    scale = length_factor("mm", length_unit)
+    if scale == 1.0:
+        return frames_mm
+    columns = [f"{name}_{axis}" for name in VECTOR_COLUMNS.values() for axis in "xyz"]
+    return frames_mm.assign(**{c: frames_mm[c].to_numpy() * scale for c in columns})
 
 
 def _frame_table(raw: list, path: Path, where: str, scale: float) -> pd.DataFrame:
@@ -325,7 +337,7 @@ def _frame_table(raw: list, path: Path, where: str, scale: float) -> pd.DataFram
     if not all(np.isfinite(v).all() for v in (*vec.values(), beliefs, beta)):
         raise LogError(f"{path}: {where} has a frame with a number that is not finite")
     cols = {"t": (t - t[0]).total_seconds().to_numpy(), "lateness": np.nan}
-    for key, name in (("position", "s"), ("user_input", "a_h"), ("robot_action", "a_r"), ("combined_action", "a")):
+    for key, name in VECTOR_COLUMNS.items():
         for i, axis in enumerate("xyz"):
             cols[f"{name}_{axis}"] = vec[key][:, i]
     for i in range(N_GOALS):

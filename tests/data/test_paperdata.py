@@ -69,6 +69,16 @@ def test_import_keeps_ids_only_and_converts_to_metres(published):
 
 
 @needs_data
+def test_frames_read_in_mm_convert_to_the_floats_a_read_in_metres_gives(published):
+    """lsa fit reads the logs once, in mm, and converts them for the forms in metres."""
+    _, in_metres = published
+    _, in_mm = paperdata.read_cr5_study(DATA, length_unit="mm")
+    converted = paperdata.frames_in_unit(in_mm, "m")
+    pd.testing.assert_frame_equal(converted, in_metres, check_exact=True)
+    assert not converted.s_x.equals(in_mm.s_x) and paperdata.frames_in_unit(in_mm, "mm") is in_mm
+
+
+@needs_data
 def test_checksums_of_the_shared_copy_match_the_manifest():
     paperdata.verify(DATA)
 
