@@ -191,6 +191,16 @@ def _interval(values) -> tuple[float, float, float]:
     return float(mid), float(lo), float(hi)
 
 
+def lam_means(table: pd.DataFrame, columns) -> pd.DataFrame | pd.Series:
+    """The mean of the participants' means of ``columns`` per λ, as §V-B aggregates (rows: λ)."""
+    return table.groupby(["participant", "lam"])[columns].mean().groupby("lam").mean()
+
+
+def change_pct(means) -> float | pd.Series:
+    """The change from the first λ to the last of ``lam_means``' rows, in per cent."""
+    return 100 * (means.iloc[-1] / means.iloc[0] - 1)
+
+
 def verdict(paper: float, before: tuple, after: tuple) -> str:
     """What removing the cause showed (``before``, ``after``: median, 5 % and 95 % quantiles): ``explains`` (the
     paper's number inside the interval afterwards, not before); ``explains part`` (the intervals apart and the
@@ -268,10 +278,10 @@ def onoff_on_real_covariates(trials: pd.DataFrame, frames: pd.DataFrame, model=N
     for name, change in RELEASE_RULES.items():
         rule = replace(model.population.base, **change)
         shares[f"{name}, on the real covariates"] = _rule_on_real_covariates(rule, x, draws, seed)
-    means = pd.DataFrame({"participant": x.participant, "lam": x.lam, **shares})[~x["first"].to_numpy()] \
-        .groupby(["participant", "lam"]).mean().groupby("lam").mean()
+    means = lam_means(pd.DataFrame({"participant": x.participant, "lam": x.lam, **shares})[~x["first"].to_numpy()],
+                      list(shares))
     rows = [{"what": name, "active_lam_0": means[name].iloc[0], "active_lam_1": means[name].iloc[-1],
-             "change_pct": 100 * (means[name].iloc[-1] / means[name].iloc[0] - 1)} for name in means]
+             "change_pct": change_pct(means[name])} for name in means]
     loops = {f"{name}, closed loop": lambda s, c=change: calibrate.engine_cohort(
         "cr5", [replace(model.population.base, **c)] * COHORT_SIZES["cr5"], s, frames=True,
         perception=model.perception) for name, change in RELEASE_RULES.items()}
@@ -312,8 +322,8 @@ def _active_change(trials: pd.DataFrame, frames: pd.DataFrame) -> tuple[float, f
     active = np.abs(frames[["a_h_x", "a_h_y", "a_h_z"]].to_numpy()).max(axis=1) > 0
     per = pd.DataFrame({"participant": frames.participant, "trial": frames.trial, "active": active})
     per = per.join(trials.set_index(["participant", "trial"]).lam, on=["participant", "trial"])
-    m = per.groupby(["participant", "lam"]).active.mean().groupby("lam").mean()
-    return m.iloc[0], m.iloc[-1], 100 * (m.iloc[-1] / m.iloc[0] - 1)
+    m = lam_means(per, "active")
+    return m.iloc[0], m.iloc[-1], change_pct(m)
 
 
 def pushes_on_real_states(trials: pd.DataFrame, frames: pd.DataFrame, model=None, draws: int = 20,
@@ -385,8 +395,7 @@ def on_the_robot_they_used(trials: pd.DataFrame, frames: pd.DataFrame, model=Non
         protocol = protocol.groupby("participant").head(int(trials_each))
 
     def change(t):
-        w = t.groupby(["participant", "lam"]).control_effort.mean().unstack("lam")
-        return 100 * (w[w.columns[-1]].mean() / w[w.columns[0]].mean() - 1)
+        return change_pct(lam_means(t, "control_effort"))
 
     measure = "control_effort:change_pct"
     engine = _numbers("cr5", model, cohorts, seed)
