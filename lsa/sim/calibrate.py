@@ -307,7 +307,10 @@ class RatingPredictor:
 def with_own_belief(trials: pd.DataFrame, frames: pd.DataFrame) -> pd.DataFrame:
     """``frames`` with ``o_own``, the participant's belief in its own goal (``ratings``' ``belief_own``): on
     simulated frames the participant's own observer (``sim_observer_k``); on the real CR5 frames (mm) the kit's
-    model observer (``HAND_SET``) replayed on what the robot did (``fitted.behaviour_frames``)."""
+    model observer (``HAND_SET``) replayed on what the robot did (``fitted.behaviour_frames``). Frames that carry
+    ``o_own`` already (a ``behaviour.stick_table``'s, made by the same replay) keep it."""
+    if "o_own" in frames:
+        return frames
     observer = sorted(c for c in frames.columns if c.startswith("sim_observer_"))
     if observer:
         goal = trials.set_index(["participant", "trial"]).true_goal
@@ -559,7 +562,12 @@ def validate(data, *, model: ParticipantModel | None = None, budget: Budget = FU
     model = model or Population()
     quiet_pyabc()
     real_trials, real_frames = paperdata.read_cr5_study(data, length_unit=AUTHORS_CR5.length_unit)
-    predictor = RatingPredictor.fit(real_trials, real_frames)
+    if trials_out and isinstance(model, Population) and model.table is None:
+        model = model.with_table(real_trials, real_frames)
+    # the stick table's replayed belief is the ratings' belief_own: the observer is replayed once, not twice
+    seen = real_frames.assign(o_own=model.table.o_own.to_numpy()) if getattr(model, "table", None) is not None \
+        else real_frames
+    predictor = RatingPredictor.fit(real_trials, seen)
     with tempfile.TemporaryDirectory(prefix="lsa-abc-") as tmp:
         path = Path(db) if db is not None else Path(tmp) / "abc.db"
         if progress:
@@ -572,8 +580,6 @@ def validate(data, *, model: ParticipantModel | None = None, budget: Budget = FU
                   disable=not progress) as bar:
             draws = predictive(model, calibration, predictor, budget, seed, bar)
     checked = None
-    if trials_out and isinstance(model, Population) and model.table is None:
-        model = model.with_table(real_trials, real_frames)
     if trials_out:
         with tqdm(total=5, desc="held-out CR5 folds", disable=not progress) as bar:
             checked = held_out_trials(model, real_trials, real_frames, budget, seed, progress=bar)
