@@ -259,7 +259,7 @@ RELEASE_RULES = {"hazard": {}, "threshold": {"onoff": "threshold"}}  # the popul
 
 
 def onoff_on_real_covariates(trials: pd.DataFrame, frames: pd.DataFrame, model=None, draws: int = 50,
-                             cohorts: int = 20, seed: int = 2026) -> pd.DataFrame:
+                             cohorts: int = 20, seed: int = 2026, table: pd.DataFrame | None = None) -> pd.DataFrame:
     """Experiment on the CR5 effort change: the release rule, or the loop? Each of ``RELEASE_RULES`` (the
     population's own ``hazard``; ``threshold``, letting go on belief), at the pooled fit's parameters
     (``model.population.base``), is run twice with the same parameters: ``draws`` times over the real frames' own
@@ -268,11 +268,12 @@ def onoff_on_real_covariates(trials: pd.DataFrame, frames: pd.DataFrame, model=N
     at those parameters. A last row is the validation's own participants (``model``, default
     ``calibrate.Population()``) in the closed loop. The rows give the share of active frames per λ beside the real
     share (the mean of participants' means per λ, as §V-B aggregates effort) and the change in per cent; a
-    closed-loop change is the median over cohorts, with its 90 % interval in ``change_lo``, ``change_hi``."""
+    closed-loop change is the median over cohorts, with its 90 % interval in ``change_lo``, ``change_hi``.
+    ``table``: the frames' ``behaviour.stick_table``, if already made."""
     from lsa.sim import behaviour, calibrate
 
     model = model or calibrate.Population()
-    x = behaviour.stick_table(frames, trials)
+    x = behaviour.stick_table(frames, trials) if table is None else table
     x = x.join(trials.set_index(["participant", "trial"]).lam, on=["participant", "trial"])
     shares = {"real": (x.pattern.to_numpy() != 0).astype(float)}
     for name, change in RELEASE_RULES.items():
@@ -327,14 +328,15 @@ def _active_change(trials: pd.DataFrame, frames: pd.DataFrame) -> tuple[float, f
 
 
 def pushes_on_real_states(trials: pd.DataFrame, frames: pd.DataFrame, model=None, draws: int = 20,
-                          seed: int = 2026) -> pd.DataFrame:
+                          seed: int = 2026, table: pd.DataFrame | None = None) -> pd.DataFrame:
     """Experiment on the CR5 closed loop: do the simulated pushes tell the robot the goal as the real ones did?
     Along the real trials (their states, and when the stick was on), the population's pooled pattern rule
     (``behaviour.axis_pattern_probabilities`` with the lapse) draws ``draws`` sign patterns per frame, and the
     robot's Eq. 2 (``AUTHORS_CR5``'s model, the robot the participants used) reads them; the real sign patterns
     are read the same way. Every active axis counts at full deflection on both sides, so only the directions
     differ. Rows: the mean belief in the own goal per λ and fifth of the trial, from the real and the simulated
-    patterns. ``trials``, ``frames``: the published logs in mm."""
+    patterns. ``trials``, ``frames``: the published logs in mm; ``table``: their ``behaviour.stick_table``, if
+    already made."""
     from lsa.core.assist import SharedAutonomy
     from lsa.core.model import update_belief_kernel
     from lsa.core.presets import AUTHORS_CR5
@@ -343,7 +345,7 @@ def pushes_on_real_states(trials: pd.DataFrame, frames: pd.DataFrame, model=None
     model = model or calibrate.Population()
     p = model.population.base
     robot = SharedAutonomy.from_preset(AUTHORS_CR5, lam=0.0)
-    x = behaviour.stick_table(frames, trials)
+    x = behaviour.stick_table(frames, trials) if table is None else table
     x = x.join(trials.set_index(["participant", "trial"]).lam, on=["participant", "trial"])
     s = frames[["s_x", "s_y", "s_z"]].to_numpy(float)
     goals, vmax = AUTHORS_CR5.goals_array(), AUTHORS_CR5.vmax
