@@ -148,3 +148,35 @@ def test_the_fast_kinematics_are_the_textbook_ones_bit_for_bit():
         assert fast_jac.tobytes() == jac.tobytes() and fast_tip.tobytes() == tip.tobytes()
         assert all(a.tobytes() == b.tobytes() for a, b in zip(cr5.frames(q), frames, strict=True))
         assert cr5.orientation_error(tip[:3, :3], cr5.TOOL_DOWN).tobytes() == error.tobytes()
+
+
+def _textbook_ik(q, position, iterations, damping=1e-4):
+    """Damped least squares as the equations read, on the textbook Jacobian."""
+    q = np.array(q, dtype=float)
+    for _ in range(iterations):
+        _, jac, tip, error = _textbook_jacobian(q)
+        err = np.concatenate([position - tip[:3, 3], error])
+        q += jac.T @ np.linalg.solve(jac @ jac.T + damping * np.eye(6), err)
+    return np.clip(q, -cr5.JOINT_LIMITS, cr5.JOINT_LIMITS)
+
+
+def test_the_live_ik_and_the_home_pose_are_the_textbook_ones_bit_for_bit():
+    rng = np.random.default_rng(4)
+    clipped = 0
+    for _ in range(200):  # far targets too, so that the joint limits clip some solutions
+        q, target = rng.uniform(-cr5.JOINT_LIMITS, cr5.JOINT_LIMITS), rng.uniform(-0.9, 0.9, 3)
+        iterations, damping = int(rng.integers(1, 4)), float(rng.choice([1e-4, 1e-3]))
+        expected = _textbook_ik(q, target, iterations, damping)
+        assert cr5.solve_ik(q, target, cr5.TOOL_DOWN, iterations, damping).tobytes() == expected.tobytes()
+        clipped += bool(np.any(np.abs(expected) == cr5.JOINT_LIMITS))
+    assert clipped > 0
+    # the home pose is solved once per preset and shared by its worlds: the textbook solve, and read-only
+    home = _textbook_ik(cr5.HOME_GUESS, P.start_array(), 30)
+    first, second = ArmWorld(P), ArmWorld(P)
+    try:
+        assert first.q_home.tobytes() == second.q_home.tobytes() == home.tobytes()
+        with pytest.raises(ValueError):
+            first.q_home[0] = 0.0
+    finally:
+        first.close()
+        second.close()

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import contextlib
 import ctypes
+import functools
 import os
 import sys
 
@@ -75,6 +76,15 @@ with _quiet_c_output():  # pybullet prints a build-time banner on import (an ala
     from pybullet_utils.bullet_client import BulletClient
 
 
+@functools.cache
+def _home(start: tuple) -> np.ndarray:
+    """The joint angles that put the tool at ``start``, pointing down: the same for every world of a preset, and
+    30 IK iterations to find (each live trial builds its world afresh)."""
+    q = cr5.solve_ik(cr5.HOME_GUESS, np.array(start, dtype=float), cr5.TOOL_DOWN, iterations=30)
+    q.flags.writeable = False  # shared by every world of the preset
+    return q
+
+
 class ArmWorld(World):
     """The CR5 world with ``reset(seed=...)`` / ``step(action)`` like every world."""
 
@@ -94,7 +104,7 @@ class ArmWorld(World):
         self._set_motors, self._step_physics, self._link_state = (
             getattr(self.client, name) for name in ("setJointMotorControlArray", "stepSimulation", "getLinkState"))
         self._build_scene()
-        self.q_home = cr5.solve_ik(cr5.HOME_GUESS, preset.start_array(), cr5.TOOL_DOWN, iterations=30)
+        self.q_home = _home(tuple(preset.start))
         self.lo = np.asarray(preset.workspace_lo, dtype=float)
         self.hi = np.asarray(preset.workspace_hi, dtype=float)
         self.q_target = self.q_home.copy()
@@ -137,9 +147,11 @@ class ArmWorld(World):
         return np.array(state[4])
 
     def _advance(self, velocity):
-        reference = np.clip(self.reference + self.preset.dt * velocity, self.lo, self.hi)
+        # np.clip's and np.linalg.norm's bits (max then min; the square root of the dot product) without their
+        # dispatch, which costs more than the arithmetic on three numbers, 30 times a second
+        reference = np.minimum(np.maximum(self.reference + self.preset.dt * velocity, self.lo), self.hi)
         lead = reference - self.state
-        distance = np.linalg.norm(lead)
+        distance = np.sqrt(lead.dot(lead))
         if distance > MAX_LEAD:
             reference = self.state + lead * (MAX_LEAD / distance)
         self.reference = reference
@@ -151,7 +163,8 @@ class ArmWorld(World):
         for _ in range(self.substeps):
             self._step_physics()
         tool = self.tool_point()
-        self.tracking_error = float(np.linalg.norm(tool - reference))
+        miss = tool - reference
+        self.tracking_error = float(np.sqrt(miss.dot(miss)))
         return tool
 
     def _camera(self, width: int, height: int):

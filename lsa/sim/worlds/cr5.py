@@ -126,14 +126,22 @@ def orientation_error(rotation: np.ndarray, target: np.ndarray) -> np.ndarray:
     return 0.5 * (0 + c[0] + c[1] + c[2])
 
 
+_EYE6 = np.eye(6)
+_LOWER = -JOINT_LIMITS
+
+
 def solve_ik(q, position, rotation, iterations: int = 3, damping: float = 1e-4) -> np.ndarray:
     """Damped least-squares steps from ``q`` toward the tool ``position`` and ``rotation``."""
     q = np.array(q, dtype=float)
+    damped = damping * _EYE6  # the same product every iteration
+    err = np.empty(6)
     for _ in range(iterations):
         jac, tip = jacobian(q)
-        err = np.concatenate([position - tip[:3, 3], orientation_error(tip[:3, :3], rotation)])
-        q += jac.T @ np.linalg.solve(jac @ jac.T + damping * np.eye(6), err)
-    return np.clip(q, -JOINT_LIMITS, JOINT_LIMITS)
+        np.subtract(position, tip[:3, 3], out=err[:3])
+        err[3:] = orientation_error(tip[:3, :3], rotation)
+        q += jac.T @ np.linalg.solve(jac @ jac.T + damped, err)
+    # np.clip's bits (max, then min) without its dispatch, which costs as much as the clipping here
+    return np.minimum(np.maximum(q, _LOWER), JOINT_LIMITS)
 
 
 # An elbow-up, tool-down configuration near the authors' home (0.300, -0.025, 0.500) m;
