@@ -9,7 +9,10 @@ stays by name (``MODELS``). What they cannot tell is calibrated on a declared su
 (``CALIBRATION_SUBSET``) by pyabc's ABC-SMC, whose result is a posterior (a pyabc ``History``), not a point:
 
 * how people answer the midpoint questions (``answer_confidence``);
-* how they read motion on the 2D screen (``observer_beta_r``) and aim the 2D study's stick (``direction_sd``).
+* how they read motion on the 2D screen (``observer_beta_r``);
+* how they drive the 2D study's stick (``PLANE_PATTERNS``): aiming at the goal with an error ``direction_sd``, or
+  the CR5 people's own per-axis driving with its pull toward the own goal's side. The pattern is a model index of
+  the same ABC-SMC (pyabc's model selection), so the posterior gives each pattern a probability.
 
 Every other §IV-B and §V-B number is held out and predicted by the posterior predictive: whole cohorts of the
 paper's size (20 on the plane, 15 on the CR5), each from a posterior draw and a fresh seed, analysed as the paper
@@ -45,8 +48,18 @@ CALIBRATED = {
                                         "show pushes and releases, never what a person believed the robot meant"),
     "answer_confidence": (0.5, 0.99, "how sure a person must be to answer 'yes, it understood': only the 2D study "
                                      "asked the midpoint questions"),
-    "direction_sd": (0.02, 1.2, "aiming error on the 2D study's analog stick (rad): the CR5 frames' 63 degrees RMS "
-                                "come from driving the arm one axis at a time, which a 2D thumb stick does not force"),
+}
+# How people drive the 2D study's stick, a model index of the calibration (uniform prior over the patterns), with
+# the parameters each pattern adds. ``aim``: toward the own goal with an aiming error (rad) the CR5 frames cannot
+# give, since their 63 degrees RMS come from driving one axis at a time. ``axis``: the CR5 people's own per-axis
+# driving (``lsa.sim.behaviour``), pull toward the own goal's side included, nothing added. Only ``aim`` was
+# tried at first; ``axis`` was added after notebook 08's experiment showed that aiming straight at the goal gives
+# the 2D robot almost no evidence of which goal is meant (its belief in the right goal 0.51-0.54 at every λ,
+# 0.79-0.81 with ``axis``). The choice between them is made on the calibration subset only, by the posterior.
+PLANE_PATTERNS = {
+    "aim": {"direction_sd": (0.02, 1.2, "aiming error on the 2D study's analog stick (rad): the CR5 frames' 63 "
+                                        "degrees RMS come from driving the arm one axis at a time")},
+    "axis": {},
 }
 # observer_beta_r is snapped to a grid of 2^(k/3): the engine tabulates Eq. 4's log Z once per β and keeps 32
 # tables, so a continuous β would rebuild a table (about 1.5 s) for every simulated cohort.
@@ -54,7 +67,7 @@ BETA_GRID = 3
 
 # Declared before any held-out number was looked at, and never chosen by fit: the §IV-B numbers the calibration
 # sees. Understanding per λ is the midpoint answer itself (answer_confidence, observer_beta_r); the effort change
-# is the only §IV-B number about the stick (direction_sd). Prediction accuracy, the ratings, every Friedman χ²
+# is the only §IV-B number about the stick (the pattern, direction_sd). Prediction accuracy, the ratings, every Friedman χ²
 # and all of §V-B are held out.
 CALIBRATION_SUBSET = (
     ("plane", "understanding_rate", "0"),
@@ -93,11 +106,12 @@ class ParticipantModel(Protocol):
     parameters, ``lsa.sim.population``) or ``Single`` (one parameter set for everyone)."""
 
     name: str
+    plane_patterns: tuple  # the 2D stick patterns (``PLANE_PATTERNS``' names) the calibration chooses between
 
     def cohort(self, study: str, seed: int, theta: dict | None = None, phases=(1, 2),
                frames: bool = False) -> tuple[pd.DataFrame, pd.DataFrame | None]:
         """A SYNTHETIC cohort of ``study`` of the paper's size (trials, and frames if asked), with the 2D
-        study's calibrated parameters ``theta`` (``CALIBRATED``'s names) where given."""
+        study's calibrated parameters ``theta`` (``CALIBRATED``'s names, ``pattern`` and its own) where given."""
 
     def fit(self, trials: pd.DataFrame, frames: pd.DataFrame, participants) -> ParticipantModel:
         """The same kind of model fitted on the real CR5 ``participants`` only (a fold)."""
@@ -107,13 +121,19 @@ class ParticipantModel(Protocol):
         participants used (``AUTHORS_CR5``), as ``lsa.sim.fitted.simulate_trials`` returns them."""
 
 
+def plane_pattern(theta: dict | None) -> str:
+    """The 2D stick pattern of a calibrated ``theta`` (``PLANE_PATTERNS``; ``aim`` when it names none)."""
+    return "aim" if theta is None else str(theta.get("pattern", "aim"))
+
+
 def with_theta(params: ParticipantParams, theta: dict | None) -> ParticipantParams:
-    """``params`` with the 2D study's calibrated parameters ``theta`` (β snapped to ``BETA_GRID``)."""
+    """``params`` with the 2D study's calibrated parameters ``theta`` (β snapped to ``BETA_GRID``; the aiming
+    error only where the pattern aims)."""
     if theta is None:
         return params
     beta = float(2.0 ** (np.round(BETA_GRID * float(theta["log2_observer_beta_r"])) / BETA_GRID))
-    return replace(params, observer_beta_r=beta, answer_confidence=float(theta["answer_confidence"]),
-                   direction_sd=float(theta["direction_sd"]))
+    params = replace(params, observer_beta_r=beta, answer_confidence=float(theta["answer_confidence"]))
+    return replace(params, direction_sd=float(theta["direction_sd"])) if plane_pattern(theta) == "aim" else params
 
 
 _EXACT_BETAS: set = set()  # β whose tabulated log Z misses the engine's tolerance: summed exactly instead
@@ -144,6 +164,7 @@ class Single:
 
     params: ParticipantParams = fitted.FITTED_CR5
     name: str = "fitted participant (lsa.sim.fitted.FITTED_CR5)"
+    plane_patterns: tuple = ("aim",)  # today's participant only aims
 
     def cohort(self, study, seed, theta=None, phases=(1, 2), frames=False):
         return engine_cohort(study, with_theta(self.params, theta), seed, phases, frames)
@@ -162,10 +183,9 @@ class Single:
 # How the population drives each study. The CR5 study: ``hazard-axis`` as fitted, since the CR5 frames show
 # per-axis driving and the authors' per-axis stick (one axis per key or stick direction) forces it. The 2D study:
 # the population's on/off part (``hazard``: when people rest the stick, with or without being sure: a property
-# of the person, not of the stick) with the ``aim`` pattern at the calibrated ``direction_sd`` (CALIBRATED):
-# a 2D thumb stick moves both axes at once, so nothing forces one-axis driving there and the CR5's per-axis
-# pattern is not carried over. Both are the kit's modelling choices, not the paper's.
-PLANE_PATTERN = "aim"
+# of the person, not of the stick) with the calibrated pattern (``PLANE_PATTERNS``): a 2D thumb stick moves both
+# axes at once, so nothing forces one-axis driving there, and whether people drive it as they drove the arm is
+# left to the calibration. Both are the kit's modelling choices, not the paper's.
 
 
 @dataclass(frozen=True)
@@ -173,7 +193,7 @@ class Population:
     """Each simulated participant draws its own ``BehaviourParams`` from ``population`` (default
     ``lsa.sim.population.load()``, the 15 CR5 participants' population), seeded by the cohort's seed
     (``draw_participants``); everyone sees, answers and rates with ``perception`` (``HAND_SET``, with the 2D
-    study's calibrated values when given). On the plane the pattern is ``PLANE_PATTERN`` (see above), on the
+    study's calibrated values when given). On the plane the pattern is ``theta``'s (``plane_pattern``), on the
     CR5 the population's own. ``fit`` refits the population (and the logs' clock) on training participants as
     ``lsa.sim.population.heldout_check`` does; ``replay_protocol`` is ``population.replay``."""
 
@@ -183,6 +203,7 @@ class Population:
     name: str = "population of the CR5 participants (lsa.sim.population, hazard-axis)"
     table: pd.DataFrame | None = field(default=None, compare=False, repr=False)  # the real frames' stick_table
     change: tuple = ()  # (field, value) pairs set on every drawn participant's BehaviourParams (an experiment's)
+    plane_patterns: tuple = tuple(PLANE_PATTERNS)
 
     def with_table(self, trials: pd.DataFrame, frames: pd.DataFrame) -> Population:
         """This model with the real frames' ``behaviour.stick_table`` made once, so ``fit`` slices it per fold."""
@@ -194,8 +215,12 @@ class Population:
                  for b in population.draw_participants(self.population, COHORT_SIZES[study], seed)]
         if study != "plane":
             return drawn
+        # the calibrated pattern; without one, an experiment's (``change``) or aiming
+        pattern = theta.get("pattern") if theta else None
+        if (pattern or dict(self.change).get("pattern", "aim")) == "axis":
+            return [replace(b, pattern="axis") for b in drawn]
         sd = self.population.base.direction_sd if theta is None else float(theta["direction_sd"])
-        return [replace(b, pattern=PLANE_PATTERN, direction_sd=sd) for b in drawn]
+        return [replace(b, pattern="aim", direction_sd=sd) for b in drawn]
 
     def cohort(self, study, seed, theta=None, phases=(1, 2), frames=False):
         return engine_cohort(study, self.people(study, seed, theta), seed, phases, frames,
@@ -340,8 +365,9 @@ def predict_ratings(trials: pd.DataFrame, frames: pd.DataFrame, predictor: Ratin
 
 @dataclass
 class Calibration:
-    """The ABC-SMC result: ``history`` (pyabc), the final population's particles and weights, and whether it
-    reached ``EPSILON_TARGET``."""
+    """The ABC-SMC result: ``history`` (pyabc), the final population's particles (a ``pattern`` column, and
+    NaN where a pattern has no such parameter) and their weights over all patterns (they sum to 1, so a pattern's
+    share is its posterior probability), and whether it reached ``EPSILON_TARGET``."""
 
     history: object
     particles: pd.DataFrame
@@ -350,6 +376,7 @@ class Calibration:
     target: float
     generations: int
     simulations: int
+    patterns: tuple = ("aim",)  # the 2D stick patterns compared (pyabc's models, in this order)
 
     @property
     def converged(self) -> bool:
@@ -360,15 +387,26 @@ class Calibration:
         return (f"calibration {state}: ε = {self.epsilon:.3g} after {self.generations} generation(s), "
                 f"{self.simulations} simulated 2D cohorts (target ε ≤ {self.target:g})")
 
+    def pattern_probabilities(self) -> dict:
+        """The posterior probability of each 2D stick pattern the calibration compared."""
+        share = pd.Series(self.weights).groupby(self.particles.pattern.to_numpy()).sum()
+        return {k: float(share.get(k, 0.0)) for k in self.patterns}
+
     def posterior(self) -> pd.DataFrame:
-        """Posterior median and 90 % interval of each calibrated parameter (β back on its own scale)."""
+        """Posterior median and 90 % interval of each calibrated parameter (β back on its own scale; a
+        pattern's own parameter given that pattern), then each pattern's probability (``median``)."""
         rows = []
-        for name in CALIBRATED:
-            x = self.particles[name].to_numpy(float)
-            q = _weighted_quantiles(x, self.weights, (0.05, 0.5, 0.95))
+        for name in [*CALIBRATED, *(n for k in self.patterns for n in PLANE_PATTERNS[k])]:
+            keep = self.particles[name].notna().to_numpy() if name in self.particles else np.zeros(0, bool)
+            if not keep.any():
+                continue
+            q = _weighted_quantiles(self.particles[name].to_numpy(float)[keep], self.weights[keep], (0.05, 0.5, 0.95))
             if name.startswith("log2_"):
                 name, q = name.removeprefix("log2_"), 2.0 ** q
             rows.append({"parameter": name, "median": q[1], "lo": q[0], "hi": q[2]})
+        for k, prob in self.pattern_probabilities().items():
+            rows.append({"parameter": f"2D stick pattern {k} (probability)", "median": prob, "lo": np.nan,
+                         "hi": np.nan})
         return pd.DataFrame(rows)
 
 
@@ -393,29 +431,45 @@ def observed_calibration() -> dict:
 def calibrate(model: ParticipantModel, budget: Budget, seed: int, db: Path, client=None,
               target: float = EPSILON_TARGET) -> Calibration:
     """ABC-SMC of ``CALIBRATED`` on ``CALIBRATION_SUBSET``: each particle is a whole phase-1 2D cohort of the
-    paper's size. ``client`` (a dask.distributed Client) spreads the cohorts over a cluster; without it they
-    run here, one after another (each on both cores), and the same seed gives the same posterior."""
+    paper's size. The model's 2D stick patterns (``model.plane_patterns``) are pyabc's models, each with its
+    own parameters added (``PLANE_PATTERNS``) under a uniform prior over patterns. ``client`` (a
+    dask.distributed Client) spreads the cohorts over a cluster; without it they run here, one after another
+    (each on both cores), and the same seed gives the same posterior."""
     import pyabc
 
-    def simulate(theta):
-        s = int(np.random.randint(2**31 - 1))  # the sampler's draws come from numpy's global state, seeded below
-        trials, _ = model.cohort("plane", s, theta, phases=(1,))
-        return _distance_units(plane_numbers(trials))
+    def simulator(pattern):
+        def simulate(theta):
+            s = int(np.random.randint(2**31 - 1))  # the sampler's draws come from numpy's global state, seeded below
+            trials, _ = model.cohort("plane", s, {**theta, "pattern": pattern}, phases=(1,))
+            return _distance_units(plane_numbers(trials))
+        return pyabc.model.FunctionModel(simulate, name=pattern)
 
-    prior = pyabc.Distribution(**{k: pyabc.RV("uniform", lo, hi - lo) for k, (lo, hi, _) in CALIBRATED.items()})
+    patterns = tuple(model.plane_patterns)
+    priors = [pyabc.Distribution(**{k: pyabc.RV("uniform", lo, hi - lo)
+                                    for k, (lo, hi, _) in {**CALIBRATED, **PLANE_PATTERNS[m]}.items()})
+              for m in patterns]
     sampler = (pyabc.sampler.DaskDistributedSampler(dask_client=client) if client is not None
                else pyabc.sampler.SingleCoreSampler())
     np.random.seed(seed)
-    abc = pyabc.ABCSMC(simulate, prior, pyabc.PNormDistance(p=2), population_size=budget.population,
-                       sampler=sampler, eps=pyabc.QuantileEpsilon(alpha=0.5))
+    abc = pyabc.ABCSMC([simulator(m) for m in patterns], priors, pyabc.PNormDistance(p=2),
+                       population_size=budget.population, sampler=sampler, eps=pyabc.QuantileEpsilon(alpha=0.5))
     history = abc.new(f"sqlite:///{db}", observed_calibration())
     abc.run(minimum_epsilon=target, max_nr_populations=budget.generations, min_acceptance_rate=MIN_ACCEPTANCE,
             max_total_nr_simulations=budget.max_simulations)
-    particles, weights = history.get_distribution(m=0, t=history.max_t)
+    probabilities = history.get_model_probabilities(history.max_t).p  # indexed by model, dead ones left out
+    parts, weights = [], []
+    for m, pattern in enumerate(patterns):
+        prob = float(probabilities.get(m, 0.0))
+        if prob <= 0.0:
+            continue
+        particles, w = history.get_distribution(m=m, t=history.max_t)
+        parts.append(particles.reset_index(drop=True).assign(pattern=pattern))
+        weights.append(prob * np.asarray(w, float) / np.sum(w))
     pops = history.get_all_populations()
     last = pops[pops.t == history.max_t]
-    return Calibration(history, particles.reset_index(drop=True), np.asarray(weights, float),
-                       float(last.epsilon.iloc[0]), target, int(history.max_t + 1), int(history.total_nr_simulations))
+    return Calibration(history, pd.concat(parts, ignore_index=True), np.concatenate(weights),
+                       float(last.epsilon.iloc[0]), target, int(history.max_t + 1), int(history.total_nr_simulations),
+                       patterns)
 
 
 # -- posterior predictive ----------------------------------------------------------------------------------------
@@ -432,7 +486,7 @@ def predictive(model: ParticipantModel, calibration: Calibration, predictor: Rat
     rows = []
     for j, i in enumerate(draws):
         s = seed * 10_000 + 5_000 + j
-        theta = calibration.particles.iloc[int(i)].to_dict()
+        theta = calibration.particles.iloc[int(i)].dropna().to_dict()
         t1, _ = model.cohort("plane", s, theta, phases=(1,))
         t2, f2 = model.cohort("plane", s, theta, phases=(2,), frames=True)  # the same people: seeds per trial
         t2 = predict_ratings(t2, f2, predictor, rng)
@@ -513,7 +567,8 @@ class Validation:
         held = t[t.role == "held-out"]
         lines = [f"SYNTHETIC cohorts of {self.model} against the paper's numbers", self.calibration.line()]
         for r in self.calibration.posterior().itertuples():
-            lines.append(f"  {r.parameter}: {r.median:.3g} (90 % {r.lo:.3g} to {r.hi:.3g})")
+            interval = "" if np.isnan(r.lo) else f" (90 % {r.lo:.3g} to {r.hi:.3g})"
+            lines.append(f"  {r.parameter}: {r.median:.3g}{interval}")
         if not self.calibration.converged:
             lines.append("  no number is reported inside its interval: the calibration did not converge")
         lines.append(f"held-out numbers inside their 90 % interval: {int(held.inside.sum())} of {len(held)}; "
@@ -571,7 +626,8 @@ def validate(data, *, model: ParticipantModel | None = None, budget: Budget = FU
     with tempfile.TemporaryDirectory(prefix="lsa-abc-") as tmp:
         path = Path(db) if db is not None else Path(tmp) / "abc.db"
         if progress:
-            print(f"calibrating {', '.join(CALIBRATED)} by ABC-SMC (up to {budget.generations} generations of "
+            print(f"calibrating {', '.join(CALIBRATED)} and the 2D stick pattern ({', '.join(model.plane_patterns)}) "
+                  f"by ABC-SMC (up to {budget.generations} generations of "
                   f"{budget.population})", flush=True)
         calibration = calibrate(model, budget, seed, path, client, target)
         if progress:

@@ -147,8 +147,13 @@ def execute(nb, folder):
 
 
 def refresh(paths) -> None:
+    from nbclient.exceptions import CellExecutionError
+
     for path in paths:
-        nb = execute(nbformat.read(path, as_version=4), Path(path).parent)
+        try:
+            nb = execute(nbformat.read(path, as_version=4), Path(path).parent)
+        except CellExecutionError as err:  # one line for the command, not the cell's whole traceback
+            raise ValueError(f"{path}: a cell failed, nothing was written: {err.ename}: {err.evalue}") from None
         why = invalid(strip(nb))
         if why:  # never commit a notebook that nbformat, JupyterLab and the book reject
             raise ValueError(f"{path}: the refreshed notebook is not valid: {why[0]}")

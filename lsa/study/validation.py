@@ -146,6 +146,13 @@ _SPREAD = ("people differ (the population's spread between participants), and th
 _ALIKE = "everyone alike: each participant the population's mean (its covariance × 0)"
 _DULL = "the participants read the agent's motion dully (observer β = 1.5), so legible motion tells them little"
 _SHARP = "reading it as sharply as the 2D calibration allows (observer β = 2^4.5 ≈ 22.6)"
+# On the plane the population aims at its own goal (pattern ``aim``). The two goals lie 36 px apart, 550 px from the
+# start, so a push straight at either points almost the same way: if that is why the 2D robot learns so little of
+# the goal that neither understanding nor the effort change can follow λ, the CR5 people's own per-axis driving,
+# with its pull toward the own goal's side (``axis``), must move both.
+_AIMING = ("the 2D participants aim straight at their goal, and from the start both goals lie almost the same way, "
+           "so the robot learns little of which goal is meant")
+_AXIS = "driving the 2D stick as the CR5 people drove the arm (pattern 'axis': per axis, pulled toward the own goal's side)"
 EXPERIMENTS = (
     Experiment(_BELIEF_BLIND, _THRESHOLD, "cr5", "control_effort:change_pct", "0->1", {"onoff": "threshold"}),
     Experiment(_BELIEF_BLIND, _THRESHOLD, "plane", "control_effort:change_pct", "0->5,10", {"onoff": "threshold"}),
@@ -153,6 +160,8 @@ EXPERIMENTS = (
     Experiment(_DULL, _SHARP, "plane", "control_effort:change_pct", "0->5,10", {"observer_beta_r": 2.0 ** 4.5}),
     Experiment(f"both: {_BELIEF_BLIND}; and {_DULL}", f"both: {_THRESHOLD}; and {_SHARP}", "plane",
                "control_effort:change_pct", "0->5,10", {"onoff": "threshold", "observer_beta_r": 2.0 ** 4.5}),
+    Experiment(_AIMING, _AXIS, "plane", "control_effort:change_pct", "0->5,10", {"pattern": "axis"}),
+    Experiment(_AIMING, _AXIS, "plane", "understanding_rate", "5", {"pattern": "axis"}),
 )
 
 
@@ -429,6 +438,21 @@ def robot_belief(trials: pd.DataFrame, frames: pd.DataFrame) -> pd.DataFrame:
                                                  on=["participant", "trial"])
     beliefs = frames[sorted(c for c in frames.columns if c.startswith("belief_"))].to_numpy(float)
     return by_fifth(keys, beliefs[np.arange(len(frames)), keys.true_goal.to_numpy(int)])
+
+
+def plane_robot_belief(model=None, cohorts: int = 6, seed: int = 2026) -> pd.DataFrame:
+    """The 2D robot's belief in the participant's own goal (``robot_belief``, mean over ``cohorts`` SYNTHETIC
+    phase-1 cohorts) for each of ``calibrate.PLANE_PATTERNS``, at the model's own values otherwise (the same
+    seeds as ``run_experiments``). Rows: (pattern, λ); columns: fifths of the trial."""
+    from lsa.sim import calibrate
+
+    model = model or calibrate.Population()
+    out = {}
+    for pattern in calibrate.PLANE_PATTERNS:
+        changed = _changed(model, {"pattern": pattern})
+        runs = [changed.cohort("plane", seed * 10_000 + 9_000 + j, phases=(1,), frames=True) for j in range(cohorts)]
+        out[pattern] = sum(robot_belief(*r) for r in runs) / cohorts
+    return pd.concat(out, names=["pattern"])
 
 
 # -- the what-if app's band --------------------------------------------------------------------------------------

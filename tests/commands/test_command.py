@@ -85,6 +85,20 @@ def test_bad_input_is_one_line_and_exit_2(argv):
     assert "Traceback" not in out.stderr
 
 
+def test_a_notebook_cell_that_fails_in_a_refresh_is_one_line_and_leaves_the_notebook(tmp_path):
+    import nbformat
+
+    path = tmp_path / "broken.ipynb"
+    nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("raise ValueError('no such file: x.csv')")]),
+                   path)
+    before = path.read_bytes()
+    out = _run("notebooks", "refresh", str(path))
+    assert out.returncode == 2 and "Traceback" not in out.stderr
+    err = [line for line in out.stderr.strip().splitlines() if not line.startswith("warning:")]
+    assert err == [f"error: {path}: a cell failed, nothing was written: ValueError: no such file: x.csv"], out.stderr
+    assert path.read_bytes() == before
+
+
 def test_a_command_whose_module_is_missing_says_so_in_one_line(monkeypatch, capsys):
     monkeypatch.setitem(command.COMMANDS, "validate", ("lsa.no_such_module", "a command not written yet"))
     assert command.main(["validate"]) == 2

@@ -89,7 +89,27 @@ def test_same_seed_same_bytes(quick, tmp_path):
 
 def _calibration(epsilon):
     particles = pd.DataFrame({k: [(lo + hi) / 2] for k, (lo, hi, _) in calibrate.CALIBRATED.items()})
-    return calibrate.Calibration(None, particles, np.ones(1), epsilon, calibrate.EPSILON_TARGET, 3, 100)
+    return calibrate.Calibration(None, particles.assign(pattern="aim", direction_sd=0.3), np.ones(1), epsilon,
+                                 calibrate.EPSILON_TARGET, 3, 100)
+
+
+def test_the_posterior_gives_each_pattern_its_probability_and_its_own_parameter():
+    # SYNTHETIC particles: three of the aiming pattern, one of per-axis driving (no aiming error)
+    particles = pd.DataFrame({"log2_observer_beta_r": [1.0, 2.0, 3.0, 4.0], "answer_confidence": 0.7,
+                              "direction_sd": [0.1, 0.2, 0.3, np.nan], "pattern": ["aim"] * 3 + ["axis"]})
+    weights = np.array([0.2, 0.2, 0.2, 0.4])
+    cal = calibrate.Calibration(None, particles, weights, 1.0, calibrate.EPSILON_TARGET, 2, 50, ("aim", "axis"))
+    assert cal.pattern_probabilities() == pytest.approx({"aim": 0.6, "axis": 0.4})
+    post = cal.posterior().set_index("parameter")
+    assert post.loc["direction_sd", "median"] == 0.2  # over the aiming particles only
+    assert post.loc["observer_beta_r", "hi"] == 16.0
+    assert post.loc["2D stick pattern axis (probability)", "median"] == pytest.approx(0.4)
+
+
+@needs_data
+def test_the_quick_run_compares_both_stick_patterns(quick):
+    assert "2D stick pattern (aim, axis)" in quick[2]
+    assert "2D stick pattern aim (probability)" in quick[2] and "2D stick pattern axis (probability)" in quick[2]
 
 
 def test_inside_only_when_converged():

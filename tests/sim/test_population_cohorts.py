@@ -53,6 +53,9 @@ def test_the_population_model_draws_its_people_from_the_cohort_seed():
     assert len(plane) == 20 and plane == model.people("plane", 11, theta) and plane != model.people("plane", 12, theta)
     assert {(b.onoff, b.pattern, b.direction_sd) for b in plane} == {("hazard", "aim", 0.25)}
     assert len({b.release_hazard for b in plane}) == 20  # everyone their own on/off
+    axis = model.people("plane", 11, theta | {"pattern": "axis"})  # the CR5 people's own per-axis driving
+    assert [b.pattern for b in axis] == ["axis"] * 20
+    assert [replace(b, pattern="aim", direction_sd=0.25) for b in axis] == plane
     cr5 = model.people("cr5", 11)
     assert len(cr5) == 15 and {(b.onoff, b.pattern) for b in cr5} == {("hazard", "axis")}
     assert cr5 == population.draw_participants(population.load(), 15, 11)

@@ -72,11 +72,19 @@ def test_each_experiment_measures_its_number_before_and_after_removing_the_cause
     paper = pd.DataFrame([("plane", "control_effort:change_pct", "0->5,10", -47.0)],
                          columns=["study", "measure", "lam", "paper"])
     done = validation.run_experiments(paper, cohorts=2)  # SYNTHETIC cohorts; the CR5 experiment's number is absent
-    plane = [e for e in validation.EXPERIMENTS if e.study == "plane"]
+    plane = [e for e in validation.EXPERIMENTS if (e.study, e.measure) == ("plane", "control_effort:change_pct")]
     assert len(plane) >= 2 and done.number.tolist() == ["plane control_effort:change_pct λ=0->5,10"] * len(plane)
     # the cause was removed from every participant (how it lets go, how it sees), so the cohorts differ
     assert (done.before != done.after).all() and done.after.nunique() == len(plane)
     assert validation.run_experiments(paper.assign(study="cr5"), cohorts=2).empty
+
+
+def test_the_plane_robot_learns_more_from_per_axis_driving_than_from_aiming():
+    belief = validation.plane_robot_belief(cohorts=1)  # SYNTHETIC phase-1 cohorts, the same seed per pattern
+    assert list(belief.index.get_level_values("pattern").unique()) == ["aim", "axis"]
+    assert list(belief.columns) == [1, 2, 3, 4, 5] and belief.to_numpy().min() > 0
+    mid = belief[[2, 3, 4]].mean(axis=1).unstack("lam")
+    assert (mid.loc["axis"] > mid.loc["aim"] + 0.1).all(), mid
 
 
 def test_everyone_alike_draws_every_participant_at_the_population_mean():
