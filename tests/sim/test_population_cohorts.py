@@ -56,6 +56,10 @@ def test_the_population_model_draws_its_people_from_the_cohort_seed():
     axis = model.people("plane", 11, theta | {"pattern": "axis"})  # the CR5 people's own per-axis driving
     assert [b.pattern for b in axis] == ["axis"] * 20
     assert [replace(b, pattern="aim", direction_sd=0.25) for b in axis] == plane
+    gained = model.people("plane", 11, theta | {"press_belief_gain": 3.0})  # the 2D belief slope of pressing
+    assert [g.press_hazard for g in gained] == [(b.press_hazard[0], 3.0 * b.press_hazard[1], b.press_hazard[2])
+                                                for b in plane]
+    assert [replace(g, press_hazard=b.press_hazard) for g, b in zip(gained, plane, strict=True)] == plane
     cr5 = model.people("cr5", 11)
     assert len(cr5) == 15 and {(b.onoff, b.pattern) for b in cr5} == {("hazard", "axis")}
     assert cr5 == population.draw_participants(population.load(), 15, 11)
