@@ -37,10 +37,10 @@ class frame by frame by ``tests/sim/test_engine_behaviour.py``) keeps, per parti
 observer's belief and delay queue and the command meant, as today's participant; the current pattern, 0 = at
 rest; the three axis magnitudes; a first-frame flag), the draws (``behaviour_draws``: 5 uniforms per frame from
 the stream (seed, trial, ``BEHAVIOUR_STREAM``): rest, pattern, one magnitude per axis; ``aim`` keeps
-``stick_noise``) and the parameters (the 3 + 3 hazard coefficients, a_k, b_k, c_k per axis, κ, the three full
-shares; the preset's goal radius and dead zone). Per frame: ``rest_probability``, then
-``axis_pattern_probabilities`` with the lapse, a pattern by the inverse CDF of the pattern draw, magnitudes
-redrawn only when the pattern changes.
+``stick_noise``) and the parameters (the 3 + 3 hazard coefficients, a_k, b_k, c_k per axis, κ at the step, the
+three full shares, the step in the hazards' frames (``frames_per_step``); the preset's goal radius and dead
+zone). Per frame: ``rest_probability``, then ``axis_pattern_probabilities`` with the lapse, a pattern by the
+inverse CDF of the pattern draw, magnitudes redrawn only when the pattern changes.
 """
 
 from __future__ import annotations
@@ -114,6 +114,11 @@ class BehaviourParams:
     axis_full: tuple = documented((0.3709, 0.1735, 0.8179), "probability", "axis: an active axis at full "
                                   "deflection (else uniform above the dead zone), drawn when the pattern "
                                   "changes; share of the 15's active frames at full deflection")
+    frame_time: float | None = documented(None, "s (None: any step)", "the step the hazards and κ are per frame "
+                                          "of. None (today): per frame of whatever loop runs them, as they were "
+                                          "fitted on the authors' 0.05 s frames. A time: at a step Δt they become "
+                                          "the same rate per second, 1 − (1 − P)^(Δt / time) and κ^(Δt / time); "
+                                          "0.05 s (AUTHORS_CR5.dt) is the fit's own. Chosen, not the paper's")
 
     def __post_init__(self):
         if self.onoff not in ONOFF or self.pattern not in PATTERN:
@@ -208,15 +213,24 @@ def _rest_probability(p: BehaviourParams, x: StickColumns) -> np.ndarray:
     return np.where(x.first, 0.0, rest)
 
 
-def rest_probability(p: BehaviourParams, o_own, remaining, was_on) -> np.ndarray:
+def frames_per_step(p: BehaviourParams, step: float | None) -> float:
+    """How many of ``p``'s frames one simulation step of ``step`` seconds is (1: the hazards as fitted)."""
+    return 1.0 if step is None or p.frame_time is None else step / p.frame_time
+
+
+def rest_probability(p: BehaviourParams, o_own, remaining, was_on, step: float | None = None) -> np.ndarray:
     """P(stick at rest) from the belief in the own goal, the distance left (fraction of the start's) and
-    whether the stick was on the frame before (``hazard`` only)."""
+    whether the stick was on the frame before (``hazard`` only); at a simulation ``step`` (s), each hazard P
+    becomes 1 − (1 − P)^``frames_per_step`` (``BehaviourParams.frame_time``)."""
     o = np.asarray(o_own, float)
     if p.onoff == "threshold":
         return scipy.stats.norm.cdf((o - p.release_centre) / p.release_width)
     covariates = np.column_stack([np.ones(o.shape[0]), o - 0.5, np.asarray(remaining, float)])
     off_from_on = scipy.special.expit(covariates @ np.asarray(p.release_hazard, float))
     on_from_off = scipy.special.expit(covariates @ np.asarray(p.press_hazard, float))
+    k = frames_per_step(p, step)
+    if k != 1.0:  # the same hazard per second: survive k frames of the fitted length
+        off_from_on, on_from_off = (-np.expm1(k * np.log1p(-h)) for h in (off_from_on, on_from_off))
     return np.where(was_on, off_from_on, 1.0 - on_from_off)
 
 
@@ -226,9 +240,10 @@ def _axis_pattern(p: BehaviourParams, x: StickColumns) -> np.ndarray:
 
 
 def axis_pattern_probabilities(p: BehaviourParams, offset: np.ndarray, side: np.ndarray,
-                               prev: np.ndarray) -> np.ndarray:
+                               prev: np.ndarray, step: float | None = None) -> np.ndarray:
     """P(pattern | on) under per-axis driving, (N, 27), before the lapse: ``offset`` (N, D) to the own goal in
-    goal radii, ``side`` (N, D) the own goal's side, ``prev`` the previous frame's pattern (0: at rest)."""
+    goal radii, ``side`` (N, D) the own goal's side, ``prev`` the previous frame's pattern (0: at rest); at a
+    simulation ``step`` (s), κ becomes κ^``frames_per_step``."""
     n, dim = offset.shape
     per_axis = np.zeros((n, 3, 3))  # (frame, axis, zero/+/−); axes beyond D (2-D) always zero
     per_axis[:, :, 0] = 1.0
@@ -242,7 +257,7 @@ def axis_pattern_probabilities(p: BehaviourParams, offset: np.ndarray, side: np.
     probs /= probs.sum(axis=1, keepdims=True)
     keep = np.zeros_like(probs)
     keep[np.arange(n), prev] = 1.0
-    kappa = np.where(prev != 0, p.axis_keep, 0.0)[:, None]
+    kappa = np.where(prev != 0, p.axis_keep ** frames_per_step(p, step), 0.0)[:, None]
     return kappa * keep + (1 - kappa) * probs
 
 
@@ -551,7 +566,7 @@ class BehaviourParticipant(SimulatedParticipant):
         offset = goals[own] - trial.state
         remaining = float(np.linalg.norm(offset)) / max(trial.start_distance, 1e-12)
         rest = 0.0 if self.first else float(rest_probability(b, [self.o[own]], [remaining],
-                                                             [self.pattern != 0])[0])
+                                                             [self.pattern != 0], preset.dt)[0])
         self.first = False
         self.mode = "release" if z[0] < rest else "push"
         self.log["sim_mode"].append(self.mode)
@@ -573,7 +588,7 @@ class BehaviourParticipant(SimulatedParticipant):
         other = goals[1 - own] if len(goals) == 2 else goals[own]
         probs = with_lapse(axis_pattern_probabilities(
             b, offset[None, :] / preset.goal_radius, np.sign(goals[own] - other)[None, :],
-            np.array([max(self.pattern, 0)])))[0]
+            np.array([max(self.pattern, 0)]), preset.dt))[0]
         pattern = int(min(np.searchsorted(np.cumsum(probs), z[1] * probs.sum(), side="right"), N_PATTERNS - 1))
         if pattern != self.pattern:
             dz = preset.dead_zone

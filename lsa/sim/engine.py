@@ -51,6 +51,7 @@ from lsa.sim.behaviour import (
     BehaviourParams,
     BehaviourParticipant,
     behaviour_draws,
+    frames_per_step,
 )
 from lsa.sim.kernels import (
     B_AXIS_KEEP,
@@ -65,6 +66,7 @@ from lsa.sim.kernels import (
     B_ONOFF,
     B_PATTERN,
     B_PRESS,
+    B_RATE,
     B_RELEASE,
     B_SHOCK_GAIN,
     B_SIDE,
@@ -555,7 +557,7 @@ def behaviour_row(b: BehaviourParams | None, dt: float) -> np.ndarray:
     ``SimulatedParticipant``. ``aim``'s correlation time becomes the per-frame keep of its OU error at ``dt``."""
     row = np.zeros(BEHAVIOUR_WIDTH)
     if b is None:
-        row[B_ONOFF] = ONOFF_NONE
+        row[B_ONOFF], row[B_RATE] = ONOFF_NONE, 1.0
         return row
     row[B_ONOFF] = ONOFF_THRESHOLD if b.onoff == "threshold" else ONOFF_HAZARD
     row[B_PATTERN] = PATTERN_AIM if b.pattern == "aim" else PATTERN_AXIS
@@ -565,7 +567,8 @@ def behaviour_row(b: BehaviourParams | None, dt: float) -> np.ndarray:
     row[B_KEEP], row[B_SHOCK_GAIN] = ou_gains(dt, b.noise_time)  # as SimulatedParticipant._aim
     row[B_MAGNITUDE], row[B_MAGNITUDE_SD] = b.stick_magnitude, b.magnitude_sd
     row[B_BIAS:B_BIAS + 3], row[B_GOAL:B_GOAL + 3], row[B_SIDE:B_SIDE + 3] = b.axis_bias, b.axis_goal, b.axis_side
-    row[B_AXIS_KEEP], row[B_FULL:B_FULL + 3] = b.axis_keep, b.axis_full
+    row[B_RATE] = frames_per_step(b, dt)
+    row[B_AXIS_KEEP], row[B_FULL:B_FULL + 3] = b.axis_keep ** row[B_RATE], b.axis_full
     return row
 
 

@@ -515,8 +515,9 @@ ONOFF_NONE, ONOFF_THRESHOLD, ONOFF_HAZARD = 0, 1, 2  # none: today's SimulatedPa
 PATTERN_AIM, PATTERN_AXIS = 0, 1
 B_ONOFF, B_PATTERN, B_CENTRE, B_WIDTH, B_RELEASE, B_PRESS = 0, 1, 2, 3, 4, 7  # hazards: 3 coefficients each
 B_DIRECTION_SD, B_KEEP, B_SHOCK_GAIN, B_MAGNITUDE, B_MAGNITUDE_SD = 10, 11, 12, 13, 14  # ``aim``'s Person fields
-B_BIAS, B_GOAL, B_SIDE, B_AXIS_KEEP, B_FULL = 15, 18, 21, 24, 25  # ``axis``: 3 per axis but κ
-BEHAVIOUR_WIDTH = 28
+B_BIAS, B_GOAL, B_SIDE, B_AXIS_KEEP, B_FULL = 15, 18, 21, 24, 25  # ``axis``: 3 per axis but κ (at the step)
+B_RATE = 28  # the step in the hazards' frames (lsa.sim.behaviour.frames_per_step)
+BEHAVIOUR_WIDTH = 29
 SQRT_HALF = math.sqrt(0.5)
 
 
@@ -572,7 +573,10 @@ def rest_probability_kernel(beh, o_own, remaining, was_on):
         return normal_cdf_kernel((o_own - beh[B_CENTRE]) / beh[B_WIDTH])
     k = B_RELEASE if was_on else B_PRESS
     eta = beh[k] + (o_own - 0.5) * beh[k + 1] + remaining * beh[k + 2]
-    return expit_kernel(eta) if was_on else 1.0 - expit_kernel(eta)
+    leave = expit_kernel(eta)
+    if beh[B_RATE] != 1.0:  # the same hazard per second
+        leave = -math.expm1(beh[B_RATE] * math.log1p(-leave))
+    return leave if was_on else 1.0 - leave
 
 
 @nb.njit(cache=True, inline="always")

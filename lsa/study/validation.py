@@ -153,10 +153,18 @@ _SHARP = "reading it as sharply as the 2D calibration allows (observer β = 2^4.
 _AIMING = ("the 2D participants aim straight at their goal, and from the start both goals lie almost the same way, "
            "so the robot learns little of which goal is meant")
 _AXIS = "driving the 2D stick as the CR5 people drove the arm (pattern 'axis': per axis, pulled toward the own goal's side)"
+# The hazards and κ were fitted per frame of the authors' loop (0.05 s of the arm's motion), and the engine runs them
+# per frame of its own 1/30 s step: the simulated people switch between resting and pushing 1.5 times as often per
+# second as the fit says. If that is why the CR5 cohorts respond so little to λ, the same rate per second
+# (``BehaviourParams.frame_time``) must move the change toward the paper's.
+_CLOCK = ("the hazards and κ, fitted per 0.05 s frame of the authors' loop, run per 1/30 s frame on the engine, so the "
+          "people switch 1.5 times as often per second as fitted")
+_ON_CLOCK = "the fitted rate per second at every step (frame_time 0.05 s)"
 EXPERIMENTS = (
     Experiment(_BELIEF_BLIND, _THRESHOLD, "cr5", "control_effort:change_pct", "0->1", {"onoff": "threshold"}),
     Experiment(_BELIEF_BLIND, _THRESHOLD, "plane", "control_effort:change_pct", "0->5,10", {"onoff": "threshold"}),
     Experiment(_SPREAD, _ALIKE, "cr5", "control_effort:change_pct", "0->1", {"spread": 0.0}),
+    Experiment(_CLOCK, _ON_CLOCK, "cr5", "control_effort:change_pct", "0->1", {"frame_time": 0.05}),
     Experiment(_DULL, _SHARP, "plane", "control_effort:change_pct", "0->5,10", {"observer_beta_r": 2.0 ** 4.5}),
     Experiment(f"both: {_BELIEF_BLIND}; and {_DULL}", f"both: {_THRESHOLD}; and {_SHARP}", "plane",
                "control_effort:change_pct", "0->5,10", {"onoff": "threshold", "observer_beta_r": 2.0 ** 4.5}),

@@ -25,6 +25,27 @@ def synthetic():
     return behaviour.synthetic_stick_table(behaviour.POOLED_CR5, trials=60, frames=120, seed=1)
 
 
+def test_a_frame_time_keeps_each_hazard_and_kappa_per_second():
+    p = replace(behaviour.POOLED_CR5, frame_time=0.05)
+    o, d = np.array([0.2, 0.5, 0.9]), np.array([0.9, 0.5, 0.1])
+    fitted_rest = {on: behaviour.rest_probability(p, o, d, np.full(3, on)) for on in (True, False)}
+    for step in (1 / 30, 0.05, 0.1):
+        for on in (True, False):  # P(leaving the state within one second), the same at every step
+            stay = 1 - behaviour.rest_probability(p, o, d, np.full(3, on), step) if on else \
+                behaviour.rest_probability(p, o, d, np.full(3, on), step)
+            fit_stay = 1 - fitted_rest[on] if on else fitted_rest[on]
+            np.testing.assert_allclose(stay ** (1 / step), fit_stay ** (1 / 0.05), rtol=1e-12)
+        kept = behaviour.axis_pattern_probabilities(p, np.ones((1, 3)), np.ones((1, 3)), np.array([4]), step)[0, 4]
+        moving = behaviour.axis_pattern_probabilities(replace(p, axis_keep=0.0), np.ones((1, 3)), np.ones((1, 3)),
+                                                      np.array([4]))[0, 4]
+        kappa = (kept - moving) / (1 - moving)
+        assert kappa ** (1 / step) == pytest.approx(p.axis_keep ** (1 / 0.05), rel=1e-10)
+    untimed = behaviour.POOLED_CR5  # frame_time None: per frame of any loop, as fitted (every result so far)
+    for on in (True, False):
+        assert np.array_equal(behaviour.rest_probability(untimed, o, d, np.full(3, on), 1 / 30),
+                              behaviour.rest_probability(untimed, o, d, np.full(3, on)))
+
+
 def test_pattern_codes_read_each_axis_sign():
     a = np.array([[0.0, 0.0, 0.0], [50.0, 0.0, 0.0], [0.0, -20.0, 0.0], [10.0, 10.0, -10.0]])
     assert behaviour.pattern_code(a).tolist() == [0, 1, 6, 1 + 3 + 18]

@@ -22,7 +22,7 @@ def _people(variant):
     base = replace(POOLED_CR5, onoff=onoff, pattern=pattern, direction_sd=0.3)
     own = [base, replace(base, axis_keep=0.6, release_hazard=(-2.5, 0.5, 0.2), release_centre=0.5),
            replace(base, press_hazard=(-2.0, 1.0, 0.5), axis_full=(0.9, 0.1, 0.5), noise_time=0.3,
-                   release_width=0.2)]
+                   release_width=0.2, frame_time=0.05)]  # its hazards and κ at the preset's step
     return [BehaviourParticipant(seed=70 + i, behaviour=b) for i, b in enumerate(own)]
 
 
@@ -62,3 +62,6 @@ def test_the_behaviour_row_carries_each_participants_own_parameters():
     assert row[engine.B_CENTRE] == 0.4 and row[engine.B_KEEP] == pytest.approx(np.exp(-0.1))
     assert row[engine.B_FULL:engine.B_FULL + 3].tolist() == list(b.axis_full)
     assert engine.behaviour_row(None, 0.05)[engine.B_ONOFF] == engine.ONOFF_NONE
+    assert row[engine.B_RATE] == 1.0 and row[engine.B_AXIS_KEEP] == b.axis_keep  # no frame_time: as fitted
+    timed = engine.behaviour_row(replace(b, frame_time=0.05), 1 / 30)
+    assert timed[engine.B_RATE] == pytest.approx(2 / 3) and timed[engine.B_AXIS_KEEP] == b.axis_keep ** timed[engine.B_RATE]
