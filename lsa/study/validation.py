@@ -314,23 +314,28 @@ def onoff_on_real_covariates(trials: pd.DataFrame, frames: pd.DataFrame, model=N
     return pd.DataFrame(rows)
 
 
+def _lockstep(first: np.ndarray) -> tuple[np.ndarray, list]:
+    """A stick table's trials (runs of rows, each starting where ``first`` is true) stepped together: their
+    first rows, and per frame index i the trials still running and their rows (every trial's frame i at once)."""
+    start = np.flatnonzero(first)
+    length = np.diff(np.append(start, len(first)))
+    return start, [(live, start[live] + i) for i in range(int(length.max())) for live in [np.flatnonzero(length > i)]]
+
+
 def _rule_on_real_covariates(rule, x: pd.DataFrame, draws: int, seed: int) -> np.ndarray:
     """Per frame of the stick table ``x``, the share of ``draws`` runs of ``rule``'s on/off part in which the
     stick is on, every trial starting on (the logs begin at the first input) and stepping through its real
     covariates."""
     from lsa.sim import behaviour
 
-    start = np.flatnonzero(x["first"].to_numpy())
-    length = np.diff(np.append(start, len(x)))
+    start, steps = _lockstep(x["first"].to_numpy())
     rng = np.random.default_rng([seed, 8])
     on = np.ones((draws, len(start)), bool)
     rule_on = np.ones((draws, len(x)))
-    for i in range(1, int(length.max())):  # every trial's frame i at once
-        live = length > i
-        row = start[live] + i
+    for live, row in steps[1:]:  # a trial's first frame is on
         rest = behaviour.rest_probability(rule, np.tile(x.o_own.to_numpy()[row], draws),
                                           np.tile(x.remaining.to_numpy()[row], draws), on[:, live].ravel())
-        on[:, live] = rng.random((draws, live.sum())) >= rest.reshape(draws, -1)
+        on[:, live] = rng.random((draws, len(live))) >= rest.reshape(draws, -1)
         rule_on[:, row] = on[:, live]
     return rule_on.mean(axis=0)
 
@@ -368,8 +373,7 @@ def pushes_on_real_states(trials: pd.DataFrame, frames: pd.DataFrame, model=None
     goals, vmax = AUTHORS_CR5.goals_array(), AUTHORS_CR5.vmax
     real = x.pattern.to_numpy()
     off, side = x[["off_x", "off_y", "off_z"]].to_numpy(), x[["side_x", "side_y", "side_z"]].to_numpy()
-    start = np.flatnonzero(x["first"].to_numpy())
-    length = np.diff(np.append(start, len(x)))
+    start, steps = _lockstep(x["first"].to_numpy())
     rng = np.random.default_rng([seed, 9])
     n = len(start)
     sim = np.zeros((draws, n), np.int64)  # each draw's pattern on every trial's current frame
@@ -377,9 +381,7 @@ def pushes_on_real_states(trials: pd.DataFrame, frames: pd.DataFrame, model=None
     own = trials.set_index(["participant", "trial"]).true_goal.loc[
         pd.MultiIndex.from_frame(x.loc[start, ["participant", "trial"]])].to_numpy(int)
     rows = {name: np.zeros((len(b), len(x))) for name, b in belief.items()}
-    for i in range(int(length.max())):
-        live = np.flatnonzero(length > i)
-        row = start[live] + i
+    for live, row in steps:
         on = real[row] != 0
         prev = sim[:, live].ravel()
         moving = behaviour.with_lapse(behaviour.axis_pattern_probabilities(

@@ -1,5 +1,6 @@
 """Notebook 08's validation support (lsa.study.validation): what a removed cause showed, the misses, the figure."""
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -95,6 +96,12 @@ def test_everyone_alike_draws_every_participant_at_the_population_mean():
     mean = model.population.params(model.population.mean)
     assert alike.people("cr5", 3) == [mean] * len(alike.people("cr5", 3))
     assert len(set(map(repr, model.people("cr5", 3)))) > 1  # the population itself spreads
+
+
+def test_lockstep_steps_every_trials_frame_i_together():
+    start, steps = validation._lockstep(np.array([True, False, False, True, False]))  # trials of 3 and 2 frames
+    assert start.tolist() == [0, 3]
+    assert [(live.tolist(), row.tolist()) for live, row in steps] == [([0, 1], [0, 3]), ([0, 1], [1, 4]), ([0], [2])]
 
 
 def test_by_fifth_averages_each_fifth_of_every_trial_per_lambda():
