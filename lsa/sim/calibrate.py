@@ -78,8 +78,8 @@ BETA_GRID = 3
 
 # Declared before any held-out number was looked at, and never chosen by fit: the §IV-B numbers the calibration
 # sees. Understanding per λ is the midpoint answer itself (answer_confidence, observer_beta_r); the effort change
-# is the only §IV-B number about the stick (the pattern, direction_sd). Prediction accuracy, the ratings, every Friedman χ²
-# and all of §V-B are held out.
+# is the only §IV-B number about the stick (the pattern, direction_sd). Prediction accuracy, the ratings, every
+# Friedman χ² and all of §V-B are held out.
 CALIBRATION_SUBSET = (
     ("plane", "understanding_rate", "0"),
     ("plane", "understanding_rate", "5"),
@@ -133,9 +133,9 @@ class ParticipantModel(Protocol):
         participants used (``AUTHORS_CR5``), as ``lsa.sim.fitted.simulate_trials`` returns them."""
 
 
-def plane_pattern(theta: dict | None) -> str:
-    """The 2D stick pattern of a calibrated ``theta`` (``PLANE_PATTERNS``; ``aim`` when it names none)."""
-    return "aim" if theta is None else str(theta.get("pattern", "aim"))
+def plane_pattern(theta: dict | None, default: str = "aim") -> str:
+    """The 2D stick pattern of a calibrated ``theta`` (``PLANE_PATTERNS``; ``default`` when it names none)."""
+    return default if not theta else str(theta.get("pattern", default))
 
 
 def with_theta(params: ParticipantParams, theta: dict | None) -> ParticipantParams:
@@ -229,13 +229,12 @@ class Population:
                  for b in population.draw_participants(self.population, COHORT_SIZES[study], seed)]
         if study != "plane":
             return drawn
-        # the calibrated pattern; without one, an experiment's (``change``) or aiming
-        pattern = theta.get("pattern") if theta else None
         if theta and "press_belief_gain" in theta:
             gain = float(theta["press_belief_gain"])
             drawn = [replace(b, press_hazard=(b.press_hazard[0], gain * b.press_hazard[1], b.press_hazard[2]))
                      for b in drawn]
-        if (pattern or dict(self.change).get("pattern", "aim")) == "axis":
+        # the calibrated pattern; without one, an experiment's (``change``) or aiming
+        if plane_pattern(theta, dict(self.change).get("pattern", "aim")) == "axis":
             return [replace(b, pattern="axis") for b in drawn]
         sd = self.population.base.direction_sd if theta is None else float(theta["direction_sd"])
         return [replace(b, pattern="aim", direction_sd=sd) for b in drawn]
@@ -643,8 +642,8 @@ def validate(data, *, model: ParticipantModel | None = None, budget: Budget = FU
     with tempfile.TemporaryDirectory(prefix="lsa-abc-") as tmp:
         path = Path(db) if db is not None else Path(tmp) / "abc.db"
         if progress:
-            print(f"calibrating {', '.join([*CALIBRATED, *model.plane_parameters])} and the 2D stick pattern ({', '.join(model.plane_patterns)}) "
-                  f"by ABC-SMC (up to {budget.generations} generations of "
+            print(f"calibrating {', '.join([*CALIBRATED, *model.plane_parameters])} and the 2D stick pattern "
+                  f"({', '.join(model.plane_patterns)}) by ABC-SMC (up to {budget.generations} generations of "
                   f"{budget.population})", flush=True)
         calibration = calibrate(model, budget, seed, path, client, target)
         if progress:

@@ -152,13 +152,14 @@ _SHARP = "reading it as sharply as the 2D calibration allows (observer β = 2^4.
 # with its pull toward the own goal's side (``axis``), must move both.
 _AIMING = ("the 2D participants aim straight at their goal, and from the start both goals lie almost the same way, "
            "so the robot learns little of which goal is meant")
-_AXIS = "driving the 2D stick as the CR5 people drove the arm (pattern 'axis': per axis, pulled toward the own goal's side)"
+_AXIS = ("driving the 2D stick as the CR5 people drove the arm (pattern 'axis': per axis, pulled toward the own "
+         "goal's side)")
 # The hazards and κ were fitted per frame of the authors' loop (0.05 s of the arm's motion), and the engine runs them
 # per frame of its own 1/30 s step: the simulated people switch between resting and pushing 1.5 times as often per
 # second as the fit says. If that is why the CR5 cohorts respond so little to λ, the same rate per second
 # (``BehaviourParams.frame_time``) must move the change toward the paper's.
-_CLOCK = ("the hazards and κ, fitted per 0.05 s frame of the authors' loop, run per 1/30 s frame on the engine, so the "
-          "people switch 1.5 times as often per second as fitted")
+_CLOCK = ("the hazards and κ, fitted per 0.05 s frame of the authors' loop, run per 1/30 s frame on the engine, "
+          "so the people switch 1.5 times as often per second as fitted")
 _ON_CLOCK = "the fitted rate per second at every step (frame_time 0.05 s)"
 EXPERIMENTS = (
     Experiment(_BELIEF_BLIND, _THRESHOLD, "cr5", "control_effort:change_pct", "0->1", {"onoff": "threshold"}),
@@ -192,12 +193,17 @@ def _changed(model, change: dict):
     return replace(model, params=replace(model.params, **change))
 
 
+def _experiment_seed(seed: int, j: int) -> int:
+    """The seed of an experiment's ``j``-th cohort: every experiment here runs the same cohorts."""
+    return seed * 10_000 + 9_000 + j
+
+
 def _numbers(study: str, model, cohorts: int, seed: int) -> pd.DataFrame:
     from lsa.sim import calibrate
 
     rows = []
     for j in range(cohorts):
-        trials, _ = model.cohort(study, seed * 10_000 + 9_000 + j)
+        trials, _ = model.cohort(study, _experiment_seed(seed, j))
         numbers = calibrate.cr5_numbers(trials) if study == "cr5" else calibrate.plane_numbers(trials)
         rows += [{"cohort": j, "measure": m, "lam": lam, "value": v} for (m, lam), v in numbers.items()]
     return pd.DataFrame(rows)
@@ -306,7 +312,7 @@ def onoff_on_real_covariates(trials: pd.DataFrame, frames: pd.DataFrame, model=N
     loops["the validation's participants (population draws), closed loop"] = \
         lambda s: model.cohort("cr5", s, frames=True)
     for name, run in loops.items():
-        closed = np.array([_active_change(*run(seed * 10_000 + 9_000 + j)) for j in range(cohorts)])
+        closed = np.array([_active_change(*run(_experiment_seed(seed, j))) for j in range(cohorts)])
         lo, mid, hi = np.quantile(closed[:, 2], [0.05, 0.5, 0.95])
         rows.append({"what": f"{name} ({cohorts} SYNTHETIC cohorts)", "active_lam_0": float(np.median(closed[:, 0])),
                      "active_lam_1": float(np.median(closed[:, 1])), "change_pct": float(mid),
@@ -460,7 +466,7 @@ def plane_robot_belief(model=None, cohorts: int = 6, seed: int = 2026) -> pd.Dat
     out = {}
     for pattern in calibrate.PLANE_PATTERNS:
         changed = _changed(model, {"pattern": pattern})
-        runs = [changed.cohort("plane", seed * 10_000 + 9_000 + j, phases=(1,), frames=True) for j in range(cohorts)]
+        runs = [changed.cohort("plane", _experiment_seed(seed, j), phases=(1,), frames=True) for j in range(cohorts)]
         out[pattern] = sum(robot_belief(*r) for r in runs) / cohorts
     return pd.concat(out, names=["pattern"])
 

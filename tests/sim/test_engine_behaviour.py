@@ -64,4 +64,5 @@ def test_the_behaviour_row_carries_each_participants_own_parameters():
     assert engine.behaviour_row(None, 0.05)[engine.B_ONOFF] == engine.ONOFF_NONE
     assert row[engine.B_RATE] == 1.0 and row[engine.B_AXIS_KEEP] == b.axis_keep  # no frame_time: as fitted
     timed = engine.behaviour_row(replace(b, frame_time=0.05), 1 / 30)
-    assert timed[engine.B_RATE] == pytest.approx(2 / 3) and timed[engine.B_AXIS_KEEP] == b.axis_keep ** timed[engine.B_RATE]
+    assert timed[engine.B_RATE] == pytest.approx(2 / 3)
+    assert timed[engine.B_AXIS_KEEP] == b.axis_keep ** timed[engine.B_RATE]
